@@ -20,10 +20,8 @@ pub struct LinearizeArgs {
     pub aircraft: AircraftArgs,
     #[command(flatten)]
     pub condition: ConditionArgs,
-    /// Build the models from a derivatives file (TOML; see docs/linearize.md) instead of
-    /// an aircraft.
-    #[arg(long, conflicts_with = "aircraft")]
-    pub derivatives: Option<PathBuf>,
+    #[command(flatten)]
+    pub derivatives: DerivativesArgs,
     /// Axes of the full model's velocity and rate states (the small-disturbance models
     /// are always in the stability axes of the trim).
     #[arg(long, value_enum, default_value_t = AxesArg::Stability)]
@@ -39,6 +37,26 @@ pub struct LinearizeArgs {
     /// (csv, required).
     #[arg(long)]
     pub out: Option<PathBuf>,
+}
+
+/// `--derivatives FILE`, which `linearize`, `modes`, `tf` and `analyze` take instead of
+/// an aircraft.
+#[derive(Args, Debug, Clone, Default)]
+pub struct DerivativesArgs {
+    /// Build the models from a derivatives file (TOML; see docs/linearize.md) instead of
+    /// an aircraft and a flight condition.
+    #[arg(long, conflicts_with_all = ["AircraftArgs", "ConditionArgs"])]
+    pub derivatives: Option<PathBuf>,
+}
+
+impl DerivativesArgs {
+    /// The file's path and its derivatives, if a file was given.
+    pub fn load(&self) -> Result<Option<(&Path, DimensionalDerivatives)>> {
+        match &self.derivatives {
+            Some(path) => Ok(Some((path, file::load(path)?))),
+            None => Ok(None),
+        }
+    }
 }
 
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -68,11 +86,10 @@ enum Source {
 }
 
 pub fn run(args: LinearizeArgs) -> Result<()> {
-    let source = match &args.derivatives {
-        Some(path) => {
-            let d = file::load(path)?;
+    let source = match args.derivatives.load()? {
+        Some((path, d)) => {
             let models = SmallDisturbanceModels::assemble(&d);
-            Source::File(path.clone(), Box::new(d), Box::new(models))
+            Source::File(path.to_path_buf(), Box::new(d), Box::new(models))
         }
         None => {
             let aircraft = args.aircraft.load()?;
@@ -157,7 +174,8 @@ pub fn derivatives_json(d: &DimensionalDerivatives) -> (Value, Value) {
     (Value::Object(values), Value::Object(units))
 }
 
-fn reference_json(d: &DimensionalDerivatives) -> Value {
+/// The reference values of the ledger: `{"u0": ..., "theta0": ..., "g": ..., "ixx": ...}`.
+pub fn reference_json(d: &DimensionalDerivatives) -> Value {
     let r = &d.reference;
     json!({ "u0": r.u0, "theta0": r.theta0, "g": r.g, "ixx": r.ixx, "iyy": r.iyy, "izz": r.izz, "ixz": r.ixz })
 }
@@ -282,6 +300,21 @@ pub fn model_text(m: &LinearModel) -> String {
     )
 }
 
+/// The ledger's reference values, one line.
+pub fn reference_text(d: &DimensionalDerivatives) -> String {
+    let r = &d.reference;
+    format!(
+        "reference: u0 = {:.4} m/s, theta0 = {:.4} deg, g = {} m/s^2; stability-axis Ixx = {:.5e}, Iyy = {:.5e}, Izz = {:.5e}, Ixz = {:.5e} kg m^2\n",
+        r.u0,
+        r.theta0.to_degrees(),
+        r.g,
+        r.ixx,
+        r.iyy,
+        r.izz,
+        r.ixz
+    )
+}
+
 fn tables(source: &Source) -> String {
     let mut s = String::new();
     let d = derivatives(source);
@@ -305,17 +338,8 @@ fn tables(source: &Source) -> String {
             ));
         }
     }
-    let r = &d.reference;
-    s.push_str(&format!(
-        "reference: u0 = {:.4} m/s, theta0 = {:.4} deg, g = {} m/s^2; stability-axis Ixx = {:.5e}, Iyy = {:.5e}, Izz = {:.5e}, Ixz = {:.5e} kg m^2\n\n",
-        r.u0,
-        r.theta0.to_degrees(),
-        r.g,
-        r.ixx,
-        r.iyy,
-        r.izz,
-        r.ixz
-    ));
+    s.push_str(&reference_text(d));
+    s.push('\n');
     s.push_str(&ledger_text(d));
     for m in models(source) {
         s.push_str(&model_text(m));

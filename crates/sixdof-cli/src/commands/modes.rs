@@ -6,10 +6,10 @@ use anyhow::Result;
 use clap::Args;
 use serde_json::json;
 use sixdof::analysis::{analyze_point, AnalysisOptions};
-use sixdof::linearize::file;
 use sixdof::modes::{analyze_derivatives, ModalAnalysis};
 
 use crate::args::{AircraftArgs, ConditionArgs};
+use crate::commands::linearize::DerivativesArgs;
 use crate::{modes_report, plot, report};
 
 #[derive(Args, Debug)]
@@ -18,9 +18,8 @@ pub struct ModesArgs {
     pub aircraft: AircraftArgs,
     #[command(flatten)]
     pub condition: ConditionArgs,
-    /// The modes of a derivatives file's models instead of an aircraft's.
-    #[arg(long, conflicts_with = "aircraft")]
-    pub derivatives: Option<PathBuf>,
+    #[command(flatten)]
+    pub derivatives: DerivativesArgs,
     /// Only this model: longitudinal, longitudinal_alpha, lateral, lateral_beta or full.
     #[arg(long)]
     pub model: Option<String>,
@@ -36,15 +35,12 @@ pub struct ModesArgs {
 }
 
 pub fn run(args: ModesArgs) -> Result<()> {
-    let (title, analyses, trim) = match &args.derivatives {
-        Some(path) => {
-            let d = file::load(path)?;
-            (
-                format!("modes of {}", path.display()),
-                analyze_derivatives(&d)?,
-                None,
-            )
-        }
+    let (title, analyses, trim) = match args.derivatives.load()? {
+        Some((path, d)) => (
+            format!("modes of {}", path.display()),
+            analyze_derivatives(&d)?,
+            None,
+        ),
         None => {
             let aircraft = args.aircraft.load()?;
             let spec = args.condition.spec(&aircraft)?;

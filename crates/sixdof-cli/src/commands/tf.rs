@@ -1,16 +1,16 @@
 //! `sixdof tf`: the transfer functions of a small-disturbance model.
 
 use std::fmt::Write as _;
-use std::path::PathBuf;
 
 use anyhow::{bail, Result};
 use clap::Args;
 use serde_json::json;
-use sixdof::linearize::{file, linearize, Axes, LinearModel, SmallDisturbanceModels};
+use sixdof::linearize::{linearize, Axes, LinearModel, SmallDisturbanceModels};
 use sixdof::modes::Complex;
 use sixdof::response::transfer_functions;
 
 use crate::args::{AircraftArgs, ConditionArgs};
+use crate::commands::linearize::DerivativesArgs;
 use crate::report;
 
 #[derive(Args, Debug)]
@@ -19,9 +19,8 @@ pub struct TfArgs {
     pub aircraft: AircraftArgs,
     #[command(flatten)]
     pub condition: ConditionArgs,
-    /// The models of a derivatives file instead of an aircraft's.
-    #[arg(long, conflicts_with = "aircraft")]
-    pub derivatives: Option<PathBuf>,
+    #[command(flatten)]
+    pub derivatives: DerivativesArgs,
     /// longitudinal, longitudinal_alpha, lateral or lateral_beta.
     #[arg(long, default_value = "longitudinal_alpha")]
     pub model: String,
@@ -76,14 +75,11 @@ fn roots(r: &[Complex]) -> String {
 }
 
 pub fn run(args: TfArgs) -> Result<()> {
-    let (title, models) = match &args.derivatives {
-        Some(path) => {
-            let d = file::load(path)?;
-            (
-                format!("{}", path.display()),
-                SmallDisturbanceModels::assemble(&d),
-            )
-        }
+    let (title, models) = match args.derivatives.load()? {
+        Some((path, d)) => (
+            format!("{}", path.display()),
+            SmallDisturbanceModels::assemble(&d),
+        ),
         None => {
             let aircraft = args.aircraft.load()?;
             let spec = args.condition.spec(&aircraft)?;

@@ -28,7 +28,7 @@ mod modes;
 
 pub use grid::{category_map, map};
 pub use linearity::linearity;
-pub use modes::{eigenvalues, handling};
+pub use modes::{eigenvalues, eigenvalues_svg, handling, handling_svg};
 
 /// The bundled font, registered as plotters' `sans-serif`.
 static FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
@@ -209,6 +209,25 @@ pub fn time_history(path: &Path, title: &str, history: &TimeHistory) -> Result<(
 /// Degenerate data are drawn, not refused: non-finite points are skipped (breaking the
 /// line), a single point is drawn as a dot, and a constant or empty range is padded.
 pub fn series(path: &Path, title: &str, x_label: &str, panels: &[Panel]) -> Result<()> {
+    series_figure(title, x_label, panels, |size, figure| {
+        render(path, size, figure)
+    })
+}
+
+/// [`series`] as an SVG document in memory.
+pub fn series_svg(title: &str, x_label: &str, panels: &[Panel]) -> Result<String> {
+    series_figure(title, x_label, panels, |size, figure| {
+        render_svg(size, figure)
+    })
+}
+
+/// Lays out the figure of [`series`] and hands it, with its size, to `draw`.
+fn series_figure<T>(
+    title: &str,
+    x_label: &str,
+    panels: &[Panel],
+    draw: impl FnOnce((u32, u32), &Lines) -> Result<T>,
+) -> Result<T> {
     let n = panels.len().max(1);
     let cols = (n as f64).sqrt().ceil() as usize;
     let rows = n.div_ceil(cols);
@@ -226,7 +245,7 @@ pub fn series(path: &Path, title: &str, x_label: &str, panels: &[Panel]) -> Resu
         y_ranges: &vec![None; panels.len()],
         grid: (rows, cols),
     };
-    render(path, (width, height), &lines)
+    draw((width, height), &lines)
 }
 
 /// What plotters' drawing calls return on a backend.
@@ -262,6 +281,21 @@ fn render(path: &Path, size: (u32, u32), figure: &impl Figure) -> Result<()> {
                 .with_context(context)
         }
     }
+}
+
+/// Draws a figure as an SVG document in memory, `size` px.
+fn render_svg(size: (u32, u32), figure: &impl Figure) -> Result<String> {
+    register_bundled_font()?;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        figure
+            .draw(&root)
+            .and_then(|()| root.present())
+            .map_err(|e| anyhow!("{e}"))
+            .context("cannot draw the plot")?;
+    }
+    Ok(svg)
 }
 
 /// Line panels sharing an x axis, in a grid.

@@ -60,6 +60,18 @@ impl Root {
 /// in a legend. The axes have equal scales, so the damping rays are at their true angle.
 /// Non-finite eigenvalues are skipped; no modes draws an empty plane.
 pub fn eigenvalues(path: &Path, title: &str, modes: &[Mode]) -> Result<()> {
+    let (figure, size) = plane(title, modes);
+    render(path, size, &figure)
+}
+
+/// [`eigenvalues`] as an SVG document in memory.
+pub fn eigenvalues_svg(title: &str, modes: &[Mode]) -> Result<String> {
+    let (figure, size) = plane(title, modes);
+    super::render_svg(size, &figure)
+}
+
+/// The figure of [`eigenvalues`] and its size, px.
+fn plane<'a>(title: &'a str, modes: &[Mode]) -> (Plane<'a>, (u32, u32)) {
     let mut models: Vec<String> = Vec::new();
     let mut roots = Vec::new();
     for mode in modes {
@@ -111,7 +123,7 @@ pub fn eigenvalues(path: &Path, title: &str, modes: &[Mode]) -> Result<()> {
         slow_limit: zoom.then_some(slow_limit),
     };
     let size = if zoom { (1600, 820) } else { (1000, 860) };
-    render(path, size, &figure)
+    (figure, size)
 }
 
 /// The figure of [`eigenvalues`].
@@ -563,8 +575,16 @@ use sixdof::modes::handling::short_period_bands;
 /// The point needs `hq.cap` and a `short_period_damping` value; without them (no
 /// short period, n/alpha not positive, a divergent short period) the chart says why.
 pub fn handling(path: &Path, title: &str, hq: &HandlingQualities) -> Result<()> {
-    render(path, (1700, 820), &Handling { title, hq })
+    render(path, HANDLING_SIZE, &Handling { title, hq })
 }
+
+/// [`handling`] as an SVG document in memory.
+pub fn handling_svg(title: &str, hq: &HandlingQualities) -> Result<String> {
+    super::render_svg(HANDLING_SIZE, &Handling { title, hq })
+}
+
+/// Size of the [`handling`] chart, px.
+const HANDLING_SIZE: (u32, u32) = (1700, 820);
 
 /// The figure of [`handling`].
 struct Handling<'a> {
