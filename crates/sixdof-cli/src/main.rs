@@ -4,6 +4,7 @@
 
 mod args;
 mod commands;
+mod html;
 mod modes_report;
 mod plot;
 mod report;
