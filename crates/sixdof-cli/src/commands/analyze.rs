@@ -186,7 +186,7 @@ pub fn run(args: AnalyzeArgs) -> Result<()> {
     if let Some(path) = &args.handling_plot {
         match &report.handling {
             Some(hq) => plot::handling(path, &report.title, hq)?,
-            None => anyhow::bail!("no handling qualities to draw: give the aircraft's --class"),
+            None => anyhow::bail!("no handling qualities to draw: give the MIL-F-8785C --class"),
         }
     }
     if let Some(path) = &args.html {
