@@ -59,11 +59,13 @@ fn benches(c: &mut Criterion) {
     let mut group = c.benchmark_group("rk4_step");
     for (name, a) in &aircraft {
         let y = pack(&reference_state(a, &controls));
+        let world = a.world();
         group.bench_function(*name, |b| {
             b.iter(|| {
                 let a = black_box(a);
                 let controls = black_box(&controls);
-                let mut f = |_t: f64, y: &IntegratorState| quaternion_derivative(a, y, controls);
+                let mut f =
+                    |t: f64, y: &IntegratorState| quaternion_derivative(a, &world, t, y, controls);
                 rk4_step(&mut f, black_box(0.0), black_box(&y), black_box(0.01))
             })
         });

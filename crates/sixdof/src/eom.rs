@@ -22,14 +22,18 @@
 //! equations implicit, and they are solved for `alpha'` exactly.
 //!
 //! Kinematics close the system: Euler-angle rates and flat-Earth navigation
-//! ([`state_derivative`]), or quaternion rates in the simulator.
+//! ([`rhs`]), or quaternion rates in the simulator. The vehicle moves relative to the
+//! Earth; its air data come from its motion relative to the air mass of the
+//! [`World`] (`crate::world`).
 
 use crate::aircraft::{Aircraft, FlightState, Loads};
+use crate::atmosphere::Atmosphere;
 use crate::frames::{
-    air_angles, body_to_wind_dcm, dcm_to_euler, euler_to_dcm, mul_transpose, Vec3,
+    air_angles, body_to_wind_dcm, dcm_to_euler, euler_to_dcm, mul_transpose, Mat3, Vec3,
 };
 use crate::scalar::Scalar;
 use crate::state::{Controls, State, MAX_INTERNAL_STATES};
+use crate::world::{AirRelative, Position, World};
 
 /// What the dynamic equations give at one instant.
 #[derive(Debug, Clone, Copy)]
@@ -50,15 +54,26 @@ pub struct Dynamics<T> {
     pub moment: Vec3<T>,
 }
 
-/// The air data of a body-axis velocity at an altitude.
+/// The air data of a body-axis velocity at an altitude, in the aircraft's own atmosphere.
 pub fn flight_state<T: Scalar>(
     aircraft: &Aircraft,
     velocity: &Vec3<T>,
     omega: &Vec3<T>,
     altitude: T,
 ) -> FlightState<T> {
+    air_data(&aircraft.environment.atmosphere, velocity, omega, altitude)
+}
+
+/// The air data of an air-relative body-axis velocity (m/s) and rates (rad/s) at an
+/// altitude (m).
+pub fn air_data<T: Scalar>(
+    atmosphere: &Atmosphere,
+    velocity: &Vec3<T>,
+    omega: &Vec3<T>,
+    altitude: T,
+) -> FlightState<T> {
     let (airspeed, alpha, beta) = air_angles(velocity[0], velocity[1], velocity[2]);
-    let air = aircraft.environment.atmosphere.at(altitude);
+    let air = atmosphere.at(altitude);
     FlightState {
         airspeed,
         alpha,
@@ -71,32 +86,77 @@ pub fn flight_state<T: Scalar>(
     }
 }
 
-/// Translational and rotational accelerations from the force and moment equations.
-///
-/// `gravity_body` is the gravity vector in body axes, `C_bn [0, 0, g]`, m/s^2.
+/// The motion at one instant as the dynamic equations take it, body axes.
+#[derive(Debug, Clone, Copy)]
+pub struct Motion<T> {
+    /// Velocity relative to the (inertial) flat Earth, m/s.
+    pub velocity: Vec3<T>,
+    /// Body rates relative to inertial space, rad/s.
+    pub omega: Vec3<T>,
+    /// The motion relative to the air mass, which the force models see.
+    pub air: AirRelative<T>,
+    /// The gravity vector `C_bn [0, 0, g]`, m/s^2.
+    pub gravity: Vec3<T>,
+    /// Altitude, m.
+    pub altitude: T,
+}
+
+impl<T: Scalar> Motion<T> {
+    /// The motion in still air: relative to the air as to the Earth.
+    pub fn still_air(velocity: Vec3<T>, omega: Vec3<T>, gravity: Vec3<T>, altitude: T) -> Self {
+        Self {
+            velocity,
+            omega,
+            air: AirRelative {
+                velocity,
+                omega,
+                velocity_rate_offset: [T::zero(); 3],
+            },
+            gravity,
+            altitude,
+        }
+    }
+}
+
+/// The gravity vector in body axes, `C_bn [0, 0, g]`, m/s^2.
+pub fn gravity_body<T: Scalar>(c_bn: &Mat3<T>, g: f64) -> Vec3<T> {
+    [c_bn[0][2] * g, c_bn[1][2] * g, c_bn[2][2] * g]
+}
+
+/// Flat-Earth navigation: `[north', east', altitude']` (m/s) of a body-axis velocity,
+/// `[north', east', down'] = C_bn^T [u, v, w]`, `altitude' = -down'`.
+pub fn navigation<T: Scalar>(c_bn: &Mat3<T>, velocity: &Vec3<T>) -> Vec3<T> {
+    let [north, east, down] = mul_transpose(c_bn, velocity);
+    [north, east, -down]
+}
+
+/// Translational and rotational accelerations from the force and moment equations, with
+/// the air data from the air-relative motion in `atmosphere`. The inertial velocity and
+/// rates carry the Coriolis terms; `alpha'` is the rate of the air-relative angle of
+/// attack.
 pub fn dynamics<T: Scalar>(
     aircraft: &Aircraft,
-    velocity: &Vec3<T>,
-    omega: &Vec3<T>,
-    gravity_body: &Vec3<T>,
-    altitude: T,
+    atmosphere: &Atmosphere,
+    motion: &Motion<T>,
     internal: &[T; MAX_INTERNAL_STATES],
     controls: &Controls<T>,
 ) -> Dynamics<T> {
-    let flight = flight_state(aircraft, velocity, omega, altitude);
+    let air = &motion.air;
+    let flight = air_data(atmosphere, &air.velocity, &air.omega, motion.altitude);
     let loads = aircraft.loads(&flight, controls, internal);
     let internal_dot = aircraft.internal_derivatives(&flight, controls, internal);
     let inv_mass = 1.0 / aircraft.mass.mass;
-    let [u, v, w] = *velocity;
-    let [p, q, r] = *omega;
+    let [u, v, w] = motion.velocity;
+    let [p, q, r] = motion.omega;
+    let gravity = &motion.gravity;
 
     // Force equations without the alpha' part: a = a0 + (F_ad / m) alpha'.
     let a0 = [
-        loads.force[0] * inv_mass + gravity_body[0] - q * w + r * v,
-        loads.force[1] * inv_mass + gravity_body[1] - r * u + p * w,
-        loads.force[2] * inv_mass + gravity_body[2] - p * v + q * u,
+        loads.force[0] * inv_mass + gravity[0] - q * w + r * v,
+        loads.force[1] * inv_mass + gravity[1] - r * u + p * w,
+        loads.force[2] * inv_mass + gravity[2] - p * v + q * u,
     ];
-    let alpha_dot = solve_alpha_dot(&loads, &a0, u, w, inv_mass);
+    let alpha_dot = solve_alpha_dot(&loads, &a0, air, inv_mass);
     let force = combine(&loads.force, &loads.force_per_alpha_dot, alpha_dot);
     let moment = combine(&loads.moment, &loads.moment_per_alpha_dot, alpha_dot);
     let velocity_dot = [
@@ -106,7 +166,7 @@ pub fn dynamics<T: Scalar>(
     ];
     Dynamics {
         velocity_dot,
-        omega_dot: angular_acceleration(aircraft, omega, &moment),
+        omega_dot: angular_acceleration(aircraft, &motion.omega, &moment),
         alpha_dot,
         internal_dot,
         flight,
@@ -115,12 +175,21 @@ pub fn dynamics<T: Scalar>(
     }
 }
 
-/// `alpha'` from `alpha' = (u w' - w u') / (u^2 + w^2)` with `u'`, `w'` affine in it:
-/// `alpha' = (u a0_w - w a0_u) / (u^2 + w^2 - (u Z_ad - w X_ad) / m)`.
-fn solve_alpha_dot<T: Scalar>(loads: &Loads<T>, a0: &Vec3<T>, u: T, w: T, inv_mass: f64) -> T {
+/// `alpha'` of the air-relative velocity `[u, v, w]`, `alpha' = (u w' - w u') / (u^2 + w^2)`,
+/// with its rates `v_air' = a0 + offset + (F_ad / m) alpha'` affine in it:
+/// `alpha' = (u b_w - w b_u) / (u^2 + w^2 - (u Z_ad - w X_ad) / m)`, `b = a0 + offset`.
+fn solve_alpha_dot<T: Scalar>(
+    loads: &Loads<T>,
+    a0: &Vec3<T>,
+    air: &AirRelative<T>,
+    inv_mass: f64,
+) -> T {
+    let [u, _, w] = air.velocity;
+    let offset = &air.velocity_rate_offset;
+    let (b_u, b_w) = (a0[0] + offset[0], a0[2] + offset[2]);
     let vxz2 = u * u + w * w;
     let coupling = (u * loads.force_per_alpha_dot[2] - w * loads.force_per_alpha_dot[0]) * inv_mass;
-    (u * a0[2] - w * a0[0]) / (vxz2 - coupling)
+    (u * b_w - w * b_u) / (vxz2 - coupling)
 }
 
 fn combine<T: Scalar>(base: &Vec3<T>, per: &Vec3<T>, x: T) -> Vec3<T> {
@@ -156,14 +225,8 @@ pub fn angular_acceleration<T: Scalar>(
     ]
 }
 
-/// `x' = f(x, u)` with Euler-angle kinematics and flat-Earth navigation:
-///
-/// ```text
-/// phi'   = p + (q sin(phi) + r cos(phi)) tan(theta)
-/// theta' = q cos(phi) - r sin(phi)
-/// psi'   = (q sin(phi) + r cos(phi)) / cos(theta)
-/// [north', east', down'] = C_bn^T [u, v, w],  altitude' = -down'
-/// ```
+/// `x' = f(x, u)` in still air, in the aircraft's own gravity and atmosphere: [`rhs`] at
+/// `t = 0` in a calm [`World`] made of them.
 pub fn state_derivative<T: Scalar>(
     aircraft: &Aircraft,
     x: &State<T>,
@@ -178,22 +241,52 @@ pub fn state_derivative_and_dynamics<T: Scalar>(
     x: &State<T>,
     controls: &Controls<T>,
 ) -> (State<T>, Dynamics<T>) {
+    rhs_and_dynamics(aircraft, &aircraft.world(), 0.0, x, controls)
+}
+
+/// `x' = f(t, x, u, world)` with Euler-angle kinematics and flat-Earth navigation:
+///
+/// ```text
+/// phi'   = p + (q sin(phi) + r cos(phi)) tan(theta)
+/// theta' = q cos(phi) - r sin(phi)
+/// psi'   = (q sin(phi) + r cos(phi)) / cos(theta)
+/// [north', east', down'] = C_bn^T [u, v, w],  altitude' = -down'
+/// ```
+///
+/// `u v w` and `p q r` are relative to the Earth; the force models see them relative to
+/// the air mass of `world` ([`World::air_relative`]).
+pub fn rhs<T: Scalar>(
+    aircraft: &Aircraft,
+    world: &World,
+    t: f64,
+    x: &State<T>,
+    controls: &Controls<T>,
+) -> State<T> {
+    rhs_and_dynamics(aircraft, world, t, x, controls).0
+}
+
+/// [`rhs`], and the [`Dynamics`] it was computed from (forces, air data).
+pub fn rhs_and_dynamics<T: Scalar>(
+    aircraft: &Aircraft,
+    world: &World,
+    t: f64,
+    x: &State<T>,
+    controls: &Controls<T>,
+) -> (State<T>, Dynamics<T>) {
     let dcm = euler_to_dcm(x.phi, x.theta, x.psi);
-    let g = aircraft.environment.gravity;
-    let gravity_body = [dcm[0][2] * g, dcm[1][2] * g, dcm[2][2] * g];
     let velocity = [x.u, x.v, x.w];
     let omega = [x.p, x.q, x.r];
-    let d = dynamics(
-        aircraft,
-        &velocity,
-        &omega,
-        &gravity_body,
-        x.altitude,
-        &x.internal,
-        controls,
-    );
+    let position_rate = navigation(&dcm, &velocity);
+    let position = Position::new(x.north, x.east, x.altitude);
+    let motion = Motion {
+        velocity,
+        omega,
+        air: world.air_relative(t, &position, &position_rate, &dcm, &velocity, &omega),
+        gravity: gravity_body(&dcm, world.gravity),
+        altitude: x.altitude,
+    };
+    let d = dynamics(aircraft, &world.atmosphere, &motion, &x.internal, controls);
     let [phi_dot, theta_dot, psi_dot] = euler_rates(x.phi, x.theta, &omega);
-    let ned_velocity = mul_transpose(&dcm, &velocity);
     let derivative = State {
         u: d.velocity_dot[0],
         v: d.velocity_dot[1],
@@ -204,9 +297,9 @@ pub fn state_derivative_and_dynamics<T: Scalar>(
         phi: phi_dot,
         theta: theta_dot,
         psi: psi_dot,
-        north: ned_velocity[0],
-        east: ned_velocity[1],
-        altitude: -ned_velocity[2],
+        north: position_rate[0],
+        east: position_rate[1],
+        altitude: position_rate[2],
         internal: d.internal_dot,
     };
     (derivative, d)

@@ -49,6 +49,7 @@ pub mod state;
 pub mod sweep;
 pub mod trim;
 pub mod units;
+pub mod world;
 
 pub use aircraft::Aircraft;
 pub use scalar::Scalar;

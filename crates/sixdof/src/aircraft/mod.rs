@@ -524,6 +524,11 @@ impl Aircraft {
         out
     }
 
+    /// A calm world of the aircraft's own gravity and atmosphere.
+    pub fn world(&self) -> crate::world::World {
+        crate::world::World::new(self.environment.gravity, self.environment.atmosphere)
+    }
+
     /// Weight `m g`, N.
     pub fn weight(&self) -> f64 {
         self.mass.mass * self.environment.gravity

@@ -13,9 +13,10 @@ use std::fmt;
 
 use crate::aircraft::Aircraft;
 use crate::atmosphere::{MAX_ALTITUDE, MIN_ALTITUDE};
-use crate::eom::{dynamics, outputs, Dynamics, Outputs};
-use crate::frames::{mul_transpose, Mat3, Quaternion};
+use crate::eom::{dynamics, gravity_body, navigation, outputs, Dynamics, Motion, Outputs};
+use crate::frames::{Mat3, Quaternion};
 use crate::state::{Controls, State, MAX_INTERNAL_STATES, STATE_NAMES};
+use crate::world::{Position, World};
 
 pub use inputs::{Control, Input, Shape};
 pub use integrators::Tolerances;
@@ -206,45 +207,51 @@ fn attitude(y: &IntegratorState) -> Quaternion<f64> {
     }
 }
 
-/// The dynamics at an integrator state whose attitude has the direction cosines `dcm`
-/// (`C_bn`).
+/// The dynamics at time `t` (s) at an integrator state whose attitude has the direction
+/// cosines `dcm` (`C_bn`), and its navigation rates `[north', east', altitude']` (m/s).
 fn evaluate(
     aircraft: &Aircraft,
+    world: &World,
+    t: f64,
     y: &IntegratorState,
     dcm: &Mat3<f64>,
     controls: &Controls<f64>,
-) -> Dynamics<f64> {
-    let g = aircraft.environment.gravity;
-    let gravity_body = [dcm[0][2] * g, dcm[1][2] * g, dcm[2][2] * g];
+) -> (Dynamics<f64>, [f64; 3]) {
+    let velocity = [y[0], y[1], y[2]];
+    let omega = [y[3], y[4], y[5]];
+    let position_rate = navigation(dcm, &velocity);
+    let position = Position::new(y[10], y[11], y[12]);
+    let motion = Motion {
+        velocity,
+        omega,
+        air: world.air_relative(t, &position, &position_rate, dcm, &velocity, &omega),
+        gravity: gravity_body(dcm, world.gravity),
+        altitude: y[12],
+    };
     let mut internal = [0.0; MAX_INTERNAL_STATES];
     internal.copy_from_slice(&y[13..]);
-    dynamics(
-        aircraft,
-        &[y[0], y[1], y[2]],
-        &[y[3], y[4], y[5]],
-        &gravity_body,
-        y[12],
-        &internal,
-        controls,
-    )
+    let d = dynamics(aircraft, &world.atmosphere, &motion, &internal, controls);
+    (d, position_rate)
 }
 
-/// `y' = f(y, u)` in the quaternion form: dynamics, `q' = (1/2) Omega q`, navigation.
+/// `y' = f(t, y, u, world)` in the quaternion form: dynamics, `q' = (1/2) Omega q`,
+/// navigation.
 pub fn quaternion_derivative(
     aircraft: &Aircraft,
+    world: &World,
+    t: f64,
     y: &IntegratorState,
     controls: &Controls<f64>,
 ) -> IntegratorState {
     let quat = attitude(y);
     let dcm = quat.dcm();
-    let d = evaluate(aircraft, y, &dcm, controls);
+    let (d, position_rate) = evaluate(aircraft, world, t, y, &dcm, controls);
     let q_dot = quat.derivative(&[y[3], y[4], y[5]]);
-    let ned = mul_transpose(&dcm, &[y[0], y[1], y[2]]);
     let mut dy = [0.0; INTEGRATOR_STATES];
     dy[..3].copy_from_slice(&d.velocity_dot);
     dy[3..6].copy_from_slice(&d.omega_dot);
     dy[6..10].copy_from_slice(&q_dot);
-    dy[10..13].copy_from_slice(&[ned[0], ned[1], -ned[2]]);
+    dy[10..13].copy_from_slice(&position_rate);
     dy[13..].copy_from_slice(&d.internal_dot);
     dy
 }
@@ -258,9 +265,23 @@ pub fn controls_at(initial: &Controls<f64>, inputs: &[Input], t: f64) -> Control
     Controls::from_array(&c)
 }
 
-/// Simulates from a state with initial controls (clamped to their limits as they move).
+/// Simulates from a state with initial controls (clamped to their limits as they move),
+/// in still air in the aircraft's own gravity and atmosphere.
 pub fn simulate(
     aircraft: &Aircraft,
+    initial: &State<f64>,
+    controls: &Controls<f64>,
+    options: &Options,
+) -> Result<TimeHistory, SimulationError> {
+    simulate_in(aircraft, &aircraft.world(), initial, controls, options)
+}
+
+/// Simulates from a state with initial controls (clamped to their limits as they move) in
+/// a world: its gravity, atmosphere and wind. The state's velocity and rates are relative
+/// to the Earth.
+pub fn simulate_in(
+    aircraft: &Aircraft,
+    world: &World,
     initial: &State<f64>,
     controls: &Controls<f64>,
     options: &Options,
@@ -299,7 +320,10 @@ pub fn simulate(
             time: t,
             state: unpack(y),
             controls: c,
-            outputs: outputs(aircraft, &evaluate(aircraft, y, &attitude(y).dcm(), &c)),
+            outputs: outputs(
+                aircraft,
+                &evaluate(aircraft, world, t, y, &attitude(y).dcm(), &c).0,
+            ),
         }
     };
 
@@ -320,7 +344,7 @@ pub fn simulate(
         // switch moved h/6 early).
         let mut rhs = |s: f64, y: &IntegratorState| {
             let s = if s >= t_next { t_next.next_down() } else { s };
-            quaternion_derivative(aircraft, y, &control_at(s))
+            quaternion_derivative(aircraft, world, s, y, &control_at(s))
         };
         let next = match options.method {
             Method::Rk4 => Some(integrators::rk4_step(&mut rhs, t, &y, t_next - t)),

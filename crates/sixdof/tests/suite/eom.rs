@@ -83,10 +83,13 @@ fn alpha_dot_terms_are_solved_exactly_not_lagged() {
     };
     let d = sixdof::eom::dynamics(
         &b747,
-        &[x.u, x.v, x.w],
-        &[x.p, x.q, x.r],
-        &[-9.80665 * x.theta.sin(), 0.0, 9.80665 * x.theta.cos()],
-        x.altitude,
+        &b747.environment.atmosphere,
+        &sixdof::eom::Motion::still_air(
+            [x.u, x.v, x.w],
+            [x.p, x.q, x.r],
+            [-9.80665 * x.theta.sin(), 0.0, 9.80665 * x.theta.cos()],
+            x.altitude,
+        ),
         &x.internal,
         &controls,
     );

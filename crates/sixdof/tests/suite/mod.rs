@@ -10,3 +10,4 @@ mod response;
 mod simulation;
 mod sweep;
 mod trim;
+mod wind;

@@ -1,0 +1,267 @@
+//! The world beside the vehicle: gravity, the atmosphere, the wind and the planet.
+//!
+//! The right-hand side of the equations of motion is `x' = f(t, x, u, world)`: the vehicle
+//! (mass, force models) is one argument, the world it flies in another, so the same aircraft
+//! flies in still air or in a wind field, over the flat Earth or (later) a round one.
+//! Force models never see the wind: they see the motion relative to the air mass,
+//! computed once in [`World::air_relative`]:
+//!
+//! ```text
+//! v_air     = v - C_bn w_ned           (body axes, m/s)
+//! omega_air = omega - C_bn omega_wind  (body axes, rad/s)
+//! ```
+//!
+//! with `C_bn` the rotation from north-east-down to body axes, `w_ned` the velocity of the
+//! air mass relative to the Earth and `omega_wind` its rotation. The fields here carry no
+//! rotation of their own: the half-curl of a shear is left out, as JSBSim and the NESC
+//! check cases leave it out; turbulence will bring its rotary components.
+//!
+//! The body-axis rate of change of the air-relative velocity differs from the inertial
+//! one by the turning of the wind vector in body axes and the wind's own change along the
+//! path: `v_air' = v' + omega x (C_bn w_ned) - C_bn dw_ned/dt`. The equations of motion
+//! need it for `alpha'`.
+
+pub mod wind;
+
+use crate::atmosphere::Atmosphere;
+use crate::frames::{cross, euler_to_dcm, mul, Mat3, Vec3};
+use crate::scalar::Scalar;
+use crate::state::State;
+use crate::units::STANDARD_GRAVITY;
+
+pub use wind::{Position, Wind, WindField, WindProfile, WindProfileError, WindSample};
+
+/// The planet under the vehicle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
+pub enum Planet {
+    /// A flat, non-rotating Earth with uniform gravity (theory.md): position in a local
+    /// north-east-down frame, the Euler angles relative to it.
+    #[default]
+    Flat,
+}
+
+/// Where the vehicle flies: gravity, atmosphere, wind and planet.
+#[derive(Debug, Clone)]
+#[non_exhaustive]
+pub struct World {
+    /// Acceleration of gravity, m/s^2, along north-east-down +z.
+    pub gravity: f64,
+    /// The atmosphere model.
+    pub atmosphere: Atmosphere,
+    /// The motion of the air mass relative to the Earth.
+    pub wind: Wind,
+    /// The planet.
+    pub planet: Planet,
+}
+
+impl Default for World {
+    /// Standard gravity, US 1976, still air, flat Earth.
+    fn default() -> Self {
+        Self::new(STANDARD_GRAVITY, Atmosphere::Us1976)
+    }
+}
+
+/// The motion of the vehicle relative to the air mass, body axes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AirRelative<T> {
+    /// `v_air = v - C_bn w_ned`, m/s.
+    pub velocity: Vec3<T>,
+    /// `omega_air = omega - C_bn omega_wind`, rad/s.
+    pub omega: Vec3<T>,
+    /// `v_air' - v'`, body axes: `omega x (C_bn w_ned) - C_bn dw_ned/dt`, m/s^2.
+    pub velocity_rate_offset: Vec3<T>,
+}
+
+impl World {
+    /// A flat Earth in still air with this gravity (m/s^2) and atmosphere.
+    pub fn new(gravity: f64, atmosphere: Atmosphere) -> Self {
+        Self {
+            gravity,
+            atmosphere,
+            wind: Wind::Calm,
+            planet: Planet::Flat,
+        }
+    }
+
+    /// The same world with another wind.
+    pub fn with_wind(self, wind: Wind) -> Self {
+        Self { wind, ..self }
+    }
+
+    /// A state given relative to the air mass at time `t` (s) (a trim point, whose `u v w`
+    /// is its airspeed) made relative to the Earth: `[u, v, w] + C_bn w_ned`, the rest
+    /// unchanged. In a uniform, steady wind the air mass is an inertial frame of the flat
+    /// Earth, so a trim in still air is the same trim relative to the air mass; only the
+    /// track over the ground differs.
+    pub fn earth_relative(&self, t: f64, x: &State<f64>) -> State<f64> {
+        let c_bn = euler_to_dcm(x.phi, x.theta, x.psi);
+        let position = Position::new(x.north, x.east, x.altitude);
+        let wind = mul(&c_bn, &self.wind.velocity(t, &position));
+        State {
+            u: x.u + wind[0],
+            v: x.v + wind[1],
+            w: x.w + wind[2],
+            ..*x
+        }
+    }
+
+    /// The vehicle's velocity and rates relative to the air mass (module docs), from its
+    /// inertial body-axis velocity `velocity` (m/s) and rates `omega` (rad/s), the rotation
+    /// `c_bn` from north-east-down to body axes, the time `t` (s), the position and its
+    /// rate `[north', east', altitude']` (m/s).
+    pub fn air_relative<T: Scalar>(
+        &self,
+        t: f64,
+        position: &Position<T>,
+        position_rate: &Vec3<T>,
+        c_bn: &Mat3<T>,
+        velocity: &Vec3<T>,
+        omega: &Vec3<T>,
+    ) -> AirRelative<T> {
+        if let Wind::Calm = self.wind {
+            return AirRelative {
+                velocity: *velocity,
+                omega: *omega,
+                velocity_rate_offset: [T::zero(); 3],
+            };
+        }
+        let wind_body = mul(c_bn, &self.wind.velocity(t, position));
+        let rate_body = mul(c_bn, &self.wind.rate_along(t, position, position_rate));
+        let turning = cross(omega, &wind_body);
+        AirRelative {
+            velocity: std::array::from_fn(|i| velocity[i] - wind_body[i]),
+            omega: *omega,
+            velocity_rate_offset: std::array::from_fn(|i| turning[i] - rate_body[i]),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frames::euler_to_dcm;
+
+    #[test]
+    fn a_headwind_adds_to_the_airspeed_and_a_tailwind_takes_from_it() {
+        // Flying north at 50 m/s, wings level: a 10 m/s wind from the north (blowing south)
+        // is a headwind, 60 m/s of air past the nose; from the south, 40 m/s.
+        let c_bn = euler_to_dcm(0.0, 0.0, 0.0);
+        let at = Position::new(0.0_f64, 0.0, 1000.0);
+        for (from, expected) in [(0.0_f64, 60.0), (std::f64::consts::PI, 40.0)] {
+            let world = World::default().with_wind(Wind::from_direction(from, 10.0));
+            let air = world.air_relative(
+                0.0,
+                &at,
+                &[50.0, 0.0, 0.0],
+                &c_bn,
+                &[50.0, 0.0, 0.0],
+                &[0.0; 3],
+            );
+            assert!((air.velocity[0] - expected).abs() < 1e-12, "{air:?}");
+            assert!(air.velocity[1].abs() < 1e-12 && air.velocity[2].abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn a_crosswind_from_the_left_is_sideslip_to_the_left() {
+        // Heading north, wind from the west (blowing east): the air comes at the aircraft
+        // from its left, v_air = -w along body y, a negative sideslip.
+        let c_bn = euler_to_dcm(0.0, 0.0, 0.0);
+        let world =
+            World::default().with_wind(Wind::from_direction(1.5 * std::f64::consts::PI, 5.0));
+        let air = world.air_relative(
+            0.0,
+            &Position::new(0.0_f64, 0.0, 0.0),
+            &[50.0, 0.0, 0.0],
+            &c_bn,
+            &[50.0, 0.0, 0.0],
+            &[0.0; 3],
+        );
+        assert!((air.velocity[1] + 5.0).abs() < 1e-12, "{air:?}");
+    }
+
+    #[test]
+    fn the_wind_is_rotated_into_body_axes() {
+        // Heading east (psi = 90 deg), nose up 10 deg: an eastward wind W has body
+        // components C_bn [0, W, 0] = W [cos(theta), 0, sin(theta)].
+        let (theta, w) = (10f64.to_radians(), 7.0);
+        let c_bn = euler_to_dcm(0.0, theta, 90f64.to_radians());
+        let world = World::default().with_wind(Wind::Steady([0.0, w, 0.0]));
+        let air = world.air_relative(
+            0.0,
+            &Position::new(0.0_f64, 0.0, 0.0),
+            &[0.0; 3],
+            &c_bn,
+            &[0.0; 3],
+            &[0.1, 0.2, 0.3],
+        );
+        let expected = [-w * theta.cos(), 0.0, -w * theta.sin()];
+        for i in 0..3 {
+            assert!((air.velocity[i] - expected[i]).abs() < 1e-12, "{air:?}");
+        }
+        assert_eq!(air.omega, [0.1, 0.2, 0.3]);
+    }
+
+    #[test]
+    fn the_air_relative_velocity_rate_is_its_derivative_along_the_motion() {
+        // Cross-check of the offset against a finite difference in time: a body turning
+        // at omega through a sheared wind, climbing, v_air(t) = v(t) - C_bn(t) w(h(t)),
+        // with v held in inertial space (v' = -omega x v in body axes).
+        let world = World::default().with_wind(Wind::Profile(
+            WindProfile::new(&[(0.0, [2.0, -3.0, 0.0]), (2000.0, [12.0, 5.0, 1.0])]).unwrap(),
+        ));
+        let omega = [0.05, -0.1, 0.2];
+        let v_ned = [40.0, 10.0, -8.0];
+        let (phi0, theta0, psi0) = (0.2, 0.1, -0.4);
+        let air_at = |t: f64| {
+            // C_bn' = -[omega]x C_bn at constant omega: C_bn(t) = exp(-[omega t]x) C_bn(0).
+            let c0 = euler_to_dcm(phi0, theta0, psi0);
+            let c = crate::frames::matmul(&rotation(&omega, t), &c0);
+            let v_body = mul(&c, &v_ned);
+            let position = Position::new(0.0, 0.0, 1000.0 - v_ned[2] * t);
+            world.air_relative(
+                t,
+                &position,
+                &[v_ned[0], v_ned[1], -v_ned[2]],
+                &c,
+                &v_body,
+                &omega,
+            )
+        };
+        let dt = 1e-4;
+        let (before, now, after) = (air_at(-dt), air_at(0.0), air_at(dt));
+        let c0 = euler_to_dcm(phi0, theta0, psi0);
+        let v_body = mul(&c0, &v_ned);
+        let v_dot = cross(&v_body, &omega); // -omega x v
+        for i in 0..3 {
+            let numeric = (after.velocity[i] - before.velocity[i]) / (2.0 * dt);
+            let analytic = v_dot[i] + now.velocity_rate_offset[i];
+            assert!(
+                (numeric - analytic).abs() < 1e-6,
+                "{i}: {numeric} against {analytic}"
+            );
+        }
+    }
+
+    /// `exp(-[omega t]x) = I - sin(a) K + (1 - cos(a)) K^2` (Rodrigues), `a = |omega| t`,
+    /// `K` the cross-product matrix of the unit axis.
+    fn rotation(omega: &Vec3<f64>, t: f64) -> Mat3<f64> {
+        let norm = (omega[0] * omega[0] + omega[1] * omega[1] + omega[2] * omega[2]).sqrt();
+        let axis = omega.map(|w| w / norm);
+        let angle = norm * t;
+        let (s, c) = angle.sin_cos();
+        let k = [
+            [0.0, -axis[2], axis[1]],
+            [axis[2], 0.0, -axis[0]],
+            [-axis[1], axis[0], 0.0],
+        ];
+        std::array::from_fn(|i| {
+            std::array::from_fn(|j| {
+                let identity = if i == j { 1.0 } else { 0.0 };
+                let k2 = (0..3).map(|m| k[i][m] * k[m][j]).sum::<f64>();
+                identity - s * k[i][j] + (1.0 - c) * k2
+            })
+        })
+    }
+}
