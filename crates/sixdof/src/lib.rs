@@ -11,8 +11,12 @@
 //! - [`State`] and [`Controls`]: the 12 rigid-body states `u v w p q r phi theta psi
 //!   north east altitude` (plus any internal states of the force models) and the
 //!   controls `elevator aileron rudder throttle`.
-//! - [`eom::state_derivative`]: `x' = f(x, u)`, written once for any [`Scalar`] so that
-//!   dual numbers give exact Jacobians from the same code.
+//! - [`eom::rhs`]: `x' = f(t, x, u, world)`, written once for any [`Scalar`] so that
+//!   dual numbers give exact Jacobians from the same code; [`eom::state_derivative`] is
+//!   it in still air.
+//! - [`world`]: what the vehicle flies in: gravity, the atmosphere, the wind (steady,
+//!   varying with altitude, or a field of the user's own) and the planet; the motion
+//!   relative to the air mass, which the force models see, computed in one place.
 //! - [`simulate`]: time simulation (RK4 or Dormand-Prince 5(4)) with quaternion attitude
 //!   and control inputs (step, doublet, pulse, ramp, sine, table).
 //! - [`trim`]: every steady condition (wings level, turn, pull-up, roll) solved at once;
