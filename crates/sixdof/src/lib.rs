@@ -40,6 +40,7 @@ pub mod analysis;
 pub mod atmosphere;
 pub mod eom;
 pub mod frames;
+pub mod graph;
 pub mod linearize;
 pub mod modes;
 pub mod response;

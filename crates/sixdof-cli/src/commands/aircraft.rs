@@ -94,6 +94,15 @@ fn show(a: &sixdof::Aircraft) -> String {
             ));
             line(format!("  atmosphere: {:?}", a.environment.atmosphere));
         }
+        Aerodynamics::Graph(g) => {
+            line(format!(
+                "aerodynamics: function graph, outputs {}",
+                g.outputs().names().join(" ")
+            ));
+            for (name, value) in g.parameters() {
+                line(format!("  parameter {name} = {value}"));
+            }
+        }
         Aerodynamics::Derivatives(d) => {
             line(format!(
                 "aerodynamics: nondimensional derivatives per rad, lateral moments in {} axes",

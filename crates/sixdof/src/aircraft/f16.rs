@@ -33,8 +33,11 @@
 //! dual numbers carry exact derivatives; at a table breakpoint or a branch point they
 //! are one-sided (see [`super::tables`]).
 
+use super::graph::{GraphAerodynamics, GraphOutputs};
 use super::tables::{Columns, Table1, Table2, TableError};
 use super::{DataRange, FlightState, ForceModel, Geometry, Loads};
+use crate::graph::table::BreakpointPool;
+use crate::graph::{Expr, GraphBuilder};
 use crate::scalar::Scalar;
 use crate::state::Controls;
 use crate::units::{DEGREE, FOOT, POUND_FORCE};
@@ -184,30 +187,37 @@ impl F16Aerodynamics {
         embedded(Self::from_embedded(xcg))
     }
 
+    /// The tables read from their files, every alpha, beta and elevator axis one
+    /// shared breakpoint set, so that [`F16Aerodynamics::loads`] places each once.
     fn from_embedded(xcg: f64) -> Result<Self, TableError> {
+        let pool = &mut BreakpointPool::default();
         let damping = alpha_columns(DAMPING)?;
         let cz = alpha_columns(CZ)?;
+        let t2 = |file, columns, pool: &mut BreakpointPool| {
+            table2(file, ALPHA, columns).map(|t| t.shared(pool))
+        };
+        let d = |name: &str, pool: &mut BreakpointPool| damping.table(name).map(|t| t.shared(pool));
         Ok(Self {
             xcg,
-            cx: table2(CX, ALPHA, ELEVATOR)?,
-            cz: cz.table("CZ_base")?,
-            cm: table2(CM, ALPHA, ELEVATOR)?,
-            cl: table2(CL, ALPHA, ABS_BETA)?,
-            cn: table2(CN, ALPHA, ABS_BETA)?,
-            dlda: table2(DLDA, ALPHA, BETA)?,
-            dldr: table2(DLDR, ALPHA, BETA)?,
-            dnda: table2(DNDA, ALPHA, BETA)?,
-            dndr: table2(DNDR, ALPHA, BETA)?,
+            cx: t2(CX, ELEVATOR, pool)?,
+            cz: cz.table("CZ_base")?.shared(pool),
+            cm: t2(CM, ELEVATOR, pool)?,
+            cl: t2(CL, ABS_BETA, pool)?,
+            cn: t2(CN, ABS_BETA, pool)?,
+            dlda: t2(DLDA, BETA, pool)?,
+            dldr: t2(DLDR, BETA, pool)?,
+            dnda: t2(DNDA, BETA, pool)?,
+            dndr: t2(DNDR, BETA, pool)?,
             damping: F16Damping {
-                cxq: damping.table("CXq")?,
-                cyr: damping.table("CYr")?,
-                cyp: damping.table("CYp")?,
-                czq: damping.table("CZq")?,
-                clr: damping.table("Clr")?,
-                clp: damping.table("Clp")?,
-                cmq: damping.table("Cmq")?,
-                cnr: damping.table("Cnr")?,
-                cnp: damping.table("Cnp")?,
+                cxq: d("CXq", pool)?,
+                cyr: d("CYr", pool)?,
+                cyp: d("CYp", pool)?,
+                czq: d("CZq", pool)?,
+                clr: d("Clr", pool)?,
+                clp: d("Clp", pool)?,
+                cmq: d("Cmq", pool)?,
+                cnr: d("Cnr", pool)?,
+                cnp: d("Cnp", pool)?,
             },
         })
     }
@@ -222,6 +232,92 @@ impl F16Aerodynamics {
             mach: MACH_RANGE,
             alpha_extrapolation: ALPHA_EXTRAPOLATION_DEG * DEGREE,
         }
+    }
+}
+
+impl F16Aerodynamics {
+    /// The same aerodynamics as a function graph on the same tables ([`crate::graph`]),
+    /// with the CG position as the parameter `xcg` (fraction of cbar): the module docs'
+    /// build-up, term for term and in the same order of operations.
+    pub fn graph(&self) -> GraphAerodynamics {
+        let v = Expr::var;
+        let c = Expr::cst;
+        let t1 = |t: &Table1, x: Expr| Expr::table(t.table(), vec![x]);
+        let t2 = |t: &Table2, x: Expr, y: Expr| Expr::table(t.table(), vec![x, y]);
+        let odd = |t: &Table2| {
+            Expr::piecewise(
+                vec![(
+                    v("beta_deg").ge(c(0.0)),
+                    t2(t, v("alpha_deg"), v("beta_deg")),
+                )],
+                -t2(t, v("alpha_deg"), -v("beta_deg")),
+            )
+        };
+        let d = &self.damping;
+        let a = || v("alpha_deg");
+        let mut g = GraphBuilder::new();
+        for input in [
+            "alpha", "beta", "elevator", "aileron", "rudder", "p", "q", "r", "airspeed", "chord",
+            "span", "xcg",
+        ] {
+            g.input(input);
+        }
+        g.define("alpha_deg", v("alpha") * c(DEG_PER_RAD))
+            .define("beta_deg", v("beta") * c(DEG_PER_RAD))
+            .define("de", v("elevator") * c(DEG_PER_RAD))
+            .define("da", v("aileron") * c(DEG_PER_RAD))
+            .define("dr", v("rudder") * c(DEG_PER_RAD))
+            .define("half_over_v", c(1.0) / v("airspeed") * c(0.5))
+            .define("cq", v("q") * v("half_over_v") * v("chord"))
+            .define("b2v", v("half_over_v") * v("span"))
+            .define("da20", v("da") / c(20.0))
+            .define("dr30", v("dr") / c(30.0))
+            .define("beta_57", v("beta_deg") / c(57.3))
+            .define("cg_shift", c(XCG_REF) - v("xcg"))
+            .define("CX", t2(&self.cx, a(), v("de")) + v("cq") * t1(&d.cxq, a()))
+            .define(
+                "CY",
+                v("beta_deg") * c(-0.02)
+                    + v("da20") * c(0.021)
+                    + v("dr30") * c(0.086)
+                    + v("b2v") * (t1(&d.cyr, a()) * v("r") + t1(&d.cyp, a()) * v("p")),
+            )
+            .define(
+                "CZ",
+                t1(&self.cz, a()) * (c(1.0) - v("beta_57") * v("beta_57"))
+                    - v("de") / c(25.0) * c(0.19)
+                    + v("cq") * t1(&d.czq, a()),
+            )
+            .define(
+                "Cl",
+                odd(&self.cl)
+                    + t2(&self.dlda, a(), v("beta_deg")) * v("da20")
+                    + t2(&self.dldr, a(), v("beta_deg")) * v("dr30")
+                    + v("b2v") * (t1(&d.clr, a()) * v("r") + t1(&d.clp, a()) * v("p")),
+            )
+            .define(
+                "Cm",
+                t2(&self.cm, a(), v("de")) + v("cq") * t1(&d.cmq, a()) + v("CZ") * v("cg_shift"),
+            )
+            .define(
+                "Cn",
+                odd(&self.cn)
+                    + t2(&self.dnda, a(), v("beta_deg")) * v("da20")
+                    + t2(&self.dndr, a(), v("beta_deg")) * v("dr30")
+                    + v("b2v") * (t1(&d.cnr, a()) * v("r") + t1(&d.cnp, a()) * v("p"))
+                    - v("CY") * (v("cg_shift") * v("chord") / v("span")),
+            );
+        let defect = |e: &dyn std::fmt::Display| -> ! {
+            panic!("the F-16 graph is invalid (a build defect): {e}")
+        };
+        let graph = g.compile().unwrap_or_else(|e| defect(&e));
+        GraphAerodynamics::new(
+            graph,
+            GraphOutputs::BodyCoefficients,
+            &[("xcg", self.xcg)],
+            self.data_range(),
+        )
+        .unwrap_or_else(|e| defect(&e))
     }
 }
 
@@ -315,11 +411,14 @@ impl F16Engine {
         embedded(Self::from_embedded())
     }
 
+    /// The tables read from their files on one shared Mach and one altitude breakpoint
+    /// set, so that [`F16Engine::thrust`] places each once.
     fn from_embedded() -> Result<Self, TableError> {
+        let pool = &mut BreakpointPool::default();
         Ok(Self {
-            idle: table2(THRUST_IDLE, MACH, ALTITUDE)?,
-            mil: table2(THRUST_MIL, MACH, ALTITUDE)?,
-            max: table2(THRUST_MAX, MACH, ALTITUDE)?,
+            idle: table2(THRUST_IDLE, MACH, ALTITUDE)?.shared(pool),
+            mil: table2(THRUST_MIL, MACH, ALTITUDE)?.shared(pool),
+            max: table2(THRUST_MAX, MACH, ALTITUDE)?.shared(pool),
         })
     }
 

@@ -6,6 +6,7 @@ pub mod builtin;
 pub mod derivatives;
 pub mod f16;
 pub mod file;
+pub mod graph;
 pub mod propulsion;
 pub mod tables;
 
@@ -286,6 +287,8 @@ pub enum Aerodynamics {
     Derivatives(DerivativeAerodynamics),
     /// The F-16 of Stevens & Lewis: lookup tables in body axes.
     F16(F16Aerodynamics),
+    /// A function graph of the flight variables and controls.
+    Graph(graph::GraphAerodynamics),
 }
 
 /// The ranges over which a model's data hold; outside them results are extrapolation.
@@ -353,6 +356,7 @@ impl Aerodynamics {
                 alpha_extrapolation: 0.0,
             },
             Aerodynamics::F16(a) => a.data_range(),
+            Aerodynamics::Graph(a) => a.data_range(),
         }
     }
 }
@@ -368,6 +372,7 @@ impl ForceModel for Aerodynamics {
         match self {
             Aerodynamics::Derivatives(a) => a.loads(geometry, flight, controls, internal),
             Aerodynamics::F16(a) => a.loads(geometry, flight, controls, internal),
+            Aerodynamics::Graph(a) => a.loads(geometry, flight, controls, internal),
         }
     }
 }

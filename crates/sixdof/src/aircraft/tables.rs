@@ -3,8 +3,9 @@
 //! cell and extrapolated linearly from the end cells (no clamping: the F-16 data of
 //! Stevens & Lewis are used past their last breakpoints, and the book extrapolates).
 //!
-//! Tables are evaluated at any [`Scalar`], so dual numbers pass through and carry the
-//! exact derivative of the interpolant. The interpolant is continuous but its slope
+//! The tables are views of the gridded tables of [`crate::graph::table`], which hold the
+//! interpolation. They are evaluated at any [`Scalar`], so dual numbers pass through and
+//! carry the exact derivative of the interpolant. The interpolant is continuous but its slope
 //! jumps at a breakpoint, where the derivative is **one-sided**: the cell is chosen from
 //! the value part of the argument, and a point exactly on an interior breakpoint belongs
 //! to the cell on its right (higher breakpoints), the last breakpoint to the cell on its
@@ -28,9 +29,9 @@
 //! The layout is read from the header, never from the file's name: [`Table2::oriented`]
 //! transposes a table whose file has its axes the other way round.
 
-use std::collections::HashMap;
-use std::sync::{Arc, LazyLock, Mutex, PoisonError};
-
+use crate::graph::table::{
+    BreakpointPool, Breakpoints, Dimension, Extrapolation, GridError, Located, Table,
+};
 use crate::scalar::Scalar;
 
 /// Why a table was refused; each variant names the table (its file) and, where it
@@ -97,6 +98,14 @@ pub enum TableError {
         /// Number of values.
         values: usize,
     },
+    /// Values the grid refuses.
+    #[error("{table}: {source}")]
+    Grid {
+        /// The table's name (its file).
+        table: String,
+        /// What the grid refused.
+        source: GridError,
+    },
     /// A 2-D table whose axes are not the ones asked for, in either order.
     #[error("{table}: the axes are {found}, expected {expected} (in either order)")]
     Axes {
@@ -119,132 +128,55 @@ pub enum TableError {
     },
 }
 
-/// A 1-D lookup table `y(x)`. Immutable; clones share the data.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Table1(Arc<Table1Data>);
-
-#[derive(Debug, PartialEq)]
-struct Table1Data {
-    name: String,
-    axis: String,
-    breakpoints: Vec<f64>,
-    /// [`axis_id`] of the breakpoints.
-    axis_id: usize,
-    values: Vec<f64>,
-}
-
-/// A 2-D lookup table `z(row, column)`, values stored row by row. Immutable; clones
+/// A 1-D lookup table `y(x)`, extrapolated linearly on both sides. Immutable; clones
 /// share the data.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Table2(Arc<Table2Data>);
+pub struct Table1(Table);
 
-#[derive(Debug, PartialEq)]
-struct Table2Data {
-    name: String,
-    row_axis: String,
-    column_axis: String,
-    rows: Vec<f64>,
-    columns: Vec<f64>,
-    /// [`axis_id`] of the row breakpoints.
-    row_id: usize,
-    /// [`axis_id`] of the column breakpoints.
-    column_id: usize,
-    values: Vec<f64>,
-}
+/// A 2-D lookup table `z(row, column)`, values stored row by row, extrapolated linearly
+/// along both axes. Immutable; clones share the data.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table2(Table);
 
-/// The tables of a 1-D file: one breakpoint column and one or more value columns.
+/// The tables of a 1-D file: one breakpoint column and one or more value columns, all
+/// on one shared breakpoint set.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Columns {
     name: String,
-    axis: String,
-    breakpoints: Vec<f64>,
+    breakpoints: Breakpoints,
     columns: Vec<(String, Vec<f64>)>,
 }
 
-/// The cell `[b_i, b_i+1]` an argument falls in (chosen from its value part; see the
-/// module docs for breakpoints) and the fraction `t = (x - b_i) / (b_i+1 - b_i)`, which
-/// lies outside `0..=1` when extrapolating.
-fn locate<T: Scalar>(breakpoints: &[f64], x: T) -> (usize, T) {
-    let last_cell = breakpoints.len() - 2;
-    let xv = x.value();
-    let i = breakpoints[1..=last_cell].partition_point(|&b| b <= xv);
-    let (lo, hi) = (breakpoints[i], breakpoints[i + 1]);
-    (i, (x - lo) / (hi - lo))
-}
-
-/// The same number for every table axis with the same breakpoints (bit for bit), so
-/// that a [`Located`] argument is recognised by any table on its breakpoints at the
-/// cost of comparing two integers. Given when a table is made; tables are immutable.
-fn axis_id(breakpoints: &[f64]) -> usize {
-    static AXES: LazyLock<Mutex<HashMap<Vec<u64>, usize>>> = LazyLock::new(Default::default);
-    let bits = breakpoints.iter().map(|b| b.to_bits()).collect();
-    let mut axes = AXES.lock().unwrap_or_else(PoisonError::into_inner);
-    let next = axes.len();
-    *axes.entry(bits).or_insert(next)
-}
-
-/// An argument placed among the breakpoints of a table's axis: its cell and fraction,
-/// kept so that every table on the same breakpoints is evaluated without searching and
-/// dividing again (the F-16's eighteen alpha tables). A table on other breakpoints
-/// locates the argument itself, so a result never depends on which table's axis the
-/// argument was placed on. Made by [`Table1::locate`], [`Table2::locate_row`] and
-/// [`Table2::locate_column`].
-#[derive(Debug, Clone, Copy)]
-pub struct Located<T> {
-    axis_id: usize,
-    x: T,
-    cell: usize,
-    fraction: T,
-}
-
-impl<T: Scalar> Located<T> {
-    fn new(breakpoints: &[f64], axis_id: usize, x: T) -> Self {
-        let (cell, fraction) = locate(breakpoints, x);
-        Self {
-            axis_id,
-            x,
-            cell,
-            fraction,
-        }
-    }
-
-    /// The cell and fraction among `breakpoints`, whose [`axis_id`] is `axis_id`.
-    fn on(&self, breakpoints: &[f64], axis_id: usize) -> (usize, T) {
-        if axis_id == self.axis_id {
-            (self.cell, self.fraction)
-        } else {
-            locate(breakpoints, self.x)
-        }
+/// Linear extrapolation both sides: the F-16 data are used past their ends.
+fn linear(breakpoints: Breakpoints) -> Dimension {
+    Dimension {
+        breakpoints,
+        extrapolation: Extrapolation::Both,
     }
 }
 
-/// `(1 - t) a + t b`: exactly `a` at `t = 0` and exactly `b` at `t = 1`.
-fn lerp<T: Scalar>(a: T, b: T, t: T) -> T {
-    (T::one() - t) * a + t * b
+/// The file error of a grid error, naming the table.
+fn file_error(table: &str, e: GridError) -> TableError {
+    match e {
+        GridError::Breakpoints { axis, message } => TableError::Breakpoints {
+            table: table.to_string(),
+            axis,
+            message,
+        },
+        GridError::Shape { points, values, .. } => TableError::Shape {
+            table: table.to_string(),
+            breakpoints: points,
+            values,
+        },
+        e @ (GridError::Value { .. } | GridError::NoDimension { .. }) => TableError::Grid {
+            table: table.to_string(),
+            source: e,
+        },
+    }
 }
 
-fn check_breakpoints(table: &str, axis: &str, b: &[f64]) -> Result<(), TableError> {
-    let error = |message: String| TableError::Breakpoints {
-        table: table.to_string(),
-        axis: axis.to_string(),
-        message,
-    };
-    if b.len() < 2 {
-        return Err(error(format!(
-            "a table needs at least two, got {}",
-            b.len()
-        )));
-    }
-    if let Some(x) = b.iter().find(|x| !x.is_finite()) {
-        return Err(error(format!("{x} is not a finite number")));
-    }
-    if let Some(pair) = b.windows(2).find(|p| p[1] <= p[0]) {
-        return Err(error(format!(
-            "must increase strictly, but {} is followed by {}",
-            pair[0], pair[1]
-        )));
-    }
-    Ok(())
+fn breakpoints(table: &str, axis: &str, values: Vec<f64>) -> Result<Breakpoints, TableError> {
+    Breakpoints::new(axis, values).map_err(|e| file_error(table, e))
 }
 
 impl Table1 {
@@ -255,58 +187,62 @@ impl Table1 {
         breakpoints: Vec<f64>,
         values: Vec<f64>,
     ) -> Result<Self, TableError> {
-        check_breakpoints(name, axis, &breakpoints)?;
-        if values.len() != breakpoints.len() {
-            return Err(TableError::Shape {
-                table: name.to_string(),
-                breakpoints: breakpoints.len(),
-                values: values.len(),
-            });
-        }
-        Ok(Self(Arc::new(Table1Data {
-            name: name.to_string(),
-            axis: axis.to_string(),
-            axis_id: axis_id(&breakpoints),
-            breakpoints,
-            values,
-        })))
+        let b = self::breakpoints(name, axis, breakpoints)?;
+        Self::on(name, b, values)
+    }
+
+    fn on(name: &str, breakpoints: Breakpoints, values: Vec<f64>) -> Result<Self, TableError> {
+        Table::new(name, vec![linear(breakpoints)], values)
+            .map(Self)
+            .map_err(|e| file_error(name, e))
     }
 
     /// The value at `x`: linear inside a cell, linear extrapolation from the end cells.
-    /// The derivative carried by a dual `x` is one-sided at breakpoints (module docs).
+    /// The derivative carried by a dual `x` is one-sided at breakpoints
+    /// ([`crate::graph::table`]).
     pub fn eval<T: Scalar>(&self, x: T) -> T {
         self.eval_located(&self.locate(x))
     }
 
     /// `x` placed among the breakpoints, for this and other tables on them.
-    pub fn locate<T: Scalar>(&self, x: T) -> Located<T> {
-        Located::new(&self.0.breakpoints, self.0.axis_id, x)
+    pub fn locate<T: Scalar>(&self, x: T) -> Located<'_, T> {
+        self.0.dimensions()[0].locate(x)
     }
 
     /// [`Table1::eval`] at an argument already placed among breakpoints.
-    pub fn eval_located<T: Scalar>(&self, x: &Located<T>) -> T {
-        let (i, t) = x.on(&self.0.breakpoints, self.0.axis_id);
-        lerp(T::cst(self.0.values[i]), T::cst(self.0.values[i + 1]), t)
+    pub fn eval_located<T: Scalar>(&self, x: &Located<'_, T>) -> T {
+        let at = x.on(&self.0.dimensions()[0]);
+        self.0.interpolate(|_| at)
+    }
+
+    /// The same table on the pool's breakpoint sets.
+    pub fn shared(&self, pool: &mut BreakpointPool) -> Self {
+        Self(self.0.shared(pool))
+    }
+
+    /// The gridded table this is.
+    pub fn table(&self) -> &Table {
+        &self.0
     }
 
     /// The table's name (its file and column).
     pub fn name(&self) -> &str {
-        &self.0.name
+        self.0.name()
     }
 
     /// The name of the argument, as the file's header gives it (`alpha_deg`).
     pub fn axis(&self) -> &str {
-        &self.0.axis
+        self.0.dimensions()[0].breakpoints.name()
     }
 
     /// The breakpoints, increasing.
     pub fn breakpoints(&self) -> &[f64] {
-        &self.0.breakpoints
+        self.0.dimensions()[0].breakpoints.values()
     }
 
     /// The values, one per breakpoint.
     pub fn values(&self) -> &[f64] {
-        &self.0.values
+        self.0.values()
     }
 }
 
@@ -319,25 +255,11 @@ impl Table2 {
         (column_axis, columns): (&str, Vec<f64>),
         values: Vec<f64>,
     ) -> Result<Self, TableError> {
-        check_breakpoints(name, row_axis, &rows)?;
-        check_breakpoints(name, column_axis, &columns)?;
-        if values.len() != rows.len() * columns.len() {
-            return Err(TableError::Shape {
-                table: name.to_string(),
-                breakpoints: rows.len() * columns.len(),
-                values: values.len(),
-            });
-        }
-        Ok(Self(Arc::new(Table2Data {
-            name: name.to_string(),
-            row_axis: row_axis.to_string(),
-            column_axis: column_axis.to_string(),
-            row_id: axis_id(&rows),
-            column_id: axis_id(&columns),
-            rows,
-            columns,
-            values,
-        })))
+        let rows = breakpoints(name, row_axis, rows)?;
+        let columns = breakpoints(name, column_axis, columns)?;
+        Table::new(name, vec![linear(rows), linear(columns)], values)
+            .map(Self)
+            .map_err(|e| file_error(name, e))
     }
 
     /// Reads a 2-D table from the text of its CSV file (module docs); `name` names it in
@@ -390,97 +312,90 @@ impl Table2 {
 
     /// The same table with rows and columns exchanged.
     pub fn transposed(&self) -> Self {
-        let (n_rows, n_columns) = (self.0.rows.len(), self.0.columns.len());
-        let values = (0..n_columns)
-            .flat_map(|j| (0..n_rows).map(move |i| (i, j)))
-            .map(|(i, j)| self.0.values[i * n_columns + j])
-            .collect();
-        Self(Arc::new(Table2Data {
-            name: self.0.name.clone(),
-            row_axis: self.0.column_axis.clone(),
-            column_axis: self.0.row_axis.clone(),
-            rows: self.0.columns.clone(),
-            columns: self.0.rows.clone(),
-            row_id: self.0.column_id,
-            column_id: self.0.row_id,
-            values,
-        }))
+        Self(self.0.transposed_2d())
     }
 
     /// The table with `row_axis` as its rows and `column_axis` as its columns,
     /// transposed if its file has them the other way round; an error if its axes are
     /// not these two.
     pub fn oriented(self, row_axis: &str, column_axis: &str) -> Result<Self, TableError> {
-        if self.0.row_axis == row_axis && self.0.column_axis == column_axis {
+        if self.row_axis() == row_axis && self.column_axis() == column_axis {
             Ok(self)
-        } else if self.0.row_axis == column_axis && self.0.column_axis == row_axis {
+        } else if self.row_axis() == column_axis && self.column_axis() == row_axis {
             Ok(self.transposed())
         } else {
             Err(TableError::Axes {
-                table: self.0.name.clone(),
+                table: self.name().to_string(),
                 expected: format!("{row_axis}\\{column_axis}"),
-                found: format!("{}\\{}", self.0.row_axis, self.0.column_axis),
+                found: format!("{}\\{}", self.row_axis(), self.column_axis()),
             })
         }
     }
 
     /// The value at `(row, column)`: bilinear inside a cell, linear extrapolation from
-    /// the end cells along each axis. Derivatives are one-sided at breakpoints (module
-    /// docs).
+    /// the end cells along each axis. Derivatives are one-sided at breakpoints
+    /// ([`crate::graph::table`]).
     pub fn eval<T: Scalar>(&self, row: T, column: T) -> T {
         self.eval_located(&self.locate_row(row), &self.locate_column(column))
     }
 
     /// A row argument placed among the row breakpoints, for this and other tables on
     /// them.
-    pub fn locate_row<T: Scalar>(&self, row: T) -> Located<T> {
-        Located::new(&self.0.rows, self.0.row_id, row)
+    pub fn locate_row<T: Scalar>(&self, row: T) -> Located<'_, T> {
+        self.0.dimensions()[0].locate(row)
     }
 
     /// A column argument placed among the column breakpoints, for this and other tables
     /// on them.
-    pub fn locate_column<T: Scalar>(&self, column: T) -> Located<T> {
-        Located::new(&self.0.columns, self.0.column_id, column)
+    pub fn locate_column<T: Scalar>(&self, column: T) -> Located<'_, T> {
+        self.0.dimensions()[1].locate(column)
     }
 
     /// [`Table2::eval`] at arguments already placed among breakpoints.
-    pub fn eval_located<T: Scalar>(&self, row: &Located<T>, column: &Located<T>) -> T {
-        let (i, tr) = row.on(&self.0.rows, self.0.row_id);
-        let (j, tc) = column.on(&self.0.columns, self.0.column_id);
-        let z = |i: usize, j: usize| T::cst(self.0.values[i * self.0.columns.len() + j]);
-        let low = lerp(z(i, j), z(i, j + 1), tc);
-        let high = lerp(z(i + 1, j), z(i + 1, j + 1), tc);
-        lerp(low, high, tr)
+    pub fn eval_located<T: Scalar>(&self, row: &Located<'_, T>, column: &Located<'_, T>) -> T {
+        let d = self.0.dimensions();
+        let at = [row.on(&d[0]), column.on(&d[1])];
+        self.0.interpolate(|k| at[k])
+    }
+
+    /// The same table on the pool's breakpoint sets.
+    pub fn shared(&self, pool: &mut BreakpointPool) -> Self {
+        Self(self.0.shared(pool))
+    }
+
+    /// The gridded table this is.
+    pub fn table(&self) -> &Table {
+        &self.0
     }
 
     /// The stored value at row `i`, column `j`.
     pub fn value(&self, i: usize, j: usize) -> f64 {
-        self.0.values[i * self.0.columns.len() + j]
+        self.0.value(&[i, j])
     }
 
     /// The table's name (its file).
     pub fn name(&self) -> &str {
-        &self.0.name
+        self.0.name()
     }
 
     /// The name of the row argument (`alpha_deg`).
     pub fn row_axis(&self) -> &str {
-        &self.0.row_axis
+        self.0.dimensions()[0].breakpoints.name()
     }
 
     /// The name of the column argument.
     pub fn column_axis(&self) -> &str {
-        &self.0.column_axis
+        self.0.dimensions()[1].breakpoints.name()
     }
 
     /// Row breakpoints, increasing.
     pub fn rows(&self) -> &[f64] {
-        &self.0.rows
+        self.0.dimensions()[0].breakpoints.values()
     }
 
     /// Column breakpoints, increasing.
     pub fn columns(&self) -> &[f64] {
-        &self.0.columns
+        self.0.dimensions()[1].breakpoints.values()
     }
 }
 
@@ -526,11 +441,9 @@ impl Columns {
                 column.1.push(number(name, *line, j + 2, text)?);
             }
         }
-        check_breakpoints(name, header[0], &breakpoints)?;
         Ok(Self {
             name: name.to_string(),
-            axis: header[0].to_string(),
-            breakpoints,
+            breakpoints: self::breakpoints(name, header[0], breakpoints)?,
             columns,
         })
     }
@@ -551,9 +464,8 @@ impl Columns {
                     .collect::<Vec<_>>()
                     .join(", "),
             })?;
-        Table1::new(
+        Table1::on(
             &format!("{}:{column}", self.name),
-            &self.axis,
             self.breakpoints.clone(),
             values.clone(),
         )
@@ -561,7 +473,7 @@ impl Columns {
 
     /// The name of the breakpoint column.
     pub fn axis(&self) -> &str {
-        &self.axis
+        self.breakpoints.name()
     }
 }
 

@@ -1,0 +1,387 @@
+//! Aerodynamics from a function graph ([`crate::graph`]): the graph's inputs are filled
+//! from the flight state, the controls, the geometry and named parameters, and its
+//! outputs are the body-axis coefficients or the body-axis forces and moments.
+//!
+//! The inputs a graph may declare, SI units and body axes:
+//!
+//! ```text
+//! alpha, beta              rad          mach                     1
+//! airspeed                 m/s          altitude                 m
+//! qbar                     Pa           density                  kg/m^3
+//! speed_of_sound           m/s          p, q, r                  rad/s (body)
+//! p_hat = p b/2V, q_hat = q c/2V, r_hat = r b/2V                 1
+//! alpha_dot                rad/s        elevator, aileron, rudder  rad
+//! throttle                 0..1         wing_area m^2, span m, chord m (geometry)
+//! ```
+//!
+//! and any other input is a parameter given a value by name. `alpha_dot` must enter
+//! every output affinely (checked symbolically when the model is made): the loads are
+//! then `F = F(alpha' = 0) + (F(alpha' = 1) - F(alpha' = 0)) alpha'`, which the equations
+//! of motion solve for `alpha'` exactly.
+
+use super::{DataRange, FlightState, ForceModel, Geometry, Loads};
+use crate::graph::{Graph, GraphError};
+use crate::scalar::Scalar;
+use crate::state::Controls;
+
+/// What a graph's six outputs are.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GraphOutputs {
+    /// Body-axis coefficients `CX CY CZ Cl Cm Cn`: forces `qbar S (CX, CY, CZ)`, moments
+    /// `qbar S (b Cl, c Cm, b Cn)`.
+    BodyCoefficients,
+    /// Body-axis forces `X Y Z` (N) and moments about the CG `L M N` (N m).
+    BodyLoads,
+}
+
+impl GraphOutputs {
+    /// The names of the six outputs, in force-then-moment order.
+    pub fn names(self) -> [&'static str; 6] {
+        match self {
+            GraphOutputs::BodyCoefficients => ["CX", "CY", "CZ", "Cl", "Cm", "Cn"],
+            GraphOutputs::BodyLoads => ["X", "Y", "Z", "L", "M", "N"],
+        }
+    }
+}
+
+/// A quantity of the flight state, controls or geometry a graph input can be.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Flight {
+    Alpha,
+    Beta,
+    Mach,
+    Airspeed,
+    Altitude,
+    Qbar,
+    Density,
+    SpeedOfSound,
+    P,
+    Q,
+    R,
+    PHat,
+    QHat,
+    RHat,
+    AlphaDot,
+    Elevator,
+    Aileron,
+    Rudder,
+    Throttle,
+    WingArea,
+    Span,
+    Chord,
+}
+
+/// The standard input names (module docs).
+const FLIGHT_INPUTS: [(&str, Flight); 22] = [
+    ("alpha", Flight::Alpha),
+    ("beta", Flight::Beta),
+    ("mach", Flight::Mach),
+    ("airspeed", Flight::Airspeed),
+    ("altitude", Flight::Altitude),
+    ("qbar", Flight::Qbar),
+    ("density", Flight::Density),
+    ("speed_of_sound", Flight::SpeedOfSound),
+    ("p", Flight::P),
+    ("q", Flight::Q),
+    ("r", Flight::R),
+    ("p_hat", Flight::PHat),
+    ("q_hat", Flight::QHat),
+    ("r_hat", Flight::RHat),
+    ("alpha_dot", Flight::AlphaDot),
+    ("elevator", Flight::Elevator),
+    ("aileron", Flight::Aileron),
+    ("rudder", Flight::Rudder),
+    ("throttle", Flight::Throttle),
+    ("wing_area", Flight::WingArea),
+    ("span", Flight::Span),
+    ("chord", Flight::Chord),
+];
+
+/// Where a graph input's value comes from.
+#[derive(Debug, Clone, PartialEq)]
+enum Source {
+    Flight(Flight),
+    Parameter(f64),
+}
+
+/// Why a graph cannot be a force model.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GraphAerodynamicsError {
+    /// The graph itself (a missing output).
+    #[error(transparent)]
+    Graph(#[from] GraphError),
+    /// An input that is neither a standard input nor a given parameter.
+    #[error(
+        "input '{name}' is neither a flight variable, a control, the geometry nor a parameter \
+         given a value (the standard inputs are {})",
+        FLIGHT_INPUTS.map(|(n, _)| n).join(", ")
+    )]
+    UnknownInput {
+        /// The input's name.
+        name: String,
+    },
+    /// A parameter the graph does not have, or that names a standard input.
+    #[error("parameter '{name}': {reason}")]
+    Parameter {
+        /// The parameter's name.
+        name: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// An output in which `alpha_dot` does not enter affinely.
+    #[error("output '{output}' is not affine in alpha_dot (it may enter only through sums, products with factors free of it, and quotients by terms free of it)")]
+    NotAffine {
+        /// The output's name.
+        output: String,
+    },
+}
+
+/// Aerodynamics computed by a function graph (module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GraphAerodynamics {
+    graph: Graph,
+    /// Where each graph input comes from, in input order.
+    sources: Vec<Source>,
+    outputs: GraphOutputs,
+    /// Value slots of the six outputs.
+    output_slots: [usize; 6],
+    /// Input slot of `alpha_dot`, if the graph has it.
+    alpha_dot: Option<usize>,
+    data_range: DataRange,
+}
+
+impl GraphAerodynamics {
+    /// The model of `graph`, whose six outputs are `outputs`, with the given parameter
+    /// values and the ranges its data hold over.
+    pub fn new(
+        graph: Graph,
+        outputs: GraphOutputs,
+        parameters: &[(&str, f64)],
+        data_range: DataRange,
+    ) -> Result<Self, GraphAerodynamicsError> {
+        let parameter_error = |name: &str, reason: String| GraphAerodynamicsError::Parameter {
+            name: name.to_string(),
+            reason,
+        };
+        for (i, &(name, value)) in parameters.iter().enumerate() {
+            if FLIGHT_INPUTS.iter().any(|(n, _)| *n == name) {
+                return Err(parameter_error(
+                    name,
+                    "is a standard input, not a parameter".into(),
+                ));
+            }
+            if parameters[..i].iter().any(|(n, _)| *n == name) {
+                return Err(parameter_error(name, "is given twice".into()));
+            }
+            if !value.is_finite() {
+                return Err(parameter_error(
+                    name,
+                    format!("{value} is not a finite number"),
+                ));
+            }
+            if graph.input(name).is_err() {
+                return Err(parameter_error(name, "the graph has no such input".into()));
+            }
+        }
+        let sources = graph
+            .inputs()
+            .iter()
+            .map(|name| {
+                if let Some((_, f)) = FLIGHT_INPUTS.iter().find(|(n, _)| n == name) {
+                    Ok(Source::Flight(*f))
+                } else if let Some((_, v)) = parameters.iter().find(|(n, _)| n == name) {
+                    Ok(Source::Parameter(*v))
+                } else {
+                    Err(GraphAerodynamicsError::UnknownInput { name: name.clone() })
+                }
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut output_slots = [0; 6];
+        for (slot, name) in output_slots.iter_mut().zip(outputs.names()) {
+            *slot = graph.index(name).map_err(|_| GraphError::Missing {
+                what: "output",
+                name: name.to_string(),
+            })?;
+        }
+        let alpha_dot = graph.input("alpha_dot").ok();
+        if let Some(input) = alpha_dot {
+            for (&slot, name) in output_slots.iter().zip(outputs.names()) {
+                if !graph.is_affine_in(input, slot) {
+                    return Err(GraphAerodynamicsError::NotAffine {
+                        output: name.to_string(),
+                    });
+                }
+            }
+        }
+        Ok(Self {
+            graph,
+            sources,
+            outputs,
+            output_slots,
+            alpha_dot,
+            data_range,
+        })
+    }
+
+    /// The graph.
+    pub fn graph(&self) -> &Graph {
+        &self.graph
+    }
+
+    /// What the outputs are.
+    pub fn outputs(&self) -> GraphOutputs {
+        self.outputs
+    }
+
+    /// The ranges over which the model's data hold.
+    pub fn data_range(&self) -> DataRange {
+        self.data_range
+    }
+
+    /// The parameters and their values, in input order.
+    pub fn parameters(&self) -> impl Iterator<Item = (&str, f64)> {
+        self.graph
+            .inputs()
+            .iter()
+            .zip(&self.sources)
+            .filter_map(|(name, s)| match s {
+                Source::Parameter(v) => Some((name.as_str(), *v)),
+                Source::Flight(_) => None,
+            })
+    }
+
+    /// Sets parameter `name` to `value`.
+    pub fn set_parameter(&mut self, name: &str, value: f64) -> Result<(), GraphAerodynamicsError> {
+        let slot = self
+            .graph
+            .input(name)
+            .ok()
+            .filter(|&i| matches!(self.sources[i], Source::Parameter(_)));
+        match slot {
+            Some(_) if !value.is_finite() => Err(GraphAerodynamicsError::Parameter {
+                name: name.to_string(),
+                reason: format!("{value} is not a finite number"),
+            }),
+            Some(i) => {
+                self.sources[i] = Source::Parameter(value);
+                Ok(())
+            }
+            None => Err(GraphAerodynamicsError::Parameter {
+                name: name.to_string(),
+                reason: "the model has no such parameter".into(),
+            }),
+        }
+    }
+
+    /// Writes the inputs into the first value slots.
+    fn fill<T: Scalar>(
+        &self,
+        values: &mut [T],
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+    ) {
+        let [p, q, r] = flight.omega;
+        let half_over_v = flight.airspeed.recip() * 0.5;
+        for (value, source) in values.iter_mut().zip(&self.sources) {
+            *value = match source {
+                Source::Parameter(v) => T::cst(*v),
+                Source::Flight(f) => match f {
+                    Flight::Alpha => flight.alpha,
+                    Flight::Beta => flight.beta,
+                    Flight::Mach => flight.mach(),
+                    Flight::Airspeed => flight.airspeed,
+                    Flight::Altitude => flight.altitude,
+                    Flight::Qbar => flight.dynamic_pressure,
+                    Flight::Density => flight.density,
+                    Flight::SpeedOfSound => flight.speed_of_sound,
+                    Flight::P => p,
+                    Flight::Q => q,
+                    Flight::R => r,
+                    Flight::PHat => p * half_over_v * geometry.span,
+                    Flight::QHat => q * half_over_v * geometry.chord,
+                    Flight::RHat => r * half_over_v * geometry.span,
+                    Flight::AlphaDot => T::zero(),
+                    Flight::Elevator => controls.elevator,
+                    Flight::Aileron => controls.aileron,
+                    Flight::Rudder => controls.rudder,
+                    Flight::Throttle => controls.throttle,
+                    Flight::WingArea => T::cst(geometry.wing_area),
+                    Flight::Span => T::cst(geometry.span),
+                    Flight::Chord => T::cst(geometry.chord),
+                },
+            }
+        }
+    }
+
+    /// Forces and moments of the six output values.
+    fn loads_of<T: Scalar>(&self, geometry: &Geometry, qbar: T, out: [T; 6]) -> ([T; 3], [T; 3]) {
+        let [x, y, z, l, m, n] = out;
+        match self.outputs {
+            GraphOutputs::BodyLoads => ([x, y, z], [l, m, n]),
+            GraphOutputs::BodyCoefficients => {
+                let qs = qbar * geometry.wing_area;
+                (
+                    [qs * x, qs * y, qs * z],
+                    [
+                        qs * l * geometry.span,
+                        qs * m * geometry.chord,
+                        qs * n * geometry.span,
+                    ],
+                )
+            }
+        }
+    }
+}
+
+/// Runs `f` on zeroed value and cell slices of these lengths: on the stack for graphs
+/// of up to 256 values and cells, on the heap (one allocation per call) beyond.
+fn with_workspace<T: Scalar, R>(
+    values: usize,
+    cells: usize,
+    f: impl FnOnce(&mut [T], &mut [usize]) -> R,
+) -> R {
+    const SMALL: usize = 64;
+    const LARGE: usize = 256;
+    if values <= SMALL && cells <= SMALL {
+        let (mut v, mut c) = ([T::zero(); SMALL], [0; SMALL]);
+        f(&mut v[..values], &mut c[..cells])
+    } else if values <= LARGE && cells <= LARGE {
+        let (mut v, mut c) = ([T::zero(); LARGE], [0; LARGE]);
+        f(&mut v[..values], &mut c[..cells])
+    } else {
+        f(&mut vec![T::zero(); values], &mut vec![0; cells])
+    }
+}
+
+impl ForceModel for GraphAerodynamics {
+    fn loads<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        _internal: &[T],
+    ) -> Loads<T> {
+        let g = &self.graph;
+        with_workspace(g.value_count(), g.cell_count(), |values, cells| {
+            self.fill(values, geometry, flight, controls);
+            g.eval_in(values, cells);
+            let out = self.output_slots.map(|s| values[s]);
+            let (force, moment) = self.loads_of(geometry, flight.dynamic_pressure, out);
+            let mut loads = Loads {
+                force,
+                moment,
+                ..Loads::zero()
+            };
+            if let Some(input) = self.alpha_dot {
+                values[input] = T::one();
+                g.eval_in(values, cells);
+                let per = std::array::from_fn(|k| values[self.output_slots[k]] - out[k]);
+                let (force, moment) = self.loads_of(geometry, flight.dynamic_pressure, per);
+                loads.force_per_alpha_dot = force;
+                loads.moment_per_alpha_dot = moment;
+            }
+            loads
+        })
+    }
+}
