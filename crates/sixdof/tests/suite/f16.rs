@@ -12,7 +12,7 @@ use sixdof::units::{DEGREE, FOOT};
 
 /// The book's check case: Stevens & Lewis (2003), Table 3.5-2, as given in the shared
 /// data README (`aircraft/f16/README.md` cites it).
-mod check_case {
+pub(super) mod check_case {
     /// VT ft/s, alpha rad, beta rad.
     pub const AIR: [f64; 3] = [500.0, 0.5, -0.2];
     /// phi, theta, psi, rad.
@@ -46,7 +46,7 @@ mod check_case {
 }
 
 /// sixdof's state from the book's `VT alpha beta` (ft/s, rad) and the rest.
-fn state_from_air_data(
+pub(super) fn state_from_air_data(
     [vt_ft, alpha, beta]: [f64; 3],
     [phi, theta, psi]: [f64; 3],
     [p, q, r]: [f64; 3],
@@ -73,7 +73,7 @@ fn state_from_air_data(
 
 /// sixdof's controls from the book's throttle and `de da dr` in degrees: the same signs
 /// (see `aircraft::f16`).
-fn controls_from_book([throttle, de, da, dr]: [f64; 4]) -> Controls<f64> {
+pub(super) fn controls_from_book([throttle, de, da, dr]: [f64; 4]) -> Controls<f64> {
     Controls {
         elevator: de * DEGREE,
         aileron: da * DEGREE,
@@ -85,7 +85,7 @@ fn controls_from_book([throttle, de, da, dr]: [f64; 4]) -> Controls<f64> {
 /// The book's derivatives from sixdof's: `VT' = (u u' + v v' + w w')/VT`,
 /// `alpha' = (u w' - w u')/(u^2 + w^2)`, `beta' = (VT v' - v VT')/(VT^2 cos beta)`,
 /// lengths back in feet.
-fn book_derivatives(x: &State<f64>, xd: &State<f64>) -> [f64; 13] {
+pub(super) fn book_derivatives(x: &State<f64>, xd: &State<f64>) -> [f64; 13] {
     let vt = (x.u * x.u + x.v * x.v + x.w * x.w).sqrt();
     let vt_dot = (x.u * xd.u + x.v * xd.v + x.w * xd.w) / vt;
     let alpha_dot = (x.u * xd.w - x.w * xd.u) / (x.u * x.u + x.w * x.w);

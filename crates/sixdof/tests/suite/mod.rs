@@ -4,6 +4,7 @@ mod eom;
 mod f16;
 mod files;
 mod frames;
+mod graph;
 mod linearize;
 mod modes;
 mod response;
