@@ -24,6 +24,11 @@
 mod expr;
 pub mod table;
 
+/// The user guide's example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../../../../docs/function-graphs.md")]
+struct FunctionGraphsGuide;
+
 use std::collections::HashMap;
 use std::ops::Range;
 
