@@ -368,7 +368,23 @@ impl Table {
     /// The value from each dimension's cell and fraction, `cell(k)` for dimension `k`:
     /// the nested linear interpolation, first dimension outermost.
     pub fn interpolate<T: Scalar>(&self, cell: impl Fn(usize) -> (usize, T)) -> T {
-        self.corner(&cell, 0, 0)
+        let v = |offset: usize| T::cst(self.0.values[offset]);
+        // One and two dimensions written out (the same operations as the recursion),
+        // for the speed of the many small tables of aerodynamic models.
+        match self.0.dimensions.len() {
+            1 => {
+                let (i, t) = cell(0);
+                lerp(v(i), v(i + 1), t)
+            }
+            2 => {
+                let ((i, tr), (j, tc)) = (cell(0), cell(1));
+                let row = self.0.strides[0];
+                let low = lerp(v(i * row + j), v(i * row + j + 1), tc);
+                let high = lerp(v((i + 1) * row + j), v((i + 1) * row + j + 1), tc);
+                lerp(low, high, tr)
+            }
+            _ => self.corner(&cell, 0, 0),
+        }
     }
 
     fn corner<T: Scalar>(&self, cell: &impl Fn(usize) -> (usize, T), k: usize, offset: usize) -> T {
@@ -500,6 +516,22 @@ mod tests {
         let dr = t.eval(&[Dual64::new(1.25, 1.0), Dual64::from(0.5)]).eps;
         let dc = t.eval(&[Dual64::from(1.25), Dual64::new(0.5, 1.0)]).eps;
         assert!((dr - 10.5).abs() < 1e-12 && (dc - 2.25).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_written_out_cases_are_the_recursion() {
+        let t = table3();
+        let two = Table::new("t2", t.dimensions()[..2].to_vec(), t.values()[..6].to_vec());
+        let (one, two) = (table1(Extrapolation::Both), two.unwrap());
+        for x in [-0.5, 0.3, 1.0, 2.2, 4.0] {
+            let at = |k: usize| one.dimensions()[k].locate(x).on(&one.dimensions()[k]);
+            assert_eq!(one.interpolate(at), one.corner(&at, 0, 0));
+            let at = |k: usize| {
+                let y = [x, 0.7 * x][k];
+                two.dimensions()[k].locate(y).on(&two.dimensions()[k])
+            };
+            assert_eq!(two.interpolate(at), two.corner(&at, 0, 0));
+        }
     }
 
     #[test]
