@@ -341,7 +341,7 @@ fn with_workspace<T: Scalar, R>(
     cells: usize,
     f: impl FnOnce(&mut [T], &mut [usize]) -> R,
 ) -> R {
-    const SMALL: usize = 64;
+    const SMALL: usize = 128;
     const LARGE: usize = 256;
     if values <= SMALL && cells <= SMALL {
         let (mut v, mut c) = ([T::zero(); SMALL], [0; SMALL]);

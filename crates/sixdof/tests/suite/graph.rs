@@ -119,6 +119,10 @@ fn the_f16_as_a_graph_gives_the_builtin_loads_to_rounding() {
     for xcg in [0.3, 0.35, 0.4] {
         let (aircraft, builtin) = f16_aircraft(xcg);
         let graph = builtin.graph();
+        // Small enough to be evaluated on the stack (no allocation per evaluation).
+        let g = graph.graph();
+        println!("{} values, {} table cells", g.value_count(), g.cell_count());
+        assert!(g.value_count() <= 256 && g.cell_count() <= 256);
         for z in grid() {
             let (ours, reference) = (loads(&graph, &aircraft, z), loads(&builtin, &aircraft, z));
             for (k, (o, r)) in six(&ours).into_iter().zip(six(&reference)).enumerate() {
