@@ -30,6 +30,59 @@ pub fn time(s: &str) -> Result<f64, String> {
     quantity(Kind::Time)(s)
 }
 
+/// A plain number (Mach, load factor, throttle): finite, or refused as not finite.
+pub fn number(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(x) if x.is_finite() => Ok(x),
+        Ok(_) => Err(format!("'{s}' is not a finite number")),
+        Err(_) => Err(format!("'{s}' is not a number")),
+    }
+}
+
+/// The atmosphere as people read it (`US 1976`) and as `--atmosphere` and JSON name it
+/// (`us1976`).
+pub fn atmosphere_names(atmosphere: Atmosphere) -> (&'static str, &'static str) {
+    match atmosphere {
+        Atmosphere::Us1976 => ("US 1976", "us1976"),
+        Atmosphere::StevensLewis => ("Stevens & Lewis", "stevens-lewis"),
+    }
+}
+
+/// The `--help` of `--input` (simulate, response): the shapes and their arguments, as
+/// `sixdof::simulate::inputs` reads them.
+pub const INPUT_HELP: &str = "\
+A control input added to the initial controls, CONTROL:SHAPE:ARGS; may be given more than \
+once. CONTROL is elevator, aileron, rudder or throttle (de, da, dr, dt). Amplitudes are \
+angles (bare numbers are degrees) or, for the throttle, a fraction; times take a unit \
+(bare numbers are seconds).
+  step:AMPLITUDE:START            AMPLITUDE from START on
+  pulse:AMPLITUDE:START:WIDTH     AMPLITUDE for WIDTH
+  doublet:AMPLITUDE:START:WIDTH   +AMPLITUDE for WIDTH, then -AMPLITUDE for WIDTH
+  ramp:AMPLITUDE:START:DURATION   rises linearly to AMPLITUDE over DURATION, then holds
+  sine:AMPLITUDE:PERIOD[:START]   AMPLITUDE sin(2 pi (t - START) / PERIOD) from START
+  table:FILE                      a CSV of time,value (s, and rad or 0..1), interpolated
+                                  linearly and held at the ends
+Example: elevator:doublet:2deg:1s:1s";
+
+/// The options of [`AircraftArgs`] and [`ConditionArgs`], which a derivatives file
+/// (`--derivatives`) replaces: given with it, they are refused, never ignored.
+pub const AIRCRAFT_AND_CONDITION: [&str; 14] = [
+    "aircraft",
+    "xcg",
+    "atmosphere",
+    "altitude",
+    "speed",
+    "mach",
+    "gamma",
+    "bank",
+    "turn_rate",
+    "load_factor",
+    "sideslip",
+    "pull_up_rate",
+    "pull_up",
+    "roll_rate",
+];
+
 /// `--aircraft NAME|FILE`, and the options of the table-driven F-16.
 #[derive(Args, Debug, Clone)]
 pub struct AircraftArgs {
@@ -38,7 +91,7 @@ pub struct AircraftArgs {
     pub aircraft: String,
     /// F-16 only: CG position as a fraction of the mean chord (default 0.35, the data's);
     /// `sixdof sweep` also takes a range START..END:COUNT.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub xcg: Option<String>,
     /// F-16 only: the atmosphere, `us1976` (default) or `stevens-lewis` (the book's own).
     #[arg(long, value_enum)]
@@ -102,13 +155,13 @@ impl AircraftArgs {
 #[derive(Args, Debug, Clone, Default)]
 pub struct ConditionArgs {
     /// Altitude (default: the aircraft's reference condition), e.g. 3000m, 10000ft.
-    #[arg(long, value_parser = length)]
+    #[arg(long, value_parser = length, allow_hyphen_values = true)]
     pub altitude: Option<f64>,
     /// True airspeed (default: the reference condition), e.g. 120m/s, 250kt.
-    #[arg(long, value_parser = speed, conflicts_with = "mach")]
+    #[arg(long, value_parser = speed, allow_hyphen_values = true, conflicts_with = "mach")]
     pub speed: Option<f64>,
     /// Mach number, instead of --speed.
-    #[arg(long)]
+    #[arg(long, value_parser = number, allow_hyphen_values = true)]
     pub mach: Option<f64>,
     /// Flight-path angle, positive climbing, e.g. 3deg (bare numbers are degrees).
     #[arg(long, value_parser = angle, default_value = "0", allow_hyphen_values = true)]
@@ -120,7 +173,7 @@ pub struct ConditionArgs {
     #[arg(long, value_parser = angular_rate, allow_hyphen_values = true, group = "turn")]
     pub turn_rate: Option<f64>,
     /// Steady turn (or, with --pull-up, pull-up) at this normal load factor.
-    #[arg(long, group = "turn")]
+    #[arg(long, value_parser = number, allow_hyphen_values = true, group = "turn")]
     pub load_factor: Option<f64>,
     /// Sideslip rule of a turn: `zero` (coordinated), `ball` (zero lateral
     /// acceleration) or an angle such as 2deg.

@@ -5,6 +5,7 @@
 mod args;
 mod commands;
 mod modes_report;
+mod output;
 mod plot;
 mod report;
 
@@ -77,8 +78,22 @@ fn main() -> std::process::ExitCode {
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(error) => {
-            eprintln!("error: {error:#}");
+            eprintln!("error: {}", error_text(&error));
             std::process::ExitCode::FAILURE
         }
     }
+}
+
+/// An error and its causes, outermost first, joined by `: `; a cause whose words an
+/// outer message already carries (an OS error quoted by a library's message) is said
+/// once.
+fn error_text(error: &anyhow::Error) -> String {
+    let mut parts: Vec<String> = Vec::new();
+    for cause in error.chain() {
+        let text = cause.to_string();
+        if !parts.iter().any(|p| p.contains(&text)) {
+            parts.push(text);
+        }
+    }
+    parts.join(": ")
 }

@@ -122,6 +122,24 @@ pub fn condition_text(point: &TrimPoint) -> String {
     )
 }
 
+/// `1 point`, `2 points`: a count and its noun, plural unless it is one.
+pub fn count(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
+/// The text with its indefinite article: `an untrimmed start`, `a trimmed level flight`.
+pub fn with_article(text: &str) -> String {
+    let vowel = text
+        .chars()
+        .next()
+        .is_some_and(|c| "aeiouAEIOU".contains(c));
+    format!("{} {text}", if vowel { "an" } else { "a" })
+}
+
 /// A value for a table: rounding noise of the trim (below 1e-9 in SI) shown as 0, so
 /// that a table reads the same on every machine and never shows `-0.0000`.
 pub fn tidy(x: f64) -> f64 {
@@ -203,11 +221,29 @@ pub fn trim_table(aircraft: &Aircraft, point: &TrimPoint) -> String {
     ));
     line(String::new());
     line(format!(
-        "  largest acceleration left {:.1e} (m/s^2, rad/s^2) after {} iterations",
-        point.residual, point.iterations
+        "  largest acceleration left {:.1e} (m/s^2, rad/s^2) after {}",
+        point.residual,
+        count(point.iterations, "iteration")
     ));
     for note in &point.notes {
         line(format!("  note: {note}"));
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn counts_and_articles_read_as_english() {
+        assert_eq!(count(1, "sample"), "1 sample");
+        assert_eq!(count(0, "point"), "0 points");
+        assert_eq!(count(6001, "sample"), "6001 samples");
+        assert_eq!(with_article("untrimmed start"), "an untrimmed start");
+        assert_eq!(
+            with_article("trimmed level flight"),
+            "a trimmed level flight"
+        );
+    }
 }

@@ -8,6 +8,8 @@
 //! (continuation, [`trim_from`]): near the stall or the thrust limit the neighbour's
 //! solution is a far better start than any cold guess. Lines are independent, so they
 //! run in parallel (rayon) and the result does not depend on the number of threads.
+//! [`sweep`] collects the grid; [`sweep_each`] hands the points on in order as each
+//! chunk of lines is done, holding at most [`held_points`] of them.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -218,10 +220,11 @@ pub fn with_mass(aircraft: &Aircraft, mass: f64) -> Aircraft {
     a
 }
 
-/// Sweeps a grid. `build` gives the aircraft of a point from the values of the axes that
-/// change the aircraft (mass, CG; empty when none does); `analyze` turns a converged
-/// trim into the point's result; `progress` is called with `(done, total)` as points
-/// finish, from any thread.
+/// Sweeps a grid and collects every point. `build` gives the aircraft of a point from
+/// the values of the axes that change the aircraft (mass, CG; empty when none does);
+/// `analyze` turns a converged trim into the point's result; `progress` is called with
+/// `(done, total)` as points finish, from any thread. The same points as [`sweep_each`],
+/// held together.
 pub fn sweep<A, B, F, P>(
     spec: &SweepSpec,
     build: B,
@@ -234,7 +237,130 @@ where
     F: Fn(&Aircraft, &TrimPoint) -> A + Sync,
     P: Fn(usize, usize) + Sync,
 {
-    let axes = &spec.axes;
+    let mut points = Vec::new();
+    sweep_each(spec, build, analyze, progress, |point| {
+        points.push(point);
+        Ok::<(), SweepError>(())
+    })?;
+    Ok(SweepResult {
+        axes: spec.axes.clone(),
+        points,
+    })
+}
+
+/// Lines of the grid computed together (in parallel) before their points are handed on.
+const LINES_PER_CHUNK: usize = 64;
+
+/// Sweeps a grid and hands each point to `sink` in row-major order of the axes (the
+/// last axis fastest), as soon as its part of the grid is done: the grid is computed in
+/// chunks of whole slabs of the first axis, each chunk's lines in parallel, so at most
+/// [`held_points`] points are held at a time. `build`, `analyze` and `progress` are as
+/// for [`sweep`]; the points are the same. Stops at the first error of `sink`.
+pub fn sweep_each<A, B, F, P, S, E>(
+    spec: &SweepSpec,
+    build: B,
+    analyze: F,
+    progress: P,
+    mut sink: S,
+) -> Result<(), E>
+where
+    A: Send,
+    B: Fn(&[(Variable, f64)]) -> Result<Aircraft, String> + Sync,
+    F: Fn(&Aircraft, &TrimPoint) -> A + Sync,
+    P: Fn(usize, usize) + Sync,
+    S: FnMut(SweepPoint<A>) -> Result<(), E>,
+    E: From<SweepError>,
+{
+    let grid = Lines::new(&spec.axes)?;
+    let done = AtomicUsize::new(0);
+    let walk = |line: usize| {
+        walk_line(spec, &grid, line, &build, &analyze, &|| {
+            progress(done.fetch_add(1, Ordering::Relaxed) + 1, grid.total)
+        })
+    };
+    let chunk = grid.lines_per_chunk();
+    for first in (0..grid.count).step_by(chunk) {
+        let lines: Vec<Vec<SweepPoint<A>>> = (first..(first + chunk).min(grid.count))
+            .into_par_iter()
+            .map(&walk)
+            .collect();
+        let mut points: Vec<SweepPoint<A>> = lines.into_iter().flatten().collect();
+        points.sort_by(|a, b| a.index.cmp(&b.index));
+        for point in points {
+            sink(point)?;
+        }
+    }
+    Ok(())
+}
+
+/// How many points [`sweep_each`] holds at most at once for these axes (all of them
+/// when the grid's lines run along its first axis and it has others, as a speed-by-gamma
+/// grid does), or an error for a grid that cannot be swept.
+pub fn held_points(axes: &[Axis]) -> Result<usize, SweepError> {
+    let grid = Lines::new(axes)?;
+    Ok((grid.lines_per_chunk() * grid.shape[grid.axis]).min(grid.total))
+}
+
+/// The grid as lines along one axis (speed or Mach, else the first): every combination
+/// of the other axes' indices is one line, numbered in row-major order of those axes.
+struct Lines<'a> {
+    axes: &'a [Axis],
+    /// The axis the lines run along.
+    axis: usize,
+    /// The other axes, in order.
+    others: Vec<usize>,
+    shape: Vec<usize>,
+    /// Number of lines.
+    count: usize,
+    /// Number of points.
+    total: usize,
+}
+
+impl<'a> Lines<'a> {
+    fn new(axes: &'a [Axis]) -> Result<Self, SweepError> {
+        check_axes(axes)?;
+        let axis = axes
+            .iter()
+            .position(|a| matches!(a.variable, Variable::Speed | Variable::Mach))
+            .unwrap_or(0);
+        let shape: Vec<usize> = axes.iter().map(|a| a.values.len()).collect();
+        let others: Vec<usize> = (0..axes.len()).filter(|&i| i != axis).collect();
+        Ok(Self {
+            axes,
+            axis,
+            count: others.iter().map(|&i| shape[i]).product(),
+            total: shape.iter().product(),
+            others,
+            shape,
+        })
+    }
+
+    /// Lines per chunk: whole slabs of the first axis (lines numbered with the first
+    /// axis outermost hold one contiguous block of row-major points per slab), at least
+    /// [`LINES_PER_CHUNK`] lines; the whole grid when the lines run along the first axis.
+    fn lines_per_chunk(&self) -> usize {
+        if self.axis == 0 {
+            return self.count;
+        }
+        let per_slab = self.count / self.shape[0];
+        per_slab * LINES_PER_CHUNK.div_ceil(per_slab)
+    }
+
+    /// The index of the line's first point (its index along the line axis is 0).
+    fn start(&self, line: usize) -> Vec<usize> {
+        let mut index = vec![0; self.axes.len()];
+        let mut rest = line;
+        for &i in self.others.iter().rev() {
+            index[i] = rest % self.shape[i];
+            rest /= self.shape[i];
+        }
+        index
+    }
+}
+
+/// Checks that the grid is one to three distinct axes of at least one value each, not
+/// both speed and Mach.
+fn check_axes(axes: &[Axis]) -> Result<(), SweepError> {
     if axes.is_empty() || axes.len() > 3 {
         return Err(SweepError::Grid(format!(
             "a sweep has one to three varying quantities, got {}",
@@ -260,114 +386,103 @@ where
     {
         return Err(SweepError::Grid("sweep speed or Mach, not both".into()));
     }
-    let line_axis = axes
+    Ok(())
+}
+
+/// Trims and analyses one line of the grid, from its seed outwards with continuation;
+/// its points in order along the line. `tick` is called after each point.
+fn walk_line<A, B, F>(
+    spec: &SweepSpec,
+    grid: &Lines,
+    line: usize,
+    build: &B,
+    analyze: &F,
+    tick: &(dyn Fn() + Sync),
+) -> Vec<SweepPoint<A>>
+where
+    B: Fn(&[(Variable, f64)]) -> Result<Aircraft, String> + Sync,
+    F: Fn(&Aircraft, &TrimPoint) -> A + Sync,
+{
+    let axes = grid.axes;
+    let line_axis = grid.axis;
+    let index = grid.start(line);
+    let fixed: Vec<(Variable, f64)> = grid
+        .others
         .iter()
-        .position(|a| matches!(a.variable, Variable::Speed | Variable::Mach))
-        .unwrap_or(0);
-    let shape: Vec<usize> = axes.iter().map(|a| a.values.len()).collect();
-    let total: usize = shape.iter().product();
-    // Every combination of the other axes is one line.
-    let others: Vec<usize> = (0..axes.len()).filter(|&i| i != line_axis).collect();
-    let line_count: usize = others.iter().map(|&i| shape[i]).product();
-    let done = AtomicUsize::new(0);
-
-    let lines: Vec<Vec<SweepPoint<A>>> = (0..line_count)
-        .into_par_iter()
-        .map(|line| {
-            // The line's fixed indices.
-            let mut index = vec![0; axes.len()];
-            let mut rest = line;
-            for &i in others.iter().rev() {
-                index[i] = rest % shape[i];
-                rest /= shape[i];
-            }
-            let fixed: Vec<(Variable, f64)> = others
-                .iter()
-                .map(|&i| (axes[i].variable, axes[i].values[index[i]]))
-                .collect();
-            let aircraft_values: Vec<(Variable, f64)> = fixed
-                .iter()
-                .copied()
-                .chain(std::iter::once((axes[line_axis].variable, 0.0)))
-                .filter(|(v, _)| v.changes_aircraft())
-                .collect();
-            let line_values = &axes[line_axis].values;
-            let mut points: Vec<Option<SweepPoint<A>>> =
-                (0..line_values.len()).map(|_| None).collect();
-            // A line along an aircraft-changing axis rebuilds the aircraft per point.
-            let line_changes_aircraft = axes[line_axis].variable.changes_aircraft();
-            let shared = if line_changes_aircraft {
-                None
-            } else {
-                Some(build(&aircraft_values))
-            };
-            let seed = seed_index(line_values, spec.base.airspeed, axes[line_axis].variable);
-            let order = (seed..line_values.len()).chain((0..seed).rev());
-            let mut previous: Option<TrimPoint> = None;
-            let mut seed_solution: Option<TrimPoint> = None;
-            for k in order {
-                if k + 1 == seed {
-                    // Walking down from the seed: start from the seed's solution again.
-                    previous = seed_solution.clone();
-                }
-                let value = line_values[k];
-                let mut assignments = fixed.clone();
-                assignments.push((axes[line_axis].variable, value));
-                let owned;
-                let aircraft = match &shared {
-                    Some(a) => a.as_ref(),
-                    None => {
-                        let values: Vec<(Variable, f64)> = assignments
-                            .iter()
-                            .copied()
-                            .filter(|(v, _)| v.changes_aircraft())
-                            .collect();
-                        owned = build(&values);
-                        owned.as_ref()
-                    }
-                };
-                let mut point_index = index.clone();
-                point_index[line_axis] = k;
-                let values: Vec<f64> = (0..axes.len())
-                    .map(|i| axes[i].values[point_index[i]])
-                    .collect();
-                let outcome = match aircraft {
-                    Err(reason) => Err(TrimError::Condition(reason.clone())),
-                    Ok(aircraft) => {
-                        let point_spec = point_condition(aircraft, &spec.base, &assignments);
-                        let result = trim_from(aircraft, &point_spec, previous.as_ref());
-                        match &result {
-                            Ok(p) => previous = Some(p.clone()),
-                            Err(TrimError::Limit { best, .. }) => previous = Some((**best).clone()),
-                            Err(_) => {}
-                        }
-                        result.map(|p| analyze(aircraft, &p))
-                    }
-                };
-                if k == seed {
-                    seed_solution = previous.clone();
-                }
-                points[k] = Some(SweepPoint {
-                    index: point_index,
-                    values,
-                    outcome,
-                });
-                progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
-            }
-            points
-                .into_iter()
-                .map(|p| p.expect("every point of the line is visited"))
-                .collect()
-        })
+        .map(|&i| (axes[i].variable, axes[i].values[index[i]]))
         .collect();
-
-    // Row-major order of the axes.
-    let mut points: Vec<SweepPoint<A>> = lines.into_iter().flatten().collect();
-    points.sort_by(|a, b| a.index.cmp(&b.index));
-    Ok(SweepResult {
-        axes: axes.clone(),
-        points,
-    })
+    let aircraft_values: Vec<(Variable, f64)> = fixed
+        .iter()
+        .copied()
+        .chain(std::iter::once((axes[line_axis].variable, 0.0)))
+        .filter(|(v, _)| v.changes_aircraft())
+        .collect();
+    let line_values = &axes[line_axis].values;
+    let mut points: Vec<Option<SweepPoint<A>>> = (0..line_values.len()).map(|_| None).collect();
+    // A line along an aircraft-changing axis rebuilds the aircraft per point.
+    let line_changes_aircraft = axes[line_axis].variable.changes_aircraft();
+    let shared = if line_changes_aircraft {
+        None
+    } else {
+        Some(build(&aircraft_values))
+    };
+    let seed = seed_index(line_values, spec.base.airspeed, axes[line_axis].variable);
+    let order = (seed..line_values.len()).chain((0..seed).rev());
+    let mut previous: Option<TrimPoint> = None;
+    let mut seed_solution: Option<TrimPoint> = None;
+    for k in order {
+        if k + 1 == seed {
+            // Walking down from the seed: start from the seed's solution again.
+            previous = seed_solution.clone();
+        }
+        let value = line_values[k];
+        let mut assignments = fixed.clone();
+        assignments.push((axes[line_axis].variable, value));
+        let owned;
+        let aircraft = match &shared {
+            Some(a) => a.as_ref(),
+            None => {
+                let values: Vec<(Variable, f64)> = assignments
+                    .iter()
+                    .copied()
+                    .filter(|(v, _)| v.changes_aircraft())
+                    .collect();
+                owned = build(&values);
+                owned.as_ref()
+            }
+        };
+        let mut point_index = index.clone();
+        point_index[line_axis] = k;
+        let values: Vec<f64> = (0..axes.len())
+            .map(|i| axes[i].values[point_index[i]])
+            .collect();
+        let outcome = match aircraft {
+            Err(reason) => Err(TrimError::Condition(reason.clone())),
+            Ok(aircraft) => {
+                let point_spec = point_condition(aircraft, &spec.base, &assignments);
+                let result = trim_from(aircraft, &point_spec, previous.as_ref());
+                match &result {
+                    Ok(p) => previous = Some(p.clone()),
+                    Err(TrimError::Limit { best, .. }) => previous = Some((**best).clone()),
+                    Err(_) => {}
+                }
+                result.map(|p| analyze(aircraft, &p))
+            }
+        };
+        if k == seed {
+            seed_solution = previous.clone();
+        }
+        points[k] = Some(SweepPoint {
+            index: point_index,
+            values,
+            outcome,
+        });
+        tick();
+    }
+    points
+        .into_iter()
+        .map(|p| p.expect("every point of the line is visited"))
+        .collect()
 }
 
 /// The index of the line's cold start: nearest the reference speed on a speed axis,
@@ -384,5 +499,99 @@ fn seed_index(values: &[f64], reference_speed: f64, variable: Variable) -> usize
             })
             .map_or(0, |(i, _)| i),
         _ => values.len() / 2,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aircraft::builtin;
+
+    fn spec(axes: Vec<Axis>) -> SweepSpec {
+        SweepSpec {
+            base: TrimSpec {
+                altitude: 0.0,
+                airspeed: 53.6,
+                condition: Condition::WingsLevel { gamma: 0.0 },
+            },
+            axes,
+        }
+    }
+
+    fn axis(variable: Variable, start: f64, end: f64, count: usize) -> Axis {
+        Axis {
+            variable,
+            values: linspace(start, end, count),
+        }
+    }
+
+    #[test]
+    fn streamed_points_come_in_row_major_order_and_equal_the_collected_ones() {
+        // 5 altitudes x 10 speeds x 20 masses: 100 lines along speed, 20 to a slab of
+        // altitude, so 80 lines (800 points) to a chunk and two chunks.
+        let navion = builtin::get("navion").unwrap();
+        let spec = spec(vec![
+            axis(Variable::Altitude, 0.0, 4000.0, 5),
+            axis(Variable::Speed, 35.0, 80.0, 10),
+            axis(Variable::Mass, 1000.0, 1300.0, 20),
+        ]);
+        assert_eq!(held_points(&spec.axes).unwrap(), 800);
+        let build = |v: &[(Variable, f64)]| build_aircraft(&navion, v);
+        let state = |_: &Aircraft, p: &TrimPoint| p.state.to_array();
+        let collected = sweep(&spec, build, state, |_, _| {}).unwrap();
+        let mut streamed = Vec::new();
+        sweep_each(
+            &spec,
+            build,
+            state,
+            |_, _| {},
+            |p| {
+                streamed.push(p);
+                Ok::<(), SweepError>(())
+            },
+        )
+        .unwrap();
+        assert_eq!(streamed.len(), 1000);
+        for (k, (s, c)) in streamed.iter().zip(&collected.points).enumerate() {
+            // Row-major: the last axis fastest.
+            assert_eq!(s.index, vec![k / 200, (k / 20) % 10, k % 20]);
+            assert_eq!(s.index, c.index);
+            assert_eq!(s.values, c.values);
+            match (&s.outcome, &c.outcome) {
+                (Ok(a), Ok(b)) => assert_eq!(a, b),
+                (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string()),
+                _ => panic!("{:?}", s.values),
+            }
+        }
+    }
+
+    #[test]
+    fn a_grid_with_lines_along_its_first_axis_is_held_whole_and_a_sink_error_stops_it() {
+        let navion = builtin::get("navion").unwrap();
+        let grid = spec(vec![
+            axis(Variable::Speed, 40.0, 70.0, 4),
+            axis(Variable::Gamma, -0.05, 0.05, 3),
+        ]);
+        assert_eq!(held_points(&grid.axes).unwrap(), 12);
+        let one = spec(vec![axis(Variable::Speed, 40.0, 70.0, 7)]);
+        assert_eq!(held_points(&one.axes).unwrap(), 7);
+        assert!(held_points(&[]).is_err());
+        let mut seen = 0;
+        let result = sweep_each(
+            &grid,
+            |v| build_aircraft(&navion, v),
+            |_, _| (),
+            |_, _| {},
+            |_| {
+                seen += 1;
+                if seen == 3 {
+                    Err(SweepError::Grid("stop".into()))
+                } else {
+                    Ok(())
+                }
+            },
+        );
+        assert_eq!(result, Err(SweepError::Grid("stop".into())));
+        assert_eq!(seen, 3);
     }
 }

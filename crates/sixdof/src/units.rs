@@ -67,6 +67,15 @@ impl Kind {
         }
     }
 
+    /// The unit a number given without one is in.
+    fn bare_unit(self) -> &'static str {
+        match self {
+            Kind::Angle => "deg",
+            Kind::AngularRate => "deg/s",
+            _ => self.units()[0].0,
+        }
+    }
+
     fn name(self) -> &'static str {
         match self {
             Kind::Length => "length",
@@ -86,15 +95,24 @@ pub struct ParseQuantityError {
     pub text: String,
     /// What was expected.
     pub kind: Kind,
+    /// True when the text is a number but not a finite one (`nan`, `inf`, `1e999`).
+    pub not_finite: bool,
 }
 
 impl fmt::Display for ParseQuantityError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.not_finite {
+            return write!(
+                f,
+                "'{}' is not a finite {}: give a number such as 1.5",
+                self.text,
+                self.kind.name()
+            );
+        }
         let units: Vec<&str> = self.kind.units().iter().map(|(u, _)| *u).collect();
         let bare = match self.kind {
             Kind::Angle => "degrees",
-            Kind::AngularRate => "deg/s",
-            _ => self.kind.units()[0].0,
+            kind => kind.bare_unit(),
         };
         write!(
             f,
@@ -110,6 +128,8 @@ impl fmt::Display for ParseQuantityError {
 impl std::error::Error for ParseQuantityError {}
 
 /// Reads a quantity of the given kind and returns it in SI units (radians for angles).
+/// The unit suffix is case-insensitive (`120KT`, `10000FT`, `5DEG`); a value that is not
+/// finite (`nan`, `inf`) is refused.
 ///
 /// ```
 /// use sixdof::units::{parse, Kind, FOOT};
@@ -117,11 +137,43 @@ impl std::error::Error for ParseQuantityError {}
 /// assert!((parse("5", Kind::Angle).unwrap() - 5f64.to_radians()).abs() < 1e-15);
 /// ```
 pub fn parse(text: &str, kind: Kind) -> Result<f64, ParseQuantityError> {
+    split(text, kind).map(|q| q.value * q.factor)
+}
+
+/// A quantity as given: the number in its own unit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Quantity {
+    /// The number as written, in `unit`.
+    pub value: f64,
+    /// The unit, as [`Kind`] lists it (`ft`, `deg`); for a bare number the unit it
+    /// means (`m`, `deg`).
+    pub unit: &'static str,
+    /// The factor from `unit` to SI.
+    pub factor: f64,
+}
+
+/// Reads a quantity of the given kind as given, number and unit apart (the rules of
+/// [`parse`]), so it can be shown in the unit the person chose.
+///
+/// ```
+/// use sixdof::units::{split, Kind, FOOT};
+/// let q = split("10000FT", Kind::Length).unwrap();
+/// assert_eq!((q.value, q.unit, q.factor), (10000.0, "ft", FOOT));
+/// ```
+pub fn split(text: &str, kind: Kind) -> Result<Quantity, ParseQuantityError> {
     let error = || ParseQuantityError {
         text: text.to_string(),
         kind,
+        not_finite: false,
+    };
+    let not_finite = || ParseQuantityError {
+        not_finite: true,
+        ..error()
     };
     let trimmed = text.trim();
+    if trimmed.parse::<f64>().is_ok_and(|v| !v.is_finite()) {
+        return Err(not_finite());
+    }
     let split = trimmed
         .char_indices()
         .find(|&(i, c)| c.is_ascii_alphabetic() && !is_exponent(trimmed, i) || c == '/' || c == '%')
@@ -129,19 +181,23 @@ pub fn parse(text: &str, kind: Kind) -> Result<f64, ParseQuantityError> {
     let (number, unit) = trimmed.split_at(split);
     let value: f64 = number.trim().parse().map_err(|_| error())?;
     if !value.is_finite() {
-        return Err(error());
+        return Err(not_finite());
     }
-    let unit = unit.trim();
-    let factor = if unit.is_empty() {
-        kind.bare_factor()
+    let unit = unit.trim().to_ascii_lowercase();
+    let (unit, factor) = if unit.is_empty() {
+        (kind.bare_unit(), kind.bare_factor())
     } else {
         kind.units()
             .iter()
             .find(|(u, _)| *u == unit)
-            .map(|(_, f)| *f)
+            .copied()
             .ok_or_else(error)?
     };
-    Ok(value * factor)
+    Ok(Quantity {
+        value,
+        unit,
+        factor,
+    })
 }
 
 /// True where the `e`/`E` at byte `i` is a float exponent (`1e3`, `2.5E-2`).
@@ -195,6 +251,29 @@ mod tests {
             let err = parse(text, kind).unwrap_err();
             assert!(err.to_string().contains(&format!("'{text}'")), "{err}");
         }
+    }
+
+    #[test]
+    fn unit_suffixes_are_case_insensitive() {
+        assert_relative_eq!(parse("120KT", Kind::Speed).unwrap(), 120.0 * KNOT);
+        assert_relative_eq!(parse("10000FT", Kind::Length).unwrap(), 3048.0);
+        assert_relative_eq!(parse("5DEG", Kind::Angle).unwrap(), 5.0 * DEGREE);
+        assert_relative_eq!(parse("3Deg/S", Kind::AngularRate).unwrap(), 3.0 * DEGREE);
+        assert_relative_eq!(parse("2KM", Kind::Length).unwrap(), 2000.0);
+        assert_relative_eq!(parse("250MS", Kind::Time).unwrap(), 0.25);
+        assert_relative_eq!(parse("1E3M", Kind::Length).unwrap(), 1000.0);
+        assert_relative_eq!(parse("-100m", Kind::Length).unwrap(), -100.0);
+    }
+
+    #[test]
+    fn values_that_are_not_finite_are_refused_as_such() {
+        for text in ["nan", "inf", "-inf", "NaN", "1e999m", "infinity"] {
+            let err = parse(text, Kind::Length).unwrap_err();
+            assert!(err.not_finite, "{text}");
+            assert!(err.to_string().contains("not a finite length"), "{err}");
+        }
+        let err = parse("12 parsecs", Kind::Length).unwrap_err();
+        assert!(!err.not_finite);
     }
 
     #[test]

@@ -2,43 +2,138 @@
 
 use anyhow::Result;
 use clap::Subcommand;
+use serde_json::{json, Value};
+use sixdof::aircraft::derivatives::{LateralCoefficients, LongitudinalCoefficients};
 use sixdof::aircraft::{builtin, Aerodynamics, Propulsion};
 use sixdof::units::DEGREE;
+
+use crate::args::atmosphere_names;
 
 #[derive(Subcommand, Debug)]
 pub enum AircraftCommand {
     /// The built-in aircraft, one a line.
-    List,
+    List {
+        /// Print one JSON document: `{"aircraft": [{"name", "description"}, ...]}`.
+        #[arg(long)]
+        json: bool,
+    },
     /// The parameters of an aircraft, with units.
     Show {
         /// A built-in name or an aircraft file.
         name: String,
         /// Print the aircraft file itself (built-in aircraft only), to start one of your own.
-        #[arg(long)]
+        #[arg(long, conflicts_with = "json")]
         file: bool,
+        /// Print one JSON document of the parameters (SI units, radians).
+        #[arg(long)]
+        json: bool,
     },
 }
 
 pub fn run(command: AircraftCommand) -> Result<()> {
     match command {
-        AircraftCommand::List => {
+        AircraftCommand::List { json } => {
+            let list: Vec<(&str, sixdof::Aircraft)> = builtin::names()
+                .iter()
+                .map(|name| (*name, builtin::get(name).expect("listed")))
+                .collect();
+            if json {
+                return crate::emit_json(&json!({
+                    "aircraft": list.iter().map(|(name, a)| json!({
+                        "name": name,
+                        "description": a.description,
+                    })).collect::<Vec<_>>(),
+                }));
+            }
             let mut text = String::new();
-            for name in builtin::names() {
-                let aircraft = builtin::get(name).expect("listed");
+            for (name, aircraft) in &list {
                 text.push_str(&format!("{name:<10} {}\n", aircraft.description));
             }
             crate::emit(&text)
         }
-        AircraftCommand::Show { name, file } => {
+        AircraftCommand::Show { name, file, json } => {
             if file {
                 let text = builtin::text(&name).ok_or_else(|| {
                     anyhow::anyhow!("'{name}' is not a built-in aircraft with a file")
                 })?;
                 return crate::emit(text);
             }
-            crate::emit(&show(&builtin::load(&name)?))
+            let aircraft = builtin::load(&name)?;
+            if json {
+                crate::emit_json(&show_json(&aircraft))
+            } else {
+                crate::emit(&show(&aircraft))
+            }
         }
     }
+}
+
+/// The parameters as one JSON document, SI units and radians.
+fn show_json(a: &sixdof::Aircraft) -> Value {
+    let m = &a.mass;
+    let range = a.aerodynamics.data_range();
+    let aerodynamics = match &a.aerodynamics {
+        Aerodynamics::F16(f) => json!({
+            "kind": "f16_tables",
+            "xcg": f.xcg,
+        }),
+        Aerodynamics::Derivatives(d) => {
+            let longitudinal = |c: &LongitudinalCoefficients| json!({ "zero": c.zero, "alpha": c.alpha, "alpha_dot": c.alpha_dot, "q": c.q, "elevator": c.elevator, "u": c.u });
+            let lateral = |c: &LateralCoefficients| json!({ "beta": c.beta, "p": c.p, "r": c.r, "aileron": c.aileron, "rudder": c.rudder });
+            json!({
+                "kind": "derivatives",
+                "lateral_axes": d.lateral_axes.to_string(),
+                "reference_speed": d.reference_speed,
+                "lift": longitudinal(&d.lift),
+                "drag": { "zero": d.drag.zero, "alpha": d.drag.alpha, "k": d.drag.k, "u": d.drag.u },
+                "side": lateral(&d.side),
+                "roll": lateral(&d.roll),
+                "pitch": longitudinal(&d.pitch),
+                "yaw": lateral(&d.yaw),
+            })
+        }
+    };
+    let propulsion = match &a.propulsion {
+        Propulsion::None => json!({ "kind": "none" }),
+        Propulsion::F16Engine(_) => json!({ "kind": "f16_engine" }),
+        Propulsion::Thrust(t) => json!({
+            "kind": "thrust",
+            "max_thrust": t.max_thrust,
+            "density_exponent": t.density_exponent,
+            "speed_exponent": t.speed_exponent,
+            "reference_speed": t.reference_speed,
+            "position": t.position,
+            "direction": t.direction,
+        }),
+    };
+    let l = &a.limits;
+    json!({
+        "units": "SI",
+        "name": a.name,
+        "description": a.description,
+        "source": a.source,
+        "mass": {
+            "mass": m.mass, "ixx": m.ixx, "iyy": m.iyy, "izz": m.izz, "ixz": m.ixz,
+            "rotor_momentum": m.rotor_momentum,
+        },
+        "geometry": {
+            "wing_area": a.geometry.wing_area, "span": a.geometry.span, "chord": a.geometry.chord,
+        },
+        "reference": { "altitude": a.reference.altitude, "speed": a.reference.speed },
+        "class": a.class,
+        "atmosphere": atmosphere_names(a.environment.atmosphere).1,
+        "data_range": { "alpha": range.alpha, "beta": range.beta, "mach": range.mach },
+        "aerodynamics": aerodynamics,
+        "propulsion": propulsion,
+        "limits": {
+            "elevator": l.elevator, "aileron": l.aileron, "rudder": l.rudder, "throttle": l.throttle,
+        },
+    })
+}
+
+/// `[1.5, 0, -0.2]` for a vector in a table.
+fn vector(v: &[f64; 3]) -> String {
+    format!("[{}, {}, {}]", v[0], v[1], v[2])
 }
 
 fn show(a: &sixdof::Aircraft) -> String {
@@ -58,8 +153,8 @@ fn show(a: &sixdof::Aircraft) -> String {
     line(format!("Ixz             {:>12.4e} kg m^2", m.ixz));
     if m.rotor_momentum != [0.0; 3] {
         line(format!(
-            "rotor momentum  {:?} kg m^2/s (body axes)",
-            m.rotor_momentum
+            "rotor momentum  {} kg m^2/s (body axes)",
+            vector(&m.rotor_momentum)
         ));
     }
     line(format!(
@@ -92,7 +187,10 @@ fn show(a: &sixdof::Aircraft) -> String {
                 range.mach[0],
                 range.mach[1]
             ));
-            line(format!("  atmosphere: {:?}", a.environment.atmosphere));
+            line(format!(
+                "  atmosphere: {}",
+                atmosphere_names(a.environment.atmosphere).0
+            ));
         }
         Aerodynamics::Derivatives(d) => {
             line(format!(
@@ -143,8 +241,9 @@ fn show(a: &sixdof::Aircraft) -> String {
                 t.max_thrust, t.density_exponent, t.reference_speed, t.speed_exponent
             ));
             line(format!(
-                "  at {:?} m from the CG, along {:?} (body axes)",
-                t.position, t.direction
+                "  at {} m from the CG, along {} (body axes)",
+                vector(&t.position),
+                vector(&t.direction)
             ));
         }
     }

@@ -4,7 +4,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use anyhow::{bail, Context, Result};
+use anyhow::{bail, Result};
 use clap::{Args, ValueEnum};
 use serde_json::{json, Map, Value};
 use sixdof::linearize::{
@@ -21,8 +21,8 @@ pub struct LinearizeArgs {
     #[command(flatten)]
     pub condition: ConditionArgs,
     /// Build the models from a derivatives file (TOML; see docs/linearize.md) instead of
-    /// an aircraft.
-    #[arg(long, conflicts_with = "aircraft")]
+    /// an aircraft (the aircraft, condition and --axes options do not apply).
+    #[arg(long, conflicts_with_all = crate::args::AIRCRAFT_AND_CONDITION, conflicts_with = "axes")]
     pub derivatives: Option<PathBuf>,
     /// Axes of the full model's velocity and rate states (the small-disturbance models
     /// are always in the stability axes of the trim).
@@ -35,8 +35,10 @@ pub struct LinearizeArgs {
     /// (one file per matrix, into --out DIR).
     #[arg(long, value_enum)]
     pub format: Option<Format>,
-    /// Where --format writes: the script file (matlab; default stdout) or the directory
-    /// (csv, required).
+    /// Where the matrices go: the script file (matlab; default stdout), the directory
+    /// (--format csv, required), or the JSON file (--json). Without --format the format
+    /// follows the extension: FILE.m a MATLAB script, FILE.json the JSON document,
+    /// FILE.csv every matrix in one CSV file (model,matrix,row,column,value).
     #[arg(long)]
     pub out: Option<PathBuf>,
 }
@@ -86,29 +88,84 @@ pub fn run(args: LinearizeArgs) -> Result<()> {
             Source::Aircraft(Box::new(aircraft), Box::new(lin))
         }
     };
-    match args.format {
-        Some(Format::Matlab) => {
-            let script = matlab(&source);
-            match &args.out {
-                Some(path) => std::fs::write(path, script)
-                    .with_context(|| format!("cannot write {}", path.display())),
-                None => crate::emit(&script),
-            }
+    match output(&args)? {
+        Output::Matlab(Some(path)) => {
+            crate::output::write(&path, matlab(&source))?;
+            crate::emit(&format!("wrote {}\n", path.display()))
         }
-        Some(Format::Csv) => {
-            let Some(dir) = &args.out else {
-                bail!("--format csv writes one file per matrix: give the directory with --out DIR");
-            };
-            let written = write_csv(&source, dir)?;
+        Output::Matlab(None) => crate::emit(&matlab(&source)),
+        Output::CsvDirectory(dir) => {
+            let written = write_csv(&source, &dir)?;
             crate::emit(&format!(
-                "wrote {} files to {}\n",
-                written.len(),
+                "wrote {} to {}\n",
+                crate::report::count(written.len(), "file"),
                 dir.display()
             ))
         }
-        None if args.json => crate::emit_json(&to_json(&source)),
-        None => crate::emit(&tables(&source)),
+        Output::CsvFile(path) => {
+            crate::output::write(&path, long_csv(&source)?)?;
+            crate::emit(&format!("wrote {}\n", path.display()))
+        }
+        Output::Json(Some(path)) => {
+            let text = serde_json::to_string_pretty(&to_json(&source))? + "\n";
+            crate::output::write(&path, text)?;
+            crate::emit(&format!("wrote {}\n", path.display()))
+        }
+        Output::Json(None) => crate::emit_json(&to_json(&source)),
+        Output::Tables => crate::emit(&tables(&source)),
     }
+}
+
+/// Where and how the models are written.
+#[derive(Debug, PartialEq)]
+enum Output {
+    /// The tables, on stdout.
+    Tables,
+    /// The JSON document, on stdout or to a file.
+    Json(Option<PathBuf>),
+    /// A MATLAB/Octave script, on stdout or to a file.
+    Matlab(Option<PathBuf>),
+    /// One CSV file per matrix, into a directory.
+    CsvDirectory(PathBuf),
+    /// Every matrix in one long-form CSV file.
+    CsvFile(PathBuf),
+}
+
+/// The output `--format`, `--json` and `--out` ask for; the format of a bare `--out`
+/// from its extension (any case), an extension that names none refused.
+fn output(args: &LinearizeArgs) -> Result<Output> {
+    let extension = args
+        .out
+        .as_ref()
+        .and_then(|p| p.extension())
+        .map(|e| e.to_string_lossy().to_lowercase());
+    let out = args.out.clone();
+    Ok(match (args.format, args.json, out) {
+        (Some(Format::Matlab), _, out) => Output::Matlab(out),
+        (Some(Format::Csv), _, Some(dir)) => Output::CsvDirectory(dir),
+        (Some(Format::Csv), _, None) => {
+            bail!("--format csv writes one file per matrix: give the directory with --out DIR")
+        }
+        (None, true, None) => Output::Json(None),
+        (None, true, Some(path)) => match extension.as_deref() {
+            Some("json") => Output::Json(Some(path)),
+            _ => bail!(
+                "--json --out writes a .json file, not '{}' (for a script or CSV give --format)",
+                path.display()
+            ),
+        },
+        (None, false, None) => Output::Tables,
+        (None, false, Some(path)) => match extension.as_deref() {
+            Some("m") => Output::Matlab(Some(path)),
+            Some("json") => Output::Json(Some(path)),
+            Some("csv") => Output::CsvFile(path),
+            _ => bail!(
+                "cannot tell the format of --out '{}' from its name: end it in .m (MATLAB \
+                 script), .json or .csv, or give --format matlab or --format csv",
+                path.display()
+            ),
+        },
+    })
 }
 
 fn models(source: &Source) -> Vec<&LinearModel> {
@@ -407,8 +464,27 @@ fn matlab(source: &Source) -> String {
     s
 }
 
+/// Every matrix of every model in one CSV file, one entry a line:
+/// `model,matrix,row,column,value` (`matrix` is `A` or `B`; `row` a state, `column` a
+/// state or an input; SI units, radians).
+fn long_csv(source: &Source) -> Result<String> {
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record(["model", "matrix", "row", "column", "value"])?;
+    for m in models(source) {
+        for (which, matrix, columns) in [("A", &m.a, &m.states), ("B", &m.b, &m.inputs)] {
+            for (r, row) in m.states.iter().enumerate() {
+                for (c, column) in columns.iter().enumerate() {
+                    let value = matrix[(r, c)].to_string();
+                    writer.write_record([m.name.as_str(), which, row, column, &value])?;
+                }
+            }
+        }
+    }
+    Ok(String::from_utf8(writer.into_inner()?)?)
+}
+
 fn write_csv(source: &Source, dir: &Path) -> Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    crate::output::create_dir(dir)?;
     let mut written = Vec::new();
     for m in models(source) {
         for (which, matrix, columns) in [("A", &m.a, &m.states), ("B", &m.b, &m.inputs)] {
@@ -420,8 +496,7 @@ fn write_csv(source: &Source, dir: &Path) -> Result<Vec<PathBuf>> {
                     .collect();
                 let _ = writeln!(text, "{row},{}", values.join(","));
             }
-            std::fs::write(&path, text)
-                .with_context(|| format!("cannot write {}", path.display()))?;
+            crate::output::write(&path, text)?;
             written.push(path);
         }
     }

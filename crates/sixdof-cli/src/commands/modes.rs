@@ -18,8 +18,9 @@ pub struct ModesArgs {
     pub aircraft: AircraftArgs,
     #[command(flatten)]
     pub condition: ConditionArgs,
-    /// The modes of a derivatives file's models instead of an aircraft's.
-    #[arg(long, conflicts_with = "aircraft")]
+    /// The modes of a derivatives file's models instead of an aircraft's (the aircraft
+    /// and condition options do not apply).
+    #[arg(long, conflicts_with_all = crate::args::AIRCRAFT_AND_CONDITION)]
     pub derivatives: Option<PathBuf>,
     /// Only this model: longitudinal, longitudinal_alpha, lateral, lateral_beta or full.
     #[arg(long)]

@@ -4,7 +4,7 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{bail, Result};
 use clap::Args;
 use serde_json::json;
 use sixdof::linearize::{linearize, Axes, LinearModel, Linearization};
@@ -23,7 +23,7 @@ pub struct ResponseArgs {
     pub condition: ConditionArgs,
     /// The input, CONTROL:SHAPE:ARGS as for simulate (elevator:doublet:1deg:1s:1s); may be
     /// given more than once.
-    #[arg(long = "input", required = true, allow_hyphen_values = true)]
+    #[arg(long = "input", required = true, allow_hyphen_values = true, long_help = crate::args::INPUT_HELP)]
     pub inputs: Vec<Input>,
     /// Length of the response, e.g. 30s.
     #[arg(long, value_parser = time, default_value = "30s")]
@@ -265,5 +265,5 @@ fn write_csv(linear: &TimeSeries, nonlinear: &TimeSeries, path: &PathBuf) -> Res
         }
         text.push('\n');
     }
-    std::fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
+    crate::output::write(path, text)
 }

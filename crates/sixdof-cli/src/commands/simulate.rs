@@ -35,7 +35,7 @@ pub struct SimulateArgs {
     #[arg(long, value_parser = angle, allow_hyphen_values = true, default_value = "0")]
     pub psi: f64,
     /// Without --trim: throttle, 0..1.
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = 0.5, value_parser = crate::args::number, allow_hyphen_values = true)]
     pub throttle: f64,
     /// Without --trim: elevator.
     #[arg(long, value_parser = angle, allow_hyphen_values = true, default_value = "0")]
@@ -52,7 +52,7 @@ pub struct SimulateArgs {
     /// A control input added to the initial controls, CONTROL:SHAPE:ARGS, e.g.
     /// elevator:doublet:2deg:1s:1s (shapes: step, pulse, doublet, ramp, sine, table).
     /// May be given more than once.
-    #[arg(long = "input", allow_hyphen_values = true)]
+    #[arg(long = "input", allow_hyphen_values = true, long_help = crate::args::INPUT_HELP)]
     pub inputs: Vec<Input>,
     /// Write the time history here: every state, the controls, alpha, beta, airspeed,
     /// Mach, dynamic pressure and load factor (SI units, radians).
@@ -88,8 +88,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     };
     let history = simulate(&aircraft, &initial, &controls, &options)?;
     if let Some(path) = &args.csv {
-        write_csv(&aircraft, &history, path)
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        write_csv(&aircraft, &history, path)?;
     }
     if let Some(path) = &args.plot {
         let title = format!("{}: {}", aircraft.name, start);
@@ -211,8 +210,7 @@ fn csv_row(aircraft: &Aircraft, s: &Sample) -> Vec<f64> {
 }
 
 fn write_csv(aircraft: &Aircraft, history: &TimeHistory, path: &PathBuf) -> Result<()> {
-    let file = std::fs::File::create(path)?;
-    let mut out = std::io::BufWriter::new(file);
+    let mut out = crate::output::create(path)?;
     writeln!(out, "{}", csv_header(aircraft).join(","))?;
     for s in &history.samples {
         let row: Vec<String> = csv_row(aircraft, s)
@@ -249,16 +247,16 @@ fn summary_table(
         .last()
         .expect("the initial sample is always there");
     let mut s = format!(
-        "simulated {} for {:.2} s ({} samples, {}, dt {} s) from a {}\n\n",
+        "simulated {} for {:.2} s ({}, {}, dt {} s) from {}\n\n",
         aircraft.name,
         last.time,
-        history.samples.len(),
+        crate::report::count(history.samples.len(), "sample"),
         match args.method {
             MethodArg::Rk4 => "RK4",
             MethodArg::Dp45 => "Dormand-Prince 5(4)",
         },
         args.dt,
-        start
+        crate::report::with_article(start)
     );
     s.push_str(&format!(
         "  {:<14} {:>6} {:>12} {:>12} {:>12} {:>12}\n",

@@ -19,8 +19,9 @@ pub struct TfArgs {
     pub aircraft: AircraftArgs,
     #[command(flatten)]
     pub condition: ConditionArgs,
-    /// The models of a derivatives file instead of an aircraft's.
-    #[arg(long, conflicts_with = "aircraft")]
+    /// The models of a derivatives file instead of an aircraft's (the aircraft and
+    /// condition options do not apply).
+    #[arg(long, conflicts_with_all = crate::args::AIRCRAFT_AND_CONDITION)]
     pub derivatives: Option<PathBuf>,
     /// longitudinal, longitudinal_alpha, lateral or lateral_beta.
     #[arg(long, default_value = "longitudinal_alpha")]

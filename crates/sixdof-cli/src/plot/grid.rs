@@ -1,4 +1,5 @@
-//! Maps over a sweep's grid: a value as colour ([`map`]) or a category ([`category_map`]).
+//! Maps over a sweep's grid: a value as colour ([`map`]) or a category ([`category_map`]);
+//! over a sweep of one quantity, a value as a line against it ([`profile`]).
 
 use std::ops::Range;
 use std::path::Path;
@@ -10,8 +11,8 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use sixdof::sweep::{Axis, Variable};
 
 use super::{
-    display_name, font, level_color, padded_range, render, significant, text_size, tick_label,
-    tick_step, DrawResult, Figure,
+    display_name, font, level_color, padded_range, render, series, significant, text_size,
+    tick_label, tick_step, DrawResult, Figure, Line, Panel,
 };
 use sixdof::modes::handling::Level;
 
@@ -63,6 +64,42 @@ pub fn map(
         },
     };
     render(path, figure.size(), &figure)
+}
+
+/// A value along a one-axis sweep, drawn as a line against the swept quantity: `x`
+/// along the horizontal axis (labelled as for [`map`], angles in degrees), `values[i]`
+/// at `x.values[i]` on the vertical axis labelled `value_label` (give the unit in it).
+/// Points without a value (`None`, or not finite) break the line.
+///
+/// Fails, before writing, when `values` is not as long as `x`.
+pub fn profile(
+    path: &Path,
+    title: &str,
+    x: &Axis,
+    values: &[Option<f64>],
+    value_label: &str,
+) -> Result<()> {
+    if values.len() != x.values.len() {
+        bail!(
+            "cannot draw the line: {} values for {} values of {}",
+            values.len(),
+            x.values.len(),
+            x.variable.name()
+        );
+    }
+    let axis = GridAxis::new(x);
+    let scale = display_scale(x.variable);
+    let points = x
+        .values
+        .iter()
+        .zip(values)
+        .map(|(x, v)| (x * scale, v.unwrap_or(f64::NAN)))
+        .collect();
+    let panel = Panel {
+        y_label: value_label.to_string(),
+        lines: vec![Line::new(value_label, points)],
+    };
+    series(path, title, &axis.label, &[panel])
 }
 
 /// The grid of a sweep coloured by category: a trim's outcome (`"trimmed"`, or why not:
@@ -155,9 +192,11 @@ struct GridAxis {
 
 impl GridAxis {
     fn new(axis: &Axis) -> Self {
-        let (scale, unit) = match axis.variable {
-            Variable::Gamma | Variable::Bank => (1.0f64.to_degrees(), "deg"),
-            v => (1.0, if v.unit() == "1" { "-" } else { v.unit() }),
+        let scale = display_scale(axis.variable);
+        let unit = match axis.variable {
+            Variable::Gamma | Variable::Bank => "deg",
+            v if v.unit() == "1" => "-",
+            v => v.unit(),
         };
         let name = match axis.variable {
             Variable::Mach => "Mach".to_string(),
@@ -190,6 +229,14 @@ impl GridAxis {
             cells,
             range,
         }
+    }
+}
+
+/// The factor from a variable's SI values to the unit its axis shows (degrees for angles).
+fn display_scale(variable: Variable) -> f64 {
+    match variable {
+        Variable::Gamma | Variable::Bank => 1.0f64.to_degrees(),
+        _ => 1.0,
     }
 }
 

@@ -1,7 +1,8 @@
 //! Plots for `--plot FILE.png|.svg`: the standard time-history figure, a general
 //! multi-panel line plot ([`series`]), the complex plane of the modes ([`eigenvalues`]),
 //! the handling-qualities chart ([`handling`]), the linearity check ([`linearity`]) and
-//! maps over a sweep's grid ([`map`], [`category_map`]).
+//! maps over a sweep's grid ([`map`], [`category_map`]) or lines along a one-axis sweep
+//! ([`profile`]).
 //!
 //! Every function writes PNG or SVG by the path's extension (`.png`, `.svg`, any case)
 //! and refuses any other extension before creating a file. Degenerate data (empty
@@ -26,7 +27,7 @@ mod grid;
 mod linearity;
 mod modes;
 
-pub use grid::{category_map, map};
+pub use grid::{category_map, map, profile};
 pub use linearity::linearity;
 pub use modes::{eigenvalues, handling};
 
@@ -243,6 +244,8 @@ fn render(path: &Path, size: (u32, u32), figure: &impl Figure) -> Result<()> {
     let format = format_of(path)?;
     register_bundled_font()?;
     let context = || format!("cannot write the plot '{}'", path.display());
+    // Opened here first so that a file that cannot be written is said in words.
+    crate::output::create(path).with_context(context)?;
     // plotters' errors borrow the backend's error type; carry them as text.
     match format {
         Format::Png => {
