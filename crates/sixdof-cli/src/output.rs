@@ -23,13 +23,15 @@ pub fn create_dir(dir: &Path) -> Result<()> {
 }
 
 /// Writes `contents` to `path`, creating its parent directories.
-pub fn write(path: &Path, contents: impl AsRef<[u8]>) -> Result<()> {
+pub fn write(path: impl AsRef<Path>, contents: impl AsRef<[u8]>) -> Result<()> {
+    let path = path.as_ref();
     create_parent(path)?;
     std::fs::write(path, contents).with_context(|| format!("cannot write '{}'", path.display()))
 }
 
 /// Creates (or truncates) `path` for writing, buffered, creating its parent directories.
-pub fn create(path: &Path) -> Result<BufWriter<File>> {
+pub fn create(path: impl AsRef<Path>) -> Result<BufWriter<File>> {
+    let path = path.as_ref();
     create_parent(path)?;
     File::create(path)
         .map(BufWriter::new)

@@ -5,7 +5,6 @@
 use std::path::PathBuf;
 
 use assert_cmd::Command;
-use predicates::prelude::*;
 use serde_json::Value;
 
 fn sixdof() -> Command {
@@ -98,14 +97,10 @@ fn numbers_that_are_not_finite_are_refused_as_such() {
         &["simulate", "--throttle", "inf"],
         &["trim", "--mach", "nan"],
         &["trim", "--altitude", "inf"],
-        &["trim", "--bank", "--load-factor", "nan"][1..],
+        &["trim", "--load-factor", "nan"],
         &["sweep", "--speed", "nan..60:3"],
     ] {
-        let mut args = args.to_vec();
-        if args[0] == "--load-factor" {
-            args.insert(0, "trim");
-        }
-        let err = stderr_of_failure(&args);
+        let err = stderr_of_failure(args);
         assert!(err.contains("not a finite"), "{args:?}: {err}");
     }
 }
@@ -296,8 +291,10 @@ fn output_directories_are_created_for_every_command() {
         ],
         vec![
             "response".into(),
+            "--altitude".into(),
+            "1500m".into(),
             "--input".into(),
-            "elevator:step:1deg:0.5s".into(),
+            "elevator:step:0.5deg:0.5s".into(),
             "--duration".into(),
             "2s".into(),
             "--csv".into(),
