@@ -53,6 +53,7 @@ pub fn approximations_json(approximations: &[Approximation]) -> Value {
             "source": a.source,
             "natural_frequency": a.natural_frequency,
             "damping_ratio": a.damping_ratio,
+            "unavailable": a.unavailable,
             "roots": a.roots.iter().map(|r| json!({
                 "eigenvalue": [r.eigenvalue.re, r.eigenvalue.im],
                 "exact": r.exact.map(|e| [e.re, e.im]),
@@ -167,6 +168,9 @@ pub fn modes_table(analyses: &[ModalAnalysis], shapes: bool) -> String {
 pub fn approximations_table(approximations: &[Approximation]) -> String {
     let mut s = String::from("literal approximations beside the exact roots\n");
     for a in approximations {
+        if let Some(why) = &a.unavailable {
+            s.push_str(&format!("  {:<26} unavailable: {why}\n", a.name));
+        }
         for r in &a.roots {
             let e = r.eigenvalue;
             let exact = r.exact.map_or("-".to_string(), |x| {
@@ -203,8 +207,12 @@ pub fn handling_table(hq: &HandlingQualities) -> String {
         hq.level().name()
     );
     s.push_str(&format!(
-        "  n/alpha {:.3} g/rad; control anticipation parameter {}\n",
-        hq.n_alpha,
+        "  n/alpha {}; control anticipation parameter {}\n",
+        if hq.n_alpha.is_finite() {
+            format!("{:.3} g/rad", hq.n_alpha)
+        } else {
+            "unavailable".into()
+        },
         hq.cap.map_or("-".into(), |c| format!("{c:.4} 1/(s^2 g)"))
     ));
     for c in &hq.criteria {

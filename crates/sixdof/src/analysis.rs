@@ -95,12 +95,8 @@ pub fn analyze_point(
     analysis.approximations = approximations(d, &decoupled);
     match options.class.or_else(|| AircraftClass::of(aircraft)) {
         Some(class) => {
-            analysis.handling = Some(evaluate(
-                &decoupled,
-                n_per_alpha(d),
-                class,
-                options.category,
-            ));
+            let hq = evaluate(&decoupled, n_per_alpha(d), class, options.category);
+            analysis.handling = rated(hq, &mut analysis.notes);
         }
         None => analysis.notes.push(format!(
             "no handling-quality levels: the aircraft '{}' has no MIL-F-8785C class (give one)",
@@ -108,6 +104,20 @@ pub fn analyze_point(
         )),
     }
     analysis
+}
+
+/// The handling qualities if at least one criterion was rated; otherwise `None` and a
+/// note with the reasons (no modes, values that are not finite), never a Level 1 of
+/// nothing.
+fn rated(hq: HandlingQualities, notes: &mut Vec<String>) -> Option<HandlingQualities> {
+    if hq.rated() {
+        return Some(hq);
+    }
+    notes.push(format!(
+        "no handling-quality levels: no criterion could be rated ({})",
+        hq.notes.join("; ")
+    ));
+    None
 }
 
 /// What a sweep records at each point of its grid: the trim, the derivative ledger, the
@@ -162,13 +172,14 @@ pub fn analyze_envelope_point(
     let handling = options
         .class
         .or_else(|| AircraftClass::of(aircraft))
-        .map(|class| {
-            evaluate(
+        .and_then(|class| {
+            let hq = evaluate(
                 &decoupled,
                 n_per_alpha(&derivatives),
                 class,
                 options.category,
-            )
+            );
+            rated(hq, &mut notes)
         });
     EnvelopePoint {
         trim: point.clone(),

@@ -7,7 +7,8 @@
 //! The vocabulary:
 //!
 //! - [`Aircraft`]: mass properties, geometry and force models, loaded from a TOML file
-//!   ([`aircraft::file`]) or built in ([`aircraft::builtin`]).
+//!   ([`aircraft::file`]) or built in ([`aircraft::builtin`]); every file is read
+//!   through [`io::read_capped`], with a size cap.
 //! - [`State`] and [`Controls`]: the 12 rigid-body states `u v w p q r phi theta psi
 //!   north east altitude` (plus any internal states of the force models) and the
 //!   controls `elevator aileron rudder throttle`.
@@ -40,6 +41,7 @@ pub mod analysis;
 pub mod atmosphere;
 pub mod eom;
 pub mod frames;
+pub mod io;
 pub mod linearize;
 pub mod modes;
 pub mod response;

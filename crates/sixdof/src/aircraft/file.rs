@@ -24,12 +24,12 @@ use crate::atmosphere::{MAX_ALTITUDE, MIN_ALTITUDE};
 #[derive(Debug, thiserror::Error)]
 pub enum FileError {
     /// The file could not be read.
-    #[error("cannot read {path}: {source}")]
+    #[error("cannot read {path}: {reason}")]
     Read {
         /// The path as given.
         path: String,
-        /// The operating system's reason.
-        source: std::io::Error,
+        /// The operating system's reason, or [`crate::io::read_capped`]'s.
+        reason: std::io::Error,
     },
     /// The file was read but is wrong at a place.
     #[error("{file}:{line}: {field}: {message}")]
@@ -47,9 +47,9 @@ pub enum FileError {
 
 /// Reads and validates an aircraft file.
 pub fn load(path: &Path) -> Result<Aircraft, FileError> {
-    let text = std::fs::read_to_string(path).map_err(|source| FileError::Read {
+    let text = crate::io::read_capped(path).map_err(|reason| FileError::Read {
         path: path.display().to_string(),
-        source,
+        reason,
     })?;
     parse(&text, &path.display().to_string())
 }
@@ -68,10 +68,27 @@ pub fn parse(text: &str, file: &str) -> Result<Aircraft, FileError> {
 pub(crate) fn invalid(text: &str, file: &str, span: Range<usize>, message: &str) -> FileError {
     let offset = span.start.min(text.len());
     let line = text[..offset].matches('\n').count() + 1;
+    // A missing field is placed at its table's header (or the document's start): the
+    // field is the table's name and the missing key.
+    let missing = message
+        .strip_prefix("missing field `")
+        .and_then(|rest| rest.split('`').next());
+    let field = match missing {
+        Some(key) => {
+            let header = field_at(text, offset);
+            let at_header = text[offset..].trim_start().starts_with('[');
+            if at_header && !header.is_empty() {
+                format!("{header}.{key}")
+            } else {
+                key.to_string()
+            }
+        }
+        None => field_at(text, offset),
+    };
     FileError::Invalid {
         file: file.to_string(),
         line,
-        field: field_at(text, offset),
+        field,
         message: message.to_string(),
     }
 }
@@ -94,7 +111,8 @@ fn field_at(text: &str, offset: usize) -> String {
     };
     let mut path: Vec<String> = Vec::new();
     if line.trim_start().starts_with('[') {
-        path.extend(section.or_else(|| Some(line.trim().trim_matches(['[', ']']).to_string())));
+        // The place is a table header (a field missing from that table): its own name.
+        path.push(line.trim().trim_matches(['[', ']']).trim().to_string());
         return path.join(".");
     }
     path.extend(section);
@@ -121,6 +139,16 @@ fn field_at(text: &str, offset: usize) -> String {
         }
     }
     path.join(".")
+}
+
+/// A number as error messages show it: plain, or in exponent form when very large or
+/// very small (`5e-324`, not 324 digits).
+pub(crate) fn number(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-3..1e6).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
 }
 
 /// A number that must be finite.
@@ -153,13 +181,36 @@ impl<'de> Deserialize<'de> for Positive {
     }
 }
 
+/// An array of exactly `N` finite numbers (serde's fixed-size arrays ignore extra items).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Numbers<const N: usize>(pub(crate) [f64; N]);
+
+impl<const N: usize> Default for Numbers<N> {
+    fn default() -> Self {
+        Numbers([0.0; N])
+    }
+}
+
+impl<'de, const N: usize> Deserialize<'de> for Numbers<N> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let items = Vec::<Real>::deserialize(d)?;
+        let values: Vec<f64> = items.iter().map(|x| x.0).collect();
+        values.try_into().map(Numbers).map_err(|v: Vec<f64>| {
+            D::Error::custom(format!(
+                "expected an array of {N} numbers, got {} items",
+                v.len()
+            ))
+        })
+    }
+}
+
 /// An interval `[min, max]` with `min < max`.
 #[derive(Debug, Clone, Copy)]
 struct Interval([f64; 2]);
 
 impl<'de> Deserialize<'de> for Interval {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let [Real(lo), Real(hi)] = <[Real; 2]>::deserialize(d)?;
+        let Numbers([lo, hi]) = Numbers::<2>::deserialize(d)?;
         if lo < hi {
             Ok(Interval([lo, hi]))
         } else {
@@ -170,15 +221,56 @@ impl<'de> Deserialize<'de> for Interval {
     }
 }
 
+/// Reference speeds a file may give, m/s: from 1 m/s (slower, the rate terms `q c/2V`
+/// and the state scaling by `1/u0` grow without bound, and no aircraft is supported by
+/// its wing) to 1e4 m/s (beyond orbital speed: no atmospheric flight).
+pub(crate) const REFERENCE_SPEED_RANGE: [f64; 2] = [1.0, 1.0e4];
+
+/// A reference speed, m/s, within [`REFERENCE_SPEED_RANGE`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct ReferenceSpeed(pub(crate) f64);
+
+impl<'de> Deserialize<'de> for ReferenceSpeed {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let Real(v) = Real::deserialize(d)?;
+        let [lo, hi] = REFERENCE_SPEED_RANGE;
+        if (lo..=hi).contains(&v) {
+            Ok(ReferenceSpeed(v))
+        } else {
+            Err(D::Error::custom(format!(
+                "a reference speed must lie within {lo} to {hi} m/s, got {} m/s",
+                number(v)
+            )))
+        }
+    }
+}
+
+/// Text printed to the terminal: one line without control characters.
+#[derive(Debug, Clone, Default)]
+struct Line(String);
+
+impl<'de> Deserialize<'de> for Line {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let text = String::deserialize(d)?;
+        match text.chars().find(|c| c.is_control()) {
+            Some(c) => Err(D::Error::custom(format!(
+                "contains the control character U+{:04X}: give one line of printable text",
+                c as u32
+            ))),
+            None => Ok(Line(text)),
+        }
+    }
+}
+
 type SpanError = (Range<usize>, String);
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawAircraft {
-    name: String,
-    source: String,
+    name: Line,
+    source: Line,
     #[serde(default)]
-    description: String,
+    description: Line,
     reference: Option<RawReference>,
     mass: RawMass,
     geometry: RawGeometry,
@@ -192,7 +284,7 @@ struct RawAircraft {
 #[serde(deny_unknown_fields)]
 struct RawReference {
     altitude: Spanned<Real>,
-    speed: Positive,
+    speed: ReferenceSpeed,
     alpha: Option<Real>,
     lift_coefficient: Option<Real>,
 }
@@ -206,7 +298,7 @@ struct RawMass {
     izz: Spanned<Real>,
     ixz: Option<Spanned<Real>>,
     #[serde(default)]
-    rotor_momentum: [Real; 3],
+    rotor_momentum: Numbers<3>,
 }
 
 #[derive(Deserialize)]
@@ -258,7 +350,7 @@ enum RawLateralAxes {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawAero {
-    reference_speed: Positive,
+    reference_speed: ReferenceSpeed,
     #[serde(default)]
     lateral_axes: RawLateralAxes,
     alpha_range: Option<Spanned<Interval>>,
@@ -285,27 +377,30 @@ struct RawPropulsion {
     #[serde(default)]
     speed_exponent: Real,
     #[serde(default)]
-    position: [Real; 3],
-    direction: Option<Spanned<[Real; 3]>>,
+    position: Numbers<3>,
+    direction: Option<Spanned<Numbers<3>>>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawControls {
-    elevator: Option<Interval>,
-    aileron: Option<Interval>,
-    rudder: Option<Interval>,
+    elevator: Option<Spanned<Interval>>,
+    aileron: Option<Spanned<Interval>>,
+    rudder: Option<Spanned<Interval>>,
     throttle: Option<Spanned<Interval>>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawHandling {
-    class: Spanned<String>,
+    class: Spanned<Line>,
 }
 
 /// Control limits of a file that gives none: +-20 deg on each surface, throttle 0..1.
 const DEFAULT_SURFACE_LIMIT: f64 = 20.0 * crate::units::DEGREE;
+/// Largest control-surface deflection a file may give, rad (90 deg): beyond it a
+/// surface points forward, and a limit in degrees given by mistake is caught.
+const MAX_SURFACE_LIMIT: f64 = std::f64::consts::FRAC_PI_2;
 /// Alpha range of a derivative model whose file gives none: -10 to +20 deg.
 const DEFAULT_ALPHA_RANGE: [f64; 2] = [-10.0 * crate::units::DEGREE, 20.0 * crate::units::DEGREE];
 
@@ -343,7 +438,7 @@ impl RawAircraft {
             iyy: m.iyy.get_ref().0,
             izz: m.izz.get_ref().0,
             ixz: m.ixz.as_ref().map_or(0.0, |x| x.get_ref().0),
-            rotor_momentum: m.rotor_momentum.map(|x| x.0),
+            rotor_momentum: m.rotor_momentum.0,
         };
         if let Err((field, message)) = mass.check() {
             let span = match field {
@@ -411,7 +506,7 @@ impl RawAircraft {
                 let direction = match &p.direction {
                     None => [1.0, 0.0, 0.0],
                     Some(d) => {
-                        let v = d.get_ref().map(|x| x.0);
+                        let v = d.get_ref().0;
                         let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
                         if norm == 0.0 {
                             return Err((d.span(), "the thrust direction must not be zero".into()));
@@ -425,7 +520,7 @@ impl RawAircraft {
                     speed_exponent: p.speed_exponent.0,
                     reference_speed,
                     sea_level_density: environment.atmosphere.sea_level_density(),
-                    position: p.position.map(|x| x.0),
+                    position: p.position.0,
                     direction,
                 })
             }
@@ -443,18 +538,39 @@ impl RawAircraft {
                     None => [0.0, 1.0],
                     Some(t) => {
                         let [lo, hi] = t.get_ref().0;
-                        if lo < 0.0 {
-                            return Err((t.span(), format!(
-                                "throttle cannot go below 0 (no reverse thrust in this model), got {lo}"
-                            )));
+                        if lo < 0.0 || hi > 1.0 {
+                            return Err((
+                                t.span(),
+                                format!(
+                                "throttle limits must lie within 0..1 (0 idle, 1 full: no reverse \
+                                 thrust in this model), got [{lo}, {hi}]"
+                            ),
+                            ));
                         }
                         [lo, hi]
                     }
                 };
+                let surface_limit = |limits: &Option<Spanned<Interval>>, name: &str| match limits {
+                    None => Ok(surface),
+                    Some(l) => {
+                        let [lo, hi] = l.get_ref().0;
+                        let most = MAX_SURFACE_LIMIT;
+                        if lo < -most || hi > most {
+                            return Err((
+                                l.span(),
+                                format!(
+                                "{name} limits [{lo}, {hi}] rad must lie within +-pi/2 (90 deg): \
+                                 give radians"
+                            ),
+                            ));
+                        }
+                        Ok([lo, hi])
+                    }
+                };
                 ControlLimits {
-                    elevator: c.elevator.map_or(surface, |i| i.0),
-                    aileron: c.aileron.map_or(surface, |i| i.0),
-                    rudder: c.rudder.map_or(surface, |i| i.0),
+                    elevator: surface_limit(&c.elevator, "elevator")?,
+                    aileron: surface_limit(&c.aileron, "aileron")?,
+                    rudder: surface_limit(&c.rudder, "rudder")?,
                     throttle,
                 }
             }
@@ -484,13 +600,13 @@ impl RawAircraft {
         let class = match &self.handling {
             None => None,
             Some(h) => {
-                let class = h.class.get_ref().trim().to_uppercase();
+                let class = h.class.get_ref().0.trim().to_uppercase();
                 if !["I", "II", "III", "IV"].contains(&class.as_str()) {
                     return Err((
                         h.class.span(),
                         format!(
                             "aircraft class must be one of I, II, III, IV (MIL-F-8785C), got '{}'",
-                            h.class.get_ref()
+                            h.class.get_ref().0
                         ),
                     ));
                 }
@@ -498,9 +614,9 @@ impl RawAircraft {
             }
         };
         Ok(Aircraft {
-            name: self.name,
-            source: self.source,
-            description: self.description,
+            name: self.name.0,
+            source: self.source.0,
+            description: self.description.0,
             mass,
             geometry,
             aerodynamics,

@@ -37,58 +37,77 @@ pub struct MassProperties {
     pub rotor_momentum: Vec3<f64>,
 }
 
+/// Masses a file may give, kg: from a 1 g micro air vehicle to 1e7 kg, fifteen times
+/// the heaviest aircraft flown (An-225, 6.4e5 kg).
+pub const MASS_RANGE: [f64; 2] = [1e-3, 1e7];
+
+/// Moments of inertia a file may give, kg m^2: from 1e-9 (a gram a millimetre from its
+/// axis) to 1e12, ten thousand times a heavy transport's (about 1e8); within these
+/// products such as `Ixx Izz` and the primed derivatives stay far from overflow.
+pub const INERTIA_RANGE: [f64; 2] = [1e-9, 1e12];
+
+/// The inertia tensor is refused as not positive definite when `Ixx Izz - Ixz^2` is
+/// within this fraction of `Ixx Izz`: the primed derivatives divide by
+/// `1 - Ixz^2/(Ixx Izz)`, which rounding leaves meaningless there.
+pub const POSITIVE_DEFINITE_MARGIN: f64 = 1e-9;
+
 impl MassProperties {
     /// Why these mass properties cannot belong to a rigid body, if they cannot:
-    /// `(field, reason)`.
+    /// `(field, reason)`. The mass must lie in [`MASS_RANGE`]; the inertias as in
+    /// [`MassProperties::check_inertia`].
     pub fn check(&self) -> Result<(), (&'static str, String)> {
-        let finite = |name, value: f64| {
-            if value.is_finite() {
-                Ok(())
-            } else {
-                Err((name, format!("{value} is not a finite number")))
+        within("mass", self.mass, MASS_RANGE, "a mass", "kg")?;
+        Self::check_inertia(self.ixx, Some(self.iyy), self.izz, self.ixz)
+    }
+
+    /// Why these moments and product of inertia (kg m^2) cannot belong to a rigid body,
+    /// if they cannot: `(field, reason)`. Each moment in [`INERTIA_RANGE`]; the tensor
+    /// positive definite with [`POSITIVE_DEFINITE_MARGIN`] (`Ixz^2 < Ixx Izz`); the
+    /// triangle inequality on the diagonal where `iyy` is known.
+    pub fn check_inertia(
+        ixx: f64,
+        iyy: Option<f64>,
+        izz: f64,
+        ixz: f64,
+    ) -> Result<(), (&'static str, String)> {
+        let moments = [("ixx", Some(ixx)), ("iyy", iyy), ("izz", Some(izz))];
+        for (name, value) in moments {
+            if let Some(value) = value {
+                within(name, value, INERTIA_RANGE, "a moment of inertia", "kg m^2")?;
             }
-        };
-        for (name, value) in [
-            ("mass", self.mass),
-            ("ixx", self.ixx),
-            ("iyy", self.iyy),
-            ("izz", self.izz),
-            ("ixz", self.ixz),
-        ] {
-            finite(name, value)?;
         }
-        if self.mass <= 0.0 {
+        let hi = INERTIA_RANGE[1];
+        if !(ixz.is_finite() && ixz.abs() <= hi) {
             return Err((
-                "mass",
-                format!("mass must be positive, got {} kg", self.mass),
+                "ixz",
+                format!(
+                    "the product of inertia must lie within +-{hi:e} kg m^2, got {} kg m^2",
+                    file::number(ixz)
+                ),
             ));
         }
-        for (name, value) in [("ixx", self.ixx), ("iyy", self.iyy), ("izz", self.izz)] {
-            if value <= 0.0 {
-                return Err((
-                    name,
-                    format!("a moment of inertia must be positive, got {value} kg m^2"),
-                ));
-            }
-        }
-        if self.ixz * self.ixz >= self.ixx * self.izz {
+        let determinant = ixx * izz - ixz * ixz;
+        if determinant <= POSITIVE_DEFINITE_MARGIN * ixx * izz {
             return Err((
                 "ixz",
                 format!(
                     "the inertia tensor is not positive definite: Ixz^2 = {:.6e} must be less \
-                     than Ixx Izz = {:.6e}",
-                    self.ixz * self.ixz,
-                    self.ixx * self.izz
+                     than Ixx Izz = {:.6e} by more than rounding",
+                    ixz * ixz,
+                    ixx * izz
                 ),
             ));
         }
         // Ixx + Iyy = integral of (x^2 + y^2 + 2 z^2) dm >= Izz, and so on: the triangle
         // inequality holds for the diagonal of any real body's inertia tensor.
-        let slack = 1e-9 * (self.ixx + self.iyy + self.izz);
+        let Some(iyy) = iyy else {
+            return Ok(());
+        };
+        let slack = 1e-9 * (ixx + iyy + izz);
         for (name, a, b, c) in [
-            ("izz", self.ixx, self.iyy, self.izz),
-            ("iyy", self.ixx, self.izz, self.iyy),
-            ("ixx", self.iyy, self.izz, self.ixx),
+            ("izz", ixx, iyy, izz),
+            ("iyy", ixx, izz, iyy),
+            ("ixx", iyy, izz, ixx),
         ] {
             if a + b + slack < c {
                 return Err((
@@ -103,6 +122,27 @@ impl MassProperties {
         }
         Ok(())
     }
+}
+
+/// `value` (of `field`, `what`, in `unit`) refused unless finite, positive and in `range`.
+fn within(
+    field: &'static str,
+    value: f64,
+    [lo, hi]: [f64; 2],
+    what: &str,
+    unit: &str,
+) -> Result<(), (&'static str, String)> {
+    let shown = file::number(value);
+    let reason = if !value.is_finite() {
+        format!("{value} is not a finite number")
+    } else if value <= 0.0 {
+        format!("{what} must be positive, got {shown} {unit}")
+    } else if !(lo..=hi).contains(&value) {
+        format!("{what} must lie within {lo:e} to {hi:e} {unit}, got {shown} {unit}")
+    } else {
+        return Ok(());
+    };
+    Err((field, reason))
 }
 
 /// Reference geometry for the aerodynamic coefficients.

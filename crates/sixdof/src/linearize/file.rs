@@ -20,6 +20,11 @@
 //! [lateral]         # any of y_v y_p y_r y_da y_dr l_v l_p l_r l_da l_dr n_v n_p n_r n_da n_dr
 //! y_v = -0.056
 //! ```
+//!
+//! Refused with the file, line and key: `u0` outside 1 to 1e4 m/s (as an aircraft file's
+//! reference speed), `|theta0| >=` [`MAX_THETA0`], `g` outside [`GRAVITY_RANGE`],
+//! inertias that fail [`MassProperties::check_inertia`], `z_wdot >= 1`, and derivatives
+//! that make an entry of a model overflow.
 
 use std::path::Path;
 
@@ -27,7 +32,9 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::ledger::{DimensionalDerivatives, Reference};
-use crate::aircraft::file::{invalid, FileError, Positive, Real};
+use super::SmallDisturbanceModels;
+use crate::aircraft::file::{invalid, number, FileError, Real, ReferenceSpeed};
+use crate::aircraft::MassProperties;
 use crate::units::STANDARD_GRAVITY;
 
 #[derive(Deserialize)]
@@ -44,20 +51,26 @@ struct RawFile {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawReference {
-    u0: Positive,
-    #[serde(default)]
-    theta0: Real,
-    g: Option<Positive>,
+    u0: ReferenceSpeed,
+    theta0: Option<Spanned<Real>>,
+    g: Option<Spanned<Real>>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawInertia {
-    ixx: Positive,
-    izz: Positive,
-    iyy: Option<Positive>,
+    ixx: Spanned<Real>,
+    izz: Spanned<Real>,
+    iyy: Option<Spanned<Real>>,
     ixz: Spanned<Real>,
 }
+
+/// Gravity a file may give, m/s^2: from 0.1 (below the Moon's 1.62 and Ceres' 0.28,
+/// with margin) to 100 (four times Jupiter's 24.8). The phugoid and spiral scale with it.
+pub const GRAVITY_RANGE: [f64; 2] = [0.1, 100.0];
+
+/// The largest `|theta0|`, rad: below 90 deg, where the Euler angles are singular.
+pub const MAX_THETA0: f64 = std::f64::consts::FRAC_PI_2;
 
 #[derive(Deserialize, Default)]
 #[serde(deny_unknown_fields, default)]
@@ -102,9 +115,9 @@ struct RawLateral {
 
 /// Reads a derivatives file.
 pub fn load(path: &Path) -> Result<DimensionalDerivatives, FileError> {
-    let text = std::fs::read_to_string(path).map_err(|source| FileError::Read {
+    let text = crate::io::read_capped(path).map_err(|reason| FileError::Read {
         path: path.display().to_string(),
-        source,
+        reason,
     })?;
     parse(&text, &path.display().to_string())
 }
@@ -115,17 +128,54 @@ pub fn parse(text: &str, file: &str) -> Result<DimensionalDerivatives, FileError
         .map_err(|e| invalid(text, file, e.span().unwrap_or(0..0), e.message().trim()))?;
     let (ixx, iyy, izz, ixz) = match &raw.inertia {
         Some(i) => {
-            let ixz = i.ixz.get_ref().0;
-            if ixz * ixz >= i.ixx.0 * i.izz.0 {
-                return Err(invalid(text, file, i.ixz.span(), &format!(
-                    "the inertia tensor is not positive definite: Ixz^2 = {:.6e} must be less than Ixx Izz = {:.6e}",
-                    ixz * ixz,
-                    i.ixx.0 * i.izz.0
-                )));
+            let value = |x: &Spanned<Real>| x.get_ref().0;
+            let (ixx, iyy, izz, ixz) = (
+                value(&i.ixx),
+                i.iyy.as_ref().map(value),
+                value(&i.izz),
+                value(&i.ixz),
+            );
+            if let Err((field, message)) = MassProperties::check_inertia(ixx, iyy, izz, ixz) {
+                let span = match field {
+                    "ixx" => i.ixx.span(),
+                    "izz" => i.izz.span(),
+                    "iyy" => i.iyy.as_ref().map_or(i.ixx.span(), Spanned::span),
+                    _ => i.ixz.span(),
+                };
+                return Err(invalid(text, file, span, &message));
             }
-            (i.ixx.0, i.iyy.map_or(1.0, |x| x.0), i.izz.0, ixz)
+            // Only the ratios of Ixz to Ixx and Izz enter the models: Iyy is kept for
+            // the record, 1 where the file gives none.
+            (ixx, iyy.unwrap_or(1.0), izz, ixz)
         }
         None => (1.0, 1.0, 1.0, 0.0),
+    };
+    let theta0 = match &raw.reference.theta0 {
+        Some(t) if t.get_ref().0.abs() >= MAX_THETA0 => {
+            return Err(invalid(text, file, t.span(), &format!(
+                "theta0 = {} rad must lie within +-pi/2 (90 deg), where the Euler angles are singular: give radians",
+                number(t.get_ref().0)
+            )))
+        }
+        Some(t) => t.get_ref().0,
+        None => 0.0,
+    };
+    let g = match &raw.reference.g {
+        Some(g) if !(GRAVITY_RANGE[0]..=GRAVITY_RANGE[1]).contains(&g.get_ref().0) => {
+            return Err(invalid(
+                text,
+                file,
+                g.span(),
+                &format!(
+                    "g = {} m/s^2 must lie within {} to {} m/s^2",
+                    g.get_ref().0,
+                    GRAVITY_RANGE[0],
+                    GRAVITY_RANGE[1]
+                ),
+            ))
+        }
+        Some(g) => g.get_ref().0,
+        None => STANDARD_GRAVITY,
     };
     let lo = &raw.longitudinal;
     let z_wdot = match &lo.z_wdot {
@@ -144,7 +194,7 @@ pub fn parse(text: &str, file: &str) -> Result<DimensionalDerivatives, FileError
         None => 0.0,
     };
     let la = &raw.lateral;
-    Ok(DimensionalDerivatives {
+    let derivatives = DimensionalDerivatives {
         x_u: lo.x_u.0,
         x_w: lo.x_w.0,
         x_de: lo.x_de.0,
@@ -180,12 +230,28 @@ pub fn parse(text: &str, file: &str) -> Result<DimensionalDerivatives, FileError
         x_wdot: 0.0,
         reference: Reference {
             u0: raw.reference.u0.0,
-            theta0: raw.reference.theta0.0,
-            g: raw.reference.g.map_or(STANDARD_GRAVITY, |g| g.0),
+            theta0,
+            g,
             ixx,
             iyy,
             izz,
             ixz,
         },
-    })
+    };
+    // Finite derivatives can still overflow the models' products and quotients.
+    for m in SmallDisturbanceModels::assemble(&derivatives).all() {
+        if let Some(x) = m.a.iter().chain(m.b.iter()).find(|x| !x.is_finite()) {
+            let section = if m.name.starts_with("longitudinal") {
+                "[longitudinal]"
+            } else {
+                "[lateral]"
+            };
+            let at = text.find(section).unwrap_or(0);
+            return Err(invalid(text, file, at..at, &format!(
+                "the derivatives make an entry of the {} model {x}: they are far beyond any aircraft's",
+                m.name
+            )));
+        }
+    }
+    Ok(derivatives)
 }

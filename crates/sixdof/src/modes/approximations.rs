@@ -72,6 +72,9 @@ pub struct Approximation {
     pub natural_frequency: Option<f64>,
     /// The quadratic's damping ratio, where its roots are a pair.
     pub damping_ratio: Option<f64>,
+    /// Why the approximation has no roots, where it has none: the derivatives it needs
+    /// are zero (a missing `pitch` or `yaw` table), or its formula divides by zero.
+    pub unavailable: Option<String>,
 }
 
 /// Roots of `s^2 + b s + c = 0`: one (im > 0) for a pair, two real ones ascending
@@ -118,19 +121,54 @@ pub fn approximations(d: &DimensionalDerivatives, exact: &[Mode]) -> Vec<Approxi
     let (n_b, n_p, n_r) = (u0 * np(d.l_v, d.n_v), np(d.l_p, d.n_p), np(d.l_r, d.n_r));
     let y_b = u0 * d.y_v;
 
+    // What each approximation needs, where it is missing.
+    let no_pitch = (d.m_w == 0.0 && d.m_q == 0.0 && d.m_wdot == 0.0).then(|| {
+        "needs the pitching-moment derivatives M_w, M_q, M_w' (the pitch table), which are \
+         all zero"
+            .to_string()
+    });
+    let no_yaw = (d.n_v == 0.0 && d.n_p == 0.0 && d.n_r == 0.0).then(|| {
+        "needs the yawing-moment derivatives N_v, N_p, N_r (the yaw table), which are all zero"
+            .to_string()
+    });
+    let zero = |what: &str| format!("{what} is zero: the formula has no root");
+
     let mut out = Vec::new();
-    let mut push = |name, kind, model, formula, source, (roots, wn, zeta): (Vec<Complex>, _, _)| {
-        out.push(Approximation {
-            name,
-            kind,
-            model,
-            formula,
-            source,
-            roots: compare(&roots, kind, model, exact),
-            natural_frequency: wn,
-            damping_ratio: zeta,
-        })
-    };
+    let mut push =
+        |name,
+         kind,
+         model,
+         formula,
+         source,
+         missing: Option<String>,
+         (roots, wn, zeta): (Vec<Complex>, Option<f64>, Option<f64>)| {
+            let finite = roots.iter().all(|r| r.re.is_finite() && r.im.is_finite())
+                && wn.is_none_or(f64::is_finite)
+                && zeta.is_none_or(f64::is_finite);
+            let unavailable = missing.or_else(|| {
+                (!finite).then(|| {
+                    "the formula gives a root that is not a finite number (a derivative too \
+                 large for it)"
+                        .to_string()
+                })
+            });
+            let available = unavailable.is_none();
+            out.push(Approximation {
+                name,
+                kind,
+                model,
+                formula,
+                source,
+                roots: if available {
+                    compare(&roots, kind, model, exact)
+                } else {
+                    Vec::new()
+                },
+                natural_frequency: wn.filter(|_| available),
+                damping_ratio: zeta.filter(|_| available),
+                unavailable,
+            })
+        };
 
     push(
         "short_period",
@@ -138,6 +176,7 @@ pub fn approximations(d: &DimensionalDerivatives, exact: &[Mode]) -> Vec<Approxi
         "longitudinal",
         "s^2 - (Z_alpha/u0 + M_q + M_alpha') s + (Z_alpha M_q/u0 - M_alpha) = 0",
         NELSON,
+        no_pitch.clone(),
         quadratic(-(z_a / u0 + d.m_q + m_ad), z_a * d.m_q / u0 - m_a),
     );
     push(
@@ -146,6 +185,7 @@ pub fn approximations(d: &DimensionalDerivatives, exact: &[Mode]) -> Vec<Approxi
         "longitudinal",
         "omega^2 = -g Z_u/u0, zeta = -X_u/(2 omega)",
         ETKIN_NELSON,
+        (d.z_u == 0.0).then(|| zero("Z_u (the normal force's speed derivative)")),
         quadratic(-d.x_u, -g * d.z_u / u0),
     );
     let den = z_a * d.m_q - u0 * m_a;
@@ -158,6 +198,7 @@ pub fn approximations(d: &DimensionalDerivatives, exact: &[Mode]) -> Vec<Approxi
         "s^2 - (X_u + X_alpha c_alpha) s + g c_theta = 0, c_alpha = (u0 M_u - Z_u M_q)/D, \
          c_theta = (M_alpha Z_u - Z_alpha M_u)/D, D = Z_alpha M_q - u0 M_alpha",
         MCRUER,
+        no_pitch.or_else(|| (den == 0.0).then(|| zero("D = Z_alpha M_q - u0 M_alpha"))),
         quadratic(-(d.x_u + x_a * c_alpha), g * c_theta),
     );
     push(
@@ -166,6 +207,7 @@ pub fn approximations(d: &DimensionalDerivatives, exact: &[Mode]) -> Vec<Approxi
         "lateral",
         "lambda = L'_p",
         NELSON,
+        (l_p == 0.0).then(|| zero("L'_p (the roll damping of the roll table)")),
         (vec![Complex::new(l_p, 0.0)], None, None),
     );
     push(
@@ -174,6 +216,9 @@ pub fn approximations(d: &DimensionalDerivatives, exact: &[Mode]) -> Vec<Approxi
         "lateral",
         "lambda = -(g/u0) (L'_beta N'_r - L'_r N'_beta) / (L'_beta N'_p - L'_p N'_beta)",
         MCRUER,
+        no_yaw.clone().or_else(|| {
+            (l_b * n_p - l_p * n_b == 0.0).then(|| zero("L'_beta N'_p - L'_p N'_beta"))
+        }),
         (
             vec![Complex::new(
                 -(g / u0) * (l_b * n_r - l_r * n_b) / (l_b * n_p - l_p * n_b),
@@ -189,6 +234,7 @@ pub fn approximations(d: &DimensionalDerivatives, exact: &[Mode]) -> Vec<Approxi
         "lateral",
         "s^2 - (Y_beta/u0 + N'_r) s + (Y_beta N'_r - N'_beta Y_r + u0 N'_beta)/u0 = 0",
         NELSON,
+        no_yaw.clone(),
         quadratic(-(y_b / u0 + n_r), (y_b * n_r - n_b * d.y_r + u0 * n_b) / u0),
     );
     // The [beta, p, r] block of the lateral_beta model: phi (and gravity) removed.
@@ -220,6 +266,7 @@ pub fn approximations(d: &DimensionalDerivatives, exact: &[Mode]) -> Vec<Approxi
         "lateral",
         "the oscillatory roots of the [beta, p, r] block of the lateral_beta model",
         MCRUER,
+        no_yaw,
         (dutch, wn, zeta),
     );
     out

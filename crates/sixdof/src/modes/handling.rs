@@ -225,13 +225,18 @@ pub struct HandlingQualities {
 }
 
 impl HandlingQualities {
-    /// The worst Level of all criteria (Level 1 if there are none).
+    /// The worst Level of all criteria (Level 1 if there are none: see [`Self::rated`]).
     pub fn level(&self) -> Level {
         self.criteria
             .iter()
             .map(|c| c.level)
             .max()
             .unwrap_or(Level::One)
+    }
+
+    /// True if at least one criterion was rated, so that [`Self::level`] means something.
+    pub fn rated(&self) -> bool {
+        !self.criteria.is_empty()
     }
 }
 
@@ -675,11 +680,24 @@ pub fn evaluate(
         notes.push("no spiral mode: its criterion is not rated".into());
     }
 
+    // A value that is not a finite number (a mode near the floating-point range) is
+    // unavailable, never rated: NaN fails every comparison and would land in a Level.
+    let (criteria, unavailable): (Vec<Criterion>, Vec<Criterion>) = criteria
+        .into_iter()
+        .partition(|c| c.value.is_none_or(f64::is_finite));
+    for c in unavailable {
+        notes.push(format!(
+            "{} ({}): unavailable: its value {} is not a finite number",
+            c.name,
+            c.mode,
+            c.value.unwrap_or(f64::NAN)
+        ));
+    }
     HandlingQualities {
         class,
         category,
         n_alpha,
-        cap,
+        cap: cap.filter(|c| c.is_finite()),
         criteria,
         notes,
     }

@@ -43,11 +43,15 @@ use crate::linearize::{
 pub type Complex = num_complex::Complex64;
 
 /// Eigenvalues of a real square matrix (faer's general eigensolver), sorted by real part
-/// then imaginary part.
+/// then imaginary part; all NaN if an entry is not finite or the solver fails (the
+/// solver is not given a non-finite matrix).
 pub fn eigenvalues(a: &DMatrix<f64>) -> Vec<Complex> {
     let n = a.nrows();
     if n == 0 {
         return Vec::new();
+    }
+    if a.iter().any(|x| !x.is_finite()) {
+        return vec![Complex::new(f64::NAN, f64::NAN); n];
     }
     let m = faer::Mat::<f64>::from_fn(n, n, |i, j| a[(i, j)]);
     let mut values: Vec<Complex> = match m.eigenvalues() {
@@ -106,10 +110,11 @@ pub enum ModesError {
         #[source]
         source: EigenError,
     },
-    /// The reference speed or gravity that scales the states is not positive and finite.
+    /// The reference speed or gravity that scales the states is not positive and finite,
+    /// or scales the state matrix beyond the floating-point range.
     #[error(
         "model {model}: the reference speed ({speed} m/s) and gravity ({gravity} m/s^2) \
-         must be positive and finite"
+         must be positive, finite and scale the state matrix to finite numbers"
     )]
     Reference {
         /// The model's name.
@@ -118,6 +123,17 @@ pub enum ModesError {
         speed: f64,
         /// Gravity, m/s^2.
         gravity: f64,
+    },
+    /// The eigen-decomposition gave a figure that is not a finite number (a matrix with
+    /// entries near the floating-point range).
+    #[error("model {model}: the {figure} ({value}) is not a finite number")]
+    NotFinite {
+        /// The model's name.
+        model: String,
+        /// The figure and its mode: `period of phugoid`, ...
+        figure: String,
+        /// Its value.
+        value: f64,
     },
 }
 
@@ -481,25 +497,11 @@ pub fn analyze_model(
     speed: f64,
     gravity: f64,
 ) -> Result<ModalAnalysis, ModesError> {
-    if !(speed.is_finite() && speed > 0.0 && gravity.is_finite() && gravity > 0.0) {
-        return Err(ModesError::Reference {
-            model: model.name.clone(),
-            speed,
-            gravity,
-        });
-    }
     let eigen_error = |source| ModesError::Eigen {
         model: model.name.clone(),
         source,
     };
     let n = model.states.len();
-    let scale: Vec<f64> = model
-        .states
-        .iter()
-        .map(|s| identify::scale(s, speed, gravity))
-        .collect();
-    // A' = D A D^-1: the model in scaled states.
-    let a = DMatrix::from_fn(n, n, |r, c| scale[r] * model.a[(r, c)] / scale[c]);
     if let Some((r, c)) = (0..n)
         .flat_map(|r| (0..n).map(move |c| (r, c)))
         .find(|&(r, c)| !model.a[(r, c)].is_finite())
@@ -509,6 +511,27 @@ pub fn analyze_model(
             column: c,
             value: model.a[(r, c)],
         }));
+    }
+    let scale: Vec<f64> = model
+        .states
+        .iter()
+        .map(|s| identify::scale(s, speed, gravity))
+        .collect();
+    // A' = D A D^-1: the model in scaled states.
+    let a = DMatrix::from_fn(n, n, |r, c| scale[r] * model.a[(r, c)] / scale[c]);
+    let scales_finite = scale.iter().all(|s| s.is_finite() && *s > 0.0);
+    if !(speed.is_finite()
+        && speed > 0.0
+        && gravity.is_finite()
+        && gravity > 0.0
+        && scales_finite
+        && a.iter().all(|x| x.is_finite()))
+    {
+        return Err(ModesError::Reference {
+            model: model.name.clone(),
+            speed,
+            gravity,
+        });
     }
     let ignorable = identify::ignorable_states(&a);
     let core: Vec<usize> = (0..n).filter(|&i| !ignorable[i]).collect();
@@ -575,6 +598,9 @@ pub fn analyze_model(
             mode(model, &scale, &ignorable, c, named, neutral)
         })
         .collect();
+    for m in &modes {
+        finite_figures(m)?;
+    }
     for m in modes.iter().filter(|m| m.near_defective) {
         notes.push(format!(
             "{}: its eigenvector is nearly parallel to another mode's (a nearly repeated \
@@ -589,6 +615,40 @@ pub fn analyze_model(
         identified: identification.identified,
         notes,
     })
+}
+
+/// Refuses a mode with a figure that is not a finite number (a matrix near the
+/// floating-point range: an eigenvalue near overflow, a period near division by zero).
+fn finite_figures(m: &Mode) -> Result<(), ModesError> {
+    let figures = [
+        ("eigenvalue", Some(m.eigenvalue.re)),
+        ("eigenvalue", Some(m.eigenvalue.im)),
+        ("natural frequency", m.natural_frequency),
+        ("damping ratio", m.damping_ratio),
+        ("damped frequency", m.damped_frequency),
+        ("period", m.period),
+        ("time constant", m.time_constant),
+        ("time to half", m.time_to_half),
+        ("time to double", m.time_to_double),
+        ("cycles to half", m.cycles_to_half),
+        ("cycles to double", m.cycles_to_double),
+    ]
+    .into_iter()
+    .filter_map(|(name, x)| x.map(|x| (name.to_string(), x)));
+    let shape = m.shape.iter().flat_map(|c| {
+        [
+            (format!("shape of {}", c.state), c.magnitude),
+            (format!("shape phase of {}", c.state), c.phase),
+        ]
+    });
+    match figures.chain(shape).find(|(_, x)| !x.is_finite()) {
+        Some((figure, value)) => Err(ModesError::NotFinite {
+            model: m.model.clone(),
+            figure: format!("{figure} of {}", m.name),
+            value,
+        }),
+        None => Ok(()),
+    }
 }
 
 /// `(mu I - A) x = b`, by LU, or by the pseudo-inverse where `mu` is an eigenvalue of `A`.

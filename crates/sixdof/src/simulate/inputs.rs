@@ -304,8 +304,9 @@ fn read_table(path: &Path) -> Result<Vec<(f64, f64)>, String> {
         .has_headers(false)
         .comment(Some(b'#'))
         .trim(csv::Trim::All)
-        .from_path(path)
-        .map_err(|e| format!("cannot read {name}: {e}"))?;
+        .from_reader(std::io::Cursor::new(
+            crate::io::read_capped(path).map_err(|e| format!("cannot read {name}: {e}"))?,
+        ));
     let mut points: Vec<(f64, f64)> = Vec::new();
     for (i, record) in reader.records().enumerate() {
         let record = record.map_err(|e| format!("{name}: {e}"))?;

@@ -6,6 +6,7 @@ mod files;
 mod frames;
 mod linearize;
 mod modes;
+mod mutation;
 mod response;
 mod simulation;
 mod sweep;
