@@ -16,8 +16,8 @@ use sixdof::trim::{trim, Condition, TrimError, TrimPoint, TrimSpec};
 
 use super::linearize::ETKIN_747;
 
-/// Cases per source text: 4 sources, a few seconds in the test profile in all.
-const CASES: usize = 600;
+/// Cases per source text: 4 sources, 6000 mutants, a few seconds in the test profile.
+const CASES: usize = 1500;
 
 /// The trim's cap: seven starts (a warm one and six cold) of at most 100
 /// Levenberg-Marquardt iterations each (`trim.rs`).
