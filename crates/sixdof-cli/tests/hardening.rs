@@ -61,7 +61,10 @@ fn refused(path: &std::path::Path, parts: &[&str]) {
 
 /// `sixdof modes --derivatives FILE` must fail with stderr containing every part.
 fn derivatives_refused(text: &str, parts: &[&str]) {
-    let path = temp("derivatives.toml");
+    // Tests run in parallel: a file of its own for each call.
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let k = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let path = temp(&format!("derivatives-{k}.toml"));
     std::fs::write(&path, text).unwrap();
     let out = sixdof()
         .args(["modes", "--derivatives"])
@@ -151,7 +154,19 @@ fn an_array_with_extra_or_missing_items_is_refused() {
         "alpha_range = [-0.20, 0.14]",
         "alpha_range = [-0.2, 0.14, \"junk\"]",
     );
-    let line = line_of(&path, "alpha_range");
+    let line = line_of(&path, "alpha_range =");
+    refused(
+        &path,
+        &[
+            &format!("extra.toml:{line}: aero.alpha_range:"),
+            "invalid type: string \"junk\", expected f64",
+        ],
+    );
+    let path = navion_with(
+        "extra.toml",
+        "alpha_range = [-0.20, 0.14]",
+        "alpha_range = [-0.2, 0.14, 0.3]",
+    );
     refused(
         &path,
         &[
@@ -262,18 +277,18 @@ fn a_derivatives_file_gets_the_rigid_body_checks() {
     // Izz larger than Ixx + Iyy: no rigid body.
     derivatives_refused(
         &DERIVATIVES.replace("izz = 6.73e7", "izz = 9.0e7"),
-        &["derivatives.toml:7: inertia.izz:", "sum of the other two"],
+        &[".toml:7: inertia.izz:", "sum of the other two"],
     );
     // Inertias near the floating-point range make the primed derivatives NaN.
     derivatives_refused(
         &DERIVATIVES
             .replace("ixx = 2.47e7", "ixx = 1e300")
             .replace("izz = 6.73e7", "izz = 1e300"),
-        &["derivatives.toml:5: inertia.ixx:", "must lie within"],
+        &[".toml:5: inertia.ixx:", "must lie within"],
     );
     derivatives_refused(
-        &DERIVATIVES.replace("ixz = -2.12e6", "ixz = -4.0771e7"),
-        &["derivatives.toml:8: inertia.ixz:", "not positive definite"],
+        &DERIVATIVES.replace("ixz = -2.12e6", "ixz = -4.08e7"),
+        &[".toml:8: inertia.ixz:", "not positive definite"],
     );
 }
 
@@ -282,28 +297,59 @@ fn a_derivatives_file_reference_is_bounded_by_physics() {
     // A subnormal reference speed used to spin the eigensolver forever.
     derivatives_refused(
         &DERIVATIVES.replace("u0 = 235.9", "u0 = 5e-324"),
-        &["derivatives.toml:2: reference.u0:", "within 1 to 10000 m/s"],
+        &[".toml:2: reference.u0:", "within 1 to 10000 m/s"],
     );
     derivatives_refused(
         &DERIVATIVES.replace("u0 = 235.9", "u0 = 235.9\ntheta0 = 2.0"),
-        &["derivatives.toml:3: reference.theta0:", "+-pi/2"],
+        &[".toml:3: reference.theta0:", "+-pi/2"],
     );
     derivatives_refused(
         &DERIVATIVES.replace("u0 = 235.9", "u0 = 235.9\ng = 1e300"),
-        &["derivatives.toml:3: reference.g:", "must lie within"],
+        &[".toml:3: reference.g:", "must lie within"],
     );
 }
 
 #[test]
 fn an_approximation_without_its_data_says_why_instead_of_printing_nan() {
-    // No yaw data: the spiral and Dutch roll approximations have nothing to work with.
-    let text: String = DERIVATIVES
+    // The Navion without its yaw table: no spiral or Dutch roll approximation can be made.
+    let text: String = navion()
         .lines()
-        .filter(|l| !l.starts_with("n_"))
+        .filter(|l| !l.starts_with("yaw "))
         .map(|l| format!("{l}\n"))
         .collect();
     let path = temp("noyaw.toml");
     std::fs::write(&path, text).unwrap();
-    let doc = json_of(&["analyze", "--json", "--derivatives"], &path);
-    let _ = doc;
+    let doc = json_of(&["analyze", "--json", "--aircraft"], &path);
+    let approximation = |name: &str| {
+        doc["approximations"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|a| a["name"] == name)
+            .unwrap_or_else(|| panic!("no {name}"))
+            .clone()
+    };
+    for name in ["spiral", "dutch_roll_2dof", "dutch_roll_3dof"] {
+        let a = approximation(name);
+        assert!(
+            a["unavailable"]
+                .as_str()
+                .unwrap()
+                .contains("(the yaw table)"),
+            "{a}"
+        );
+        assert!(a["roots"].as_array().unwrap().is_empty(), "{a}");
+    }
+    // The roll and pitch data are there: those approximations are made.
+    assert!(approximation("roll")["unavailable"].is_null());
+    assert!(approximation("short_period")["unavailable"].is_null());
+    // The table says so in words.
+    sixdof()
+        .args(["analyze", "--aircraft"])
+        .arg(&path)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains(
+            "spiral                     unavailable: needs the yawing-moment derivatives",
+        ));
 }

@@ -397,6 +397,19 @@ pub fn evaluate(
     let mut notes = Vec::new();
     let mut cap = None;
     use Category::{A, B, C};
+    // A mode whose eigenvalue is not finite (or whose |lambda|^2 overflows) is not
+    // rated: every comparison with NaN is false, which would give it a Level by accident.
+    let (modes, broken): (Vec<Mode>, Vec<Mode>) = modes
+        .iter()
+        .cloned()
+        .partition(|m| m.eigenvalue.norm_sqr().is_finite());
+    for m in &broken {
+        notes.push(format!(
+            "{} ({}): unavailable: its eigenvalue {} is not finite or too large to rate",
+            m.name, m.model, m.eigenvalue
+        ));
+    }
+    let modes = modes.as_slice();
 
     // Short period (3.2.2.1).
     let sp = roots(modes, ModeKind::ShortPeriod);
@@ -466,8 +479,8 @@ pub fn evaluate(
                 ));
             } else {
                 notes.push(format!(
-                    "n/alpha = {n_alpha} g/rad is not positive: the short-period frequency \
-                     (CAP) is not rated"
+                    "n/alpha = {n_alpha} g/rad is not a positive finite number: the \
+                     short-period frequency (CAP) is not rated"
                 ));
             }
         }
@@ -715,6 +728,63 @@ mod tests {
         assert_eq!(AircraftClass::parse("V"), None);
         assert_eq!(Category::parse("b"), Some(Category::B));
         assert_eq!(Category::parse("D"), None);
+    }
+
+    fn oscillatory(kind: ModeKind, name: &str, re: f64, im: f64) -> Mode {
+        let lambda = super::super::Complex::new(re, im);
+        Mode {
+            name: name.into(),
+            kind,
+            model: "test".into(),
+            eigenvalue: lambda,
+            oscillatory: true,
+            split: false,
+            natural_frequency: Some(lambda.norm()),
+            damping_ratio: Some(-re / lambda.norm()),
+            damped_frequency: Some(im),
+            period: Some(std::f64::consts::TAU / im),
+            time_constant: None,
+            time_to_half: None,
+            time_to_double: None,
+            cycles_to_half: None,
+            cycles_to_double: None,
+            shape: vec![],
+            shape_reference: "theta".into(),
+            near_defective: false,
+        }
+    }
+
+    #[test]
+    fn a_mode_or_a_value_that_is_not_finite_is_unavailable_never_rated() {
+        // A NaN short period: before, `wn^2 > 0` failed and it was rated as divergent.
+        let nan = oscillatory(ModeKind::ShortPeriod, "short_period", f64::NAN, 2.0);
+        let hq = evaluate(&[nan], 5.0, AircraftClass::I, Category::B);
+        assert!(!hq.rated(), "{hq:?}");
+        assert!(hq
+            .notes
+            .iter()
+            .any(|n| n.contains("short_period (test): unavailable")));
+        // A finite eigenvalue whose |lambda|^2 overflows.
+        let huge = oscillatory(ModeKind::ShortPeriod, "short_period", -1e200, 1e200);
+        let hq = evaluate(&[huge], 5.0, AircraftClass::I, Category::B);
+        assert!(!hq.rated(), "{hq:?}");
+        // A CAP = omega^2 / (n/alpha) that overflows (n/alpha near zero) is unavailable;
+        // the damping (zeta = 0.6: 0.30 <= zeta <= 2.00, Level 1) is still rated.
+        let sp = oscillatory(ModeKind::ShortPeriod, "short_period", -1.2, 1.6);
+        let hq = evaluate(&[sp], 1e-320, AircraftClass::I, Category::B);
+        assert_eq!(hq.cap, None);
+        let damping = hq
+            .criteria
+            .iter()
+            .find(|c| c.name == "short_period_damping");
+        assert_eq!(damping.map(|c| c.level), Some(Level::One));
+        assert!(hq.criteria.iter().all(|c| c.name != "short_period_cap"));
+        assert!(hq.notes.iter().any(|n| n.starts_with("short_period_cap")));
+        // A sound phugoid beside it is still rated: zeta = 0.1 >= 0.04 is Level 1.
+        let phugoid = oscillatory(ModeKind::Phugoid, "phugoid", -0.02, 0.2);
+        let hq = evaluate(&[phugoid], 5.0, AircraftClass::I, Category::B);
+        assert!(hq.rated());
+        assert_eq!(hq.level(), Level::One);
     }
 
     #[test]

@@ -236,15 +236,34 @@ fn shifted(a: &DMatrix<f64>, mu: Complex) -> DMatrix<Complex> {
     })
 }
 
+/// Iterations nalgebra's SVD may take: without a cap it never stops on a matrix holding
+/// NaN (a subnormal reference speed once hung `modes` this way); a finite 20 x 20 matrix
+/// converges in a few dozen.
+const SVD_ITERATION_CAP: usize = 10_000;
+
+/// The SVD of `m` (with `U` if `with_u`, always `V^T`), or `None` if `m` is not finite or
+/// the iteration reaches [`SVD_ITERATION_CAP`].
+fn capped_svd(
+    m: DMatrix<Complex>,
+    with_u: bool,
+) -> Option<nalgebra::linalg::SVD<Complex, nalgebra::Dyn, nalgebra::Dyn>> {
+    if m.iter().any(|c| !(c.re.is_finite() && c.im.is_finite())) {
+        return None;
+    }
+    m.try_svd(with_u, true, f64::EPSILON, SVD_ITERATION_CAP)
+}
+
 /// The right singular vector of `A - mu I` with the smallest singular value: the
 /// eigenvector when faer's is unusable.
 fn null_vector(a: &DMatrix<f64>, mu: Complex) -> Vec<Complex> {
     let n = a.nrows();
-    let svd = shifted(a, mu).svd(false, true);
     let fallback = || {
         let mut e = vec![Complex::new(0.0, 0.0); n];
         e[0] = Complex::new(1.0, 0.0);
         e
+    };
+    let Some(svd) = capped_svd(shifted(a, mu), false) else {
+        return fallback();
     };
     let Some(v_t) = svd.v_t else {
         return fallback();
@@ -258,7 +277,7 @@ fn null_vector(a: &DMatrix<f64>, mu: Complex) -> Vec<Complex> {
 
 /// The minimum-norm solution of `(A - mu I) x = b`, normalized.
 fn chain_step(a: &DMatrix<f64>, mu: Complex, b: &[Complex]) -> Option<Vec<Complex>> {
-    let svd = shifted(a, mu).svd(true, true);
+    let svd = capped_svd(shifted(a, mu), true)?;
     let largest = svd.singular_values.iter().fold(0.0f64, |m, s| m.max(*s));
     let pinv = svd.pseudo_inverse(PSEUDO_INVERSE_CUTOFF * largest).ok()?;
     let x = pinv * nalgebra::DVector::from_column_slice(b);
@@ -664,7 +683,9 @@ fn solve_shifted(a: &DMatrix<f64>, mu: Complex, b: &[Complex]) -> Vec<Complex> {
             return x.as_slice().to_vec();
         }
     }
-    let svd = m.svd(true, true);
+    let Some(svd) = capped_svd(m, true) else {
+        return vec![Complex::new(0.0, 0.0); n];
+    };
     let largest = svd.singular_values.iter().fold(0.0f64, |s, v| s.max(*v));
     match svd.pseudo_inverse(PSEUDO_INVERSE_CUTOFF * largest.max(f64::MIN_POSITIVE)) {
         Ok(p) => (p * rhs).as_slice().to_vec(),
@@ -851,6 +872,36 @@ mod tests {
         let a = DMatrix::from_row_slice(2, 2, &[-2.0, 0.0, 0.0, -2.0]);
         let pairs = eigen(&a).unwrap();
         assert!(pairs.iter().all(|p| !p.near_defective && !p.generalized));
+    }
+
+    #[test]
+    fn a_subnormal_reference_speed_is_an_error_not_a_hang() {
+        // [u, w, q, theta] scaled by 1/u0 = inf: NaN rows, which once sent nalgebra's
+        // uncapped SVD into an endless loop.
+        let states = ["u", "w", "q", "theta"].map(String::from).to_vec();
+        let model = LinearModel {
+            name: "longitudinal".into(),
+            states: states.clone(),
+            state_units: states.clone(),
+            inputs: vec![],
+            input_units: vec![],
+            a: DMatrix::from_row_slice(
+                4,
+                4,
+                &[
+                    -0.0069, 0.0, 0.0, -9.8, 0.0, -0.313, 1e-310, 0.0, 0.0, -0.0035, -0.428, 0.0,
+                    0.0, 0.0, 1.0, 0.0,
+                ],
+            ),
+            b: DMatrix::zeros(4, 0),
+        };
+        assert!(matches!(
+            analyze_model(&model, 1e-310, 9.8),
+            Err(ModesError::Reference { .. })
+        ));
+        assert!(analyze_model(&model, 1.0, 9.8).is_ok());
+        let nan = DMatrix::from_element(2, 2, Complex::new(f64::NAN, 0.0));
+        assert!(capped_svd(nan, true).is_none());
     }
 
     #[test]
