@@ -43,11 +43,15 @@ use crate::linearize::{
 pub type Complex = num_complex::Complex64;
 
 /// Eigenvalues of a real square matrix (faer's general eigensolver), sorted by real part
-/// then imaginary part.
+/// then imaginary part; all NaN if an entry is not finite or the solver fails (the
+/// solver is not given a non-finite matrix).
 pub fn eigenvalues(a: &DMatrix<f64>) -> Vec<Complex> {
     let n = a.nrows();
     if n == 0 {
         return Vec::new();
+    }
+    if a.iter().any(|x| !x.is_finite()) {
+        return vec![Complex::new(f64::NAN, f64::NAN); n];
     }
     let m = faer::Mat::<f64>::from_fn(n, n, |i, j| a[(i, j)]);
     let mut values: Vec<Complex> = match m.eigenvalues() {
@@ -106,10 +110,11 @@ pub enum ModesError {
         #[source]
         source: EigenError,
     },
-    /// The reference speed or gravity that scales the states is not positive and finite.
+    /// The reference speed or gravity that scales the states is not positive and finite,
+    /// or scales the state matrix beyond the floating-point range.
     #[error(
         "model {model}: the reference speed ({speed} m/s) and gravity ({gravity} m/s^2) \
-         must be positive and finite"
+         must be positive, finite and scale the state matrix to finite numbers"
     )]
     Reference {
         /// The model's name.
@@ -118,6 +123,17 @@ pub enum ModesError {
         speed: f64,
         /// Gravity, m/s^2.
         gravity: f64,
+    },
+    /// The eigen-decomposition gave a figure that is not a finite number (a matrix with
+    /// entries near the floating-point range).
+    #[error("model {model}: the {figure} ({value}) is not a finite number")]
+    NotFinite {
+        /// The model's name.
+        model: String,
+        /// The figure and its mode: `period of phugoid`, ...
+        figure: String,
+        /// Its value.
+        value: f64,
     },
 }
 
@@ -220,15 +236,34 @@ fn shifted(a: &DMatrix<f64>, mu: Complex) -> DMatrix<Complex> {
     })
 }
 
+/// Iterations nalgebra's SVD may take: without a cap it never stops on a matrix holding
+/// NaN (a subnormal reference speed once hung `modes` this way); a finite 20 x 20 matrix
+/// converges in a few dozen.
+const SVD_ITERATION_CAP: usize = 10_000;
+
+/// The SVD of `m` (with `U` if `with_u`, always `V^T`), or `None` if `m` is not finite or
+/// the iteration reaches [`SVD_ITERATION_CAP`].
+fn capped_svd(
+    m: DMatrix<Complex>,
+    with_u: bool,
+) -> Option<nalgebra::linalg::SVD<Complex, nalgebra::Dyn, nalgebra::Dyn>> {
+    if m.iter().any(|c| !(c.re.is_finite() && c.im.is_finite())) {
+        return None;
+    }
+    m.try_svd(with_u, true, f64::EPSILON, SVD_ITERATION_CAP)
+}
+
 /// The right singular vector of `A - mu I` with the smallest singular value: the
 /// eigenvector when faer's is unusable.
 fn null_vector(a: &DMatrix<f64>, mu: Complex) -> Vec<Complex> {
     let n = a.nrows();
-    let svd = shifted(a, mu).svd(false, true);
     let fallback = || {
         let mut e = vec![Complex::new(0.0, 0.0); n];
         e[0] = Complex::new(1.0, 0.0);
         e
+    };
+    let Some(svd) = capped_svd(shifted(a, mu), false) else {
+        return fallback();
     };
     let Some(v_t) = svd.v_t else {
         return fallback();
@@ -242,7 +277,7 @@ fn null_vector(a: &DMatrix<f64>, mu: Complex) -> Vec<Complex> {
 
 /// The minimum-norm solution of `(A - mu I) x = b`, normalized.
 fn chain_step(a: &DMatrix<f64>, mu: Complex, b: &[Complex]) -> Option<Vec<Complex>> {
-    let svd = shifted(a, mu).svd(true, true);
+    let svd = capped_svd(shifted(a, mu), true)?;
     let largest = svd.singular_values.iter().fold(0.0f64, |m, s| m.max(*s));
     let pinv = svd.pseudo_inverse(PSEUDO_INVERSE_CUTOFF * largest).ok()?;
     let x = pinv * nalgebra::DVector::from_column_slice(b);
@@ -481,25 +516,11 @@ pub fn analyze_model(
     speed: f64,
     gravity: f64,
 ) -> Result<ModalAnalysis, ModesError> {
-    if !(speed.is_finite() && speed > 0.0 && gravity.is_finite() && gravity > 0.0) {
-        return Err(ModesError::Reference {
-            model: model.name.clone(),
-            speed,
-            gravity,
-        });
-    }
     let eigen_error = |source| ModesError::Eigen {
         model: model.name.clone(),
         source,
     };
     let n = model.states.len();
-    let scale: Vec<f64> = model
-        .states
-        .iter()
-        .map(|s| identify::scale(s, speed, gravity))
-        .collect();
-    // A' = D A D^-1: the model in scaled states.
-    let a = DMatrix::from_fn(n, n, |r, c| scale[r] * model.a[(r, c)] / scale[c]);
     if let Some((r, c)) = (0..n)
         .flat_map(|r| (0..n).map(move |c| (r, c)))
         .find(|&(r, c)| !model.a[(r, c)].is_finite())
@@ -509,6 +530,27 @@ pub fn analyze_model(
             column: c,
             value: model.a[(r, c)],
         }));
+    }
+    let scale: Vec<f64> = model
+        .states
+        .iter()
+        .map(|s| identify::scale(s, speed, gravity))
+        .collect();
+    // A' = D A D^-1: the model in scaled states.
+    let a = DMatrix::from_fn(n, n, |r, c| scale[r] * model.a[(r, c)] / scale[c]);
+    let scales_finite = scale.iter().all(|s| s.is_finite() && *s > 0.0);
+    if !(speed.is_finite()
+        && speed > 0.0
+        && gravity.is_finite()
+        && gravity > 0.0
+        && scales_finite
+        && a.iter().all(|x| x.is_finite()))
+    {
+        return Err(ModesError::Reference {
+            model: model.name.clone(),
+            speed,
+            gravity,
+        });
     }
     let ignorable = identify::ignorable_states(&a);
     let core: Vec<usize> = (0..n).filter(|&i| !ignorable[i]).collect();
@@ -575,6 +617,9 @@ pub fn analyze_model(
             mode(model, &scale, &ignorable, c, named, neutral)
         })
         .collect();
+    for m in &modes {
+        finite_figures(m)?;
+    }
     for m in modes.iter().filter(|m| m.near_defective) {
         notes.push(format!(
             "{}: its eigenvector is nearly parallel to another mode's (a nearly repeated \
@@ -591,6 +636,40 @@ pub fn analyze_model(
     })
 }
 
+/// Refuses a mode with a figure that is not a finite number (a matrix near the
+/// floating-point range: an eigenvalue near overflow, a period near division by zero).
+fn finite_figures(m: &Mode) -> Result<(), ModesError> {
+    let figures = [
+        ("eigenvalue", Some(m.eigenvalue.re)),
+        ("eigenvalue", Some(m.eigenvalue.im)),
+        ("natural frequency", m.natural_frequency),
+        ("damping ratio", m.damping_ratio),
+        ("damped frequency", m.damped_frequency),
+        ("period", m.period),
+        ("time constant", m.time_constant),
+        ("time to half", m.time_to_half),
+        ("time to double", m.time_to_double),
+        ("cycles to half", m.cycles_to_half),
+        ("cycles to double", m.cycles_to_double),
+    ]
+    .into_iter()
+    .filter_map(|(name, x)| x.map(|x| (name.to_string(), x)));
+    let shape = m.shape.iter().flat_map(|c| {
+        [
+            (format!("shape of {}", c.state), c.magnitude),
+            (format!("shape phase of {}", c.state), c.phase),
+        ]
+    });
+    match figures.chain(shape).find(|(_, x)| !x.is_finite()) {
+        Some((figure, value)) => Err(ModesError::NotFinite {
+            model: m.model.clone(),
+            figure: format!("{figure} of {}", m.name),
+            value,
+        }),
+        None => Ok(()),
+    }
+}
+
 /// `(mu I - A) x = b`, by LU, or by the pseudo-inverse where `mu` is an eigenvalue of `A`.
 fn solve_shifted(a: &DMatrix<f64>, mu: Complex, b: &[Complex]) -> Vec<Complex> {
     let n = a.nrows();
@@ -604,7 +683,9 @@ fn solve_shifted(a: &DMatrix<f64>, mu: Complex, b: &[Complex]) -> Vec<Complex> {
             return x.as_slice().to_vec();
         }
     }
-    let svd = m.svd(true, true);
+    let Some(svd) = capped_svd(m, true) else {
+        return vec![Complex::new(0.0, 0.0); n];
+    };
     let largest = svd.singular_values.iter().fold(0.0f64, |s, v| s.max(*v));
     match svd.pseudo_inverse(PSEUDO_INVERSE_CUTOFF * largest.max(f64::MIN_POSITIVE)) {
         Ok(p) => (p * rhs).as_slice().to_vec(),
@@ -791,6 +872,36 @@ mod tests {
         let a = DMatrix::from_row_slice(2, 2, &[-2.0, 0.0, 0.0, -2.0]);
         let pairs = eigen(&a).unwrap();
         assert!(pairs.iter().all(|p| !p.near_defective && !p.generalized));
+    }
+
+    #[test]
+    fn a_subnormal_reference_speed_is_an_error_not_a_hang() {
+        // [u, w, q, theta] scaled by 1/u0 = inf: NaN rows, which once sent nalgebra's
+        // uncapped SVD into an endless loop.
+        let states = ["u", "w", "q", "theta"].map(String::from).to_vec();
+        let model = LinearModel {
+            name: "longitudinal".into(),
+            states: states.clone(),
+            state_units: states.clone(),
+            inputs: vec![],
+            input_units: vec![],
+            a: DMatrix::from_row_slice(
+                4,
+                4,
+                &[
+                    -0.0069, 0.0, 0.0, -9.8, 0.0, -0.313, 1e-310, 0.0, 0.0, -0.0035, -0.428, 0.0,
+                    0.0, 0.0, 1.0, 0.0,
+                ],
+            ),
+            b: DMatrix::zeros(4, 0),
+        };
+        assert!(matches!(
+            analyze_model(&model, 1e-310, 9.8),
+            Err(ModesError::Reference { .. })
+        ));
+        assert!(analyze_model(&model, 1.0, 9.8).is_ok());
+        let nan = DMatrix::from_element(2, 2, Complex::new(f64::NAN, 0.0));
+        assert!(capped_svd(nan, true).is_none());
     }
 
     #[test]

@@ -197,8 +197,8 @@ mod tests {
             &[0.1, 0.2, 0.3],
         );
         let expected = [-w * theta.cos(), 0.0, -w * theta.sin()];
-        for i in 0..3 {
-            assert!((air.velocity[i] - expected[i]).abs() < 1e-12, "{air:?}");
+        for (got, expected) in air.velocity.iter().zip(expected) {
+            assert!((got - expected).abs() < 1e-12, "{air:?}");
         }
         assert_eq!(air.omega, [0.1, 0.2, 0.3]);
     }
@@ -234,9 +234,9 @@ mod tests {
         let c0 = euler_to_dcm(phi0, theta0, psi0);
         let v_body = mul(&c0, &v_ned);
         let v_dot = cross(&v_body, &omega); // -omega x v
-        for i in 0..3 {
+        for (i, v_dot) in v_dot.iter().enumerate() {
             let numeric = (after.velocity[i] - before.velocity[i]) / (2.0 * dt);
-            let analytic = v_dot[i] + now.velocity_rate_offset[i];
+            let analytic = v_dot + now.velocity_rate_offset[i];
             assert!(
                 (numeric - analytic).abs() < 1e-6,
                 "{i}: {numeric} against {analytic}"

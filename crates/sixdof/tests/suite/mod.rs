@@ -7,6 +7,7 @@ mod frames;
 mod graph;
 mod linearize;
 mod modes;
+mod mutation;
 mod response;
 mod simulation;
 mod sweep;
