@@ -10,16 +10,22 @@
 //! 1963; Nocedal & Wright, *Numerical Optimization*, 10.3) on the exact Jacobian from
 //! dual numbers, from a starting guess that balances lift and weight.
 //!
+//! With the throttle fixed ([`trim_at_throttle`]), or for an aircraft without
+//! propulsion, the flight-path angle `gamma` takes the throttle's place among the
+//! unknowns: the trim is the steady glide (or climb) at that throttle, where
+//! `tan(gamma) = (T - D) / L` for thrust along the flight path.
+//!
 //! The solve is unconstrained; the limits of the controls and the data range of the
 //! aerodynamic model are checked at the solution, so that a trim that cannot be met
-//! says which limit stops it and by how much.
+//! says which limit stops it and by how much. A residual or unknown that is not finite
+//! at any iteration is refused, never taken for convergence.
 
 use std::fmt;
 
 use nalgebra::{SMatrix, SVector};
 use num_dual::DualSVec64;
 
-use crate::aircraft::Aircraft;
+use crate::aircraft::{Aircraft, Propulsion};
 use crate::atmosphere::{MAX_ALTITUDE, MIN_ALTITUDE};
 use crate::eom::{flight_path_angles, load_factor, state_derivative_and_dynamics, Outputs};
 use crate::scalar::Scalar;
@@ -36,6 +42,8 @@ const P: usize = 4;
 const Q: usize = 5;
 const R: usize = 6;
 const CONTROLS0: usize = 7;
+/// The throttle, or with the throttle fixed the flight-path angle gamma (rad).
+const THROTTLE: usize = 10;
 const INTERNAL: usize = 11;
 const RATE: usize = 12;
 
@@ -55,6 +63,10 @@ const RESIDUAL_NAMES: [&str; N] = [
     "flight-path angle",
     "condition constraint",
 ];
+
+/// The lowest airspeed trim accepts, m/s: below it the aerodynamic angles are not
+/// defined (the simulation's [`crate::simulate::MIN_AIRSPEED`]).
+pub const MIN_TRIM_AIRSPEED: f64 = crate::simulate::MIN_AIRSPEED;
 
 /// How a turn is given.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -138,6 +150,20 @@ impl Condition {
         matches!(self, Condition::PullUp { .. } | Condition::Roll { .. })
     }
 
+    /// The same condition at flight-path angle `gamma`, rad.
+    pub fn with_gamma(self, gamma: f64) -> Self {
+        match self {
+            Condition::WingsLevel { .. } => Condition::WingsLevel { gamma },
+            Condition::Turn { by, sideslip, .. } => Condition::Turn {
+                by,
+                gamma,
+                sideslip,
+            },
+            Condition::PullUp { by, .. } => Condition::PullUp { by, gamma },
+            Condition::Roll { rate, .. } => Condition::Roll { rate, gamma },
+        }
+    }
+
     /// The flight-path angle of the condition, rad.
     pub fn gamma(&self) -> f64 {
         match *self {
@@ -183,6 +209,10 @@ pub struct TrimPoint {
     pub iterations: usize,
     /// What the user should know: instantaneous conditions, data ranges.
     pub notes: Vec<String>,
+    /// `Some(throttle)` where the throttle was held and the flight-path angle solved
+    /// (a glide or a climb at a given throttle, or an aircraft without propulsion, whose
+    /// throttle is its lower limit); then `spec.condition` carries the solved gamma.
+    pub fixed_throttle: Option<f64>,
 }
 
 /// Which side of a range a value fell off.
@@ -206,7 +236,7 @@ pub struct Violation {
     /// Which side.
     pub side: Side,
     /// What it means physically.
-    pub meaning: &'static str,
+    pub meaning: String,
 }
 
 impl fmt::Display for Violation {
@@ -282,6 +312,8 @@ struct Problem<'a> {
     aircraft: &'a Aircraft,
     spec: TrimSpec,
     internal_count: usize,
+    /// The throttle held fixed; the unknown `z[THROTTLE]` is then gamma.
+    fixed_throttle: Option<f64>,
 }
 
 impl Problem<'_> {
@@ -307,12 +339,8 @@ impl Problem<'_> {
             altitude: T::cst(self.spec.altitude),
             internal,
         };
-        let c = Controls::from_array(&[
-            z[CONTROLS0],
-            z[CONTROLS0 + 1],
-            z[CONTROLS0 + 2],
-            z[CONTROLS0 + 3],
-        ]);
+        let throttle = self.fixed_throttle.map_or(z[THROTTLE], T::cst);
+        let c = Controls::from_array(&[z[CONTROLS0], z[CONTROLS0 + 1], z[CONTROLS0 + 2], throttle]);
         (x, c)
     }
 
@@ -321,7 +349,11 @@ impl Problem<'_> {
         let (x, c) = self.state(z);
         let (xdot, d) = state_derivative_and_dynamics(self.aircraft, &x, &c);
         let v = self.spec.airspeed;
-        let climb = xdot.altitude / v - self.spec.condition.gamma().sin();
+        let gamma = match self.fixed_throttle {
+            Some(_) => z[THROTTLE],
+            None => T::cst(self.spec.condition.gamma()),
+        };
+        let climb = xdot.altitude / v - gamma.sin();
         let internal = if self.internal_count > 0 {
             xdot.internal[0]
         } else {
@@ -398,10 +430,15 @@ impl Problem<'_> {
 
     /// A starting point: wings at the bank the condition implies, alpha where lift
     /// balances the load, controls centred, half throttle.
+    /// With the throttle fixed, `throttle` picks the starting gamma instead (a shallow
+    /// glide for the middle of its range, steeper or level for the others).
     fn initial_guess(&self, alpha: f64, throttle: f64) -> [f64; N] {
         let g = self.aircraft.environment.gravity;
         let v = self.spec.airspeed;
-        let gamma = self.spec.condition.gamma();
+        let gamma = match self.fixed_throttle {
+            Some(_) => 0.2 * (throttle - 0.75),
+            None => self.spec.condition.gamma(),
+        };
         let (phi, rate, pqr) = match self.spec.condition {
             Condition::WingsLevel { .. } => (0.0, 0.0, [0.0; 3]),
             Condition::Turn { by, .. } => {
@@ -438,7 +475,7 @@ impl Problem<'_> {
             elevator: 0.0,
             aileron: 0.0,
             rudder: 0.0,
-            throttle,
+            throttle: self.fixed_throttle.unwrap_or(throttle),
         };
         let internal = self.aircraft.internal_equilibrium(&controls);
         [
@@ -452,7 +489,11 @@ impl Problem<'_> {
             0.0,
             0.0,
             0.0,
-            throttle,
+            if self.fixed_throttle.is_some() {
+                gamma
+            } else {
+                throttle
+            },
             if self.internal_count > 0 {
                 internal[0]
             } else {
@@ -482,7 +523,11 @@ impl Problem<'_> {
             c[0],
             c[1],
             c[2],
-            c[3],
+            if self.fixed_throttle.is_some() {
+                p.flight_path_angle
+            } else {
+                c[3]
+            },
             x.internal[0],
             rate,
         ]
@@ -508,19 +553,35 @@ impl Problem<'_> {
         }
     }
 
+    /// The load factor the aerodynamic and thrust forces give at `alpha`, wings level,
+    /// no rates, controls centred.
+    fn lift_load(&self, alpha: f64) -> f64 {
+        let mut z = self.initial_guess(alpha, 0.5);
+        z[P] = 0.0;
+        z[Q] = 0.0;
+        z[R] = 0.0;
+        z[PHI] = 0.0;
+        let (x, c) = self.state(&z);
+        let (_, d) = state_derivative_and_dynamics(self.aircraft, &x, &c);
+        load_factor(self.aircraft, &d)
+    }
+
+    /// The alpha (rad) where the lift curve peaks inside `[lo, hi]`, if it does (a
+    /// stall the model describes), sampled every 1/48 of the range.
+    fn lift_peak(&self, lo: f64, hi: f64) -> Option<f64> {
+        const SAMPLES: usize = 48;
+        let alphas: Vec<f64> = (0..=SAMPLES)
+            .map(|k| lo + (hi - lo) * k as f64 / SAMPLES as f64)
+            .collect();
+        let loads: Vec<f64> = alphas.iter().map(|&a| self.lift_load(a)).collect();
+        let peak = (0..=SAMPLES).max_by(|&i, &j| loads[i].total_cmp(&loads[j]))?;
+        (peak < SAMPLES - 1 && loads[peak] > loads[SAMPLES]).then(|| alphas[peak])
+    }
+
     /// The alpha at which lift (controls centred) carries `load` times the weight,
     /// found by secant iteration; `None` if the lift curve never gets there.
     fn lift_alpha(&self, load: f64) -> Option<f64> {
-        let excess = |alpha: f64| {
-            let mut z = self.initial_guess(alpha, 0.5);
-            z[P] = 0.0;
-            z[Q] = 0.0;
-            z[R] = 0.0;
-            z[PHI] = 0.0;
-            let (x, c) = self.state(&z);
-            let (_, d) = state_derivative_and_dynamics(self.aircraft, &x, &c);
-            load_factor(self.aircraft, &d) - load
-        };
+        let excess = |alpha: f64| self.lift_load(alpha) - load;
         let (mut a0, mut a1) = (0.0, 0.1);
         let (mut f0, mut f1) = (excess(a0), excess(a1));
         for _ in 0..30 {
@@ -546,16 +607,29 @@ const SURFACE_SEARCH_LIMIT: f64 = 1.0471975511965976;
 /// from any start (a sweep's warm starts and a cold trim agree to 1e-12).
 const TOLERANCE: f64 = 1e-14;
 const MAX_ITERATIONS: usize = 100;
+/// A trim is converged when every residual is below this (SI units).
+const CONVERGED: f64 = 1e-9;
 
-/// Levenberg-Marquardt from `z`: returns the best point, its residual norm (max abs)
-/// and the iterations used.
+/// The largest `|x|`, infinite where any `x` is not finite: a NaN never reads as small.
+fn max_abs(r: &[f64]) -> f64 {
+    r.iter().fold(0.0f64, |m, x| {
+        if x.is_finite() {
+            m.max(x.abs())
+        } else {
+            f64::INFINITY
+        }
+    })
+}
+
+/// Levenberg-Marquardt from `z`: returns the best point, its residuals and the
+/// iterations used. It stops at once on a non-finite start, and accepts only finite
+/// steps.
 fn solve(problem: &Problem, mut z: [f64; N]) -> ([f64; N], [f64; N], usize) {
-    let norm = |r: &[f64; N]| r.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let sum_sq = |r: &[f64; N]| r.iter().map(|x| x * x).sum::<f64>();
     let (mut r, mut jac) = problem.linearized(&z);
     let mut lambda = 1e-8;
     let mut iterations = 0;
-    while iterations < MAX_ITERATIONS && norm(&r) > TOLERANCE {
+    while iterations < MAX_ITERATIONS && max_abs(&r).is_finite() && max_abs(&r) > TOLERANCE {
         iterations += 1;
         let rv = SVector::<f64, N>::from_column_slice(&r);
         let jt = jac.transpose();
@@ -579,6 +653,9 @@ fn solve(problem: &Problem, mut z: [f64; N]) -> ([f64; N], [f64; N], usize) {
             trial[ALPHA] = trial[ALPHA].clamp(-1.4, 1.4);
             trial[BETA] = trial[BETA].clamp(-1.4, 1.4);
             trial[THETA] = trial[THETA].clamp(-1.55, 1.55);
+            if problem.fixed_throttle.is_some() {
+                trial[THROTTLE] = trial[THROTTLE].clamp(-1.4, 1.4);
+            }
             // Surfaces stay within twice their travel (and 60 deg): beyond that the
             // tables' extrapolation has no meaning, and a limit is reported instead.
             for (i, [lo, hi]) in problem.aircraft.limits.to_array()[..3].iter().enumerate() {
@@ -586,7 +663,10 @@ fn solve(problem: &Problem, mut z: [f64; N]) -> ([f64; N], [f64; N], usize) {
                 trial[CONTROLS0 + i] = trial[CONTROLS0 + i].clamp(-reach, reach);
             }
             let r_trial = problem.residuals(&trial);
-            if r_trial.iter().all(|x| x.is_finite()) && sum_sq(&r_trial) < sum_sq(&r) {
+            if max_abs(&trial).is_finite()
+                && max_abs(&r_trial).is_finite()
+                && sum_sq(&r_trial) < sum_sq(&r)
+            {
                 z = trial;
                 lambda = (lambda * 0.1).max(1e-15);
                 accepted = true;
@@ -602,7 +682,9 @@ fn solve(problem: &Problem, mut z: [f64; N]) -> ([f64; N], [f64; N], usize) {
     (z, r, iterations)
 }
 
-/// Trims an aircraft for a steady flight condition.
+/// Trims an aircraft for a steady flight condition. An aircraft without propulsion
+/// trims in its steady glide: the flight-path angle is solved, and the condition's
+/// `gamma` must be 0 (see [`trim_at_throttle`]).
 ///
 /// ```
 /// use sixdof::aircraft::builtin;
@@ -625,13 +707,117 @@ pub fn trim_from(
     spec: &TrimSpec,
     start: Option<&TrimPoint>,
 ) -> Result<TrimPoint, TrimError> {
-    check_spec(aircraft, spec)?;
+    let fixed = match aircraft.propulsion {
+        Propulsion::None => Some(aircraft.limits.throttle[0]),
+        _ => None,
+    };
+    trim_solve(aircraft, spec, start, fixed)
+}
+
+/// Trims at a given throttle (0..1), solving the flight-path angle in its place: the
+/// steady glide, or climb, at that throttle. The condition's `gamma` must be 0 (it is
+/// the unknown); the returned point's `spec.condition` carries the solved gamma.
+pub fn trim_at_throttle(
+    aircraft: &Aircraft,
+    spec: &TrimSpec,
+    throttle: f64,
+    start: Option<&TrimPoint>,
+) -> Result<TrimPoint, TrimError> {
+    if matches!(aircraft.propulsion, Propulsion::None) {
+        return Err(TrimError::Condition(format!(
+            "{} has no propulsion: it trims in its steady glide, and a throttle has no effect",
+            aircraft.name
+        )));
+    }
+    let [lo, hi] = aircraft.limits.throttle;
+    if !(throttle >= lo && throttle <= hi) {
+        return Err(TrimError::Condition(format!(
+            "throttle {throttle} is outside its limits [{lo}, {hi}]"
+        )));
+    }
+    trim_solve(aircraft, spec, start, Some(throttle))
+}
+
+/// The condition the equations are solved for: a turn at load factor `cos(gamma)` (1 in
+/// level flight) is the turn at zero bank, wings level, whose equations stay regular.
+fn solved_condition(condition: Condition) -> Condition {
+    match condition {
+        Condition::Turn {
+            by: TurnBy::LoadFactor(n),
+            gamma,
+            sideslip,
+        } if (n - gamma.cos()).abs() < 1e-9 => Condition::Turn {
+            by: TurnBy::Bank(0.0),
+            gamma,
+            sideslip,
+        },
+        other => other,
+    }
+}
+
+fn trim_solve(
+    aircraft: &Aircraft,
+    spec: &TrimSpec,
+    start: Option<&TrimPoint>,
+    fixed_throttle: Option<f64>,
+) -> Result<TrimPoint, TrimError> {
+    check_spec(aircraft, spec, fixed_throttle)?;
     let problem = Problem {
         aircraft,
-        spec: *spec,
+        spec: TrimSpec {
+            condition: solved_condition(spec.condition),
+            ..*spec
+        },
         internal_count: aircraft.internal_states().len(),
+        fixed_throttle,
     };
-    let [alpha_min, alpha_max] = aircraft.aerodynamics.data_range().alpha;
+    let (z, r, total_iterations) = best_solution(&problem, start);
+    if let Some(message) = non_finite(&problem, &z, &r) {
+        return Err(TrimError::Condition(message));
+    }
+    let mut point = trim_point(&problem, &z, &r, total_iterations);
+    point.spec = TrimSpec {
+        condition: match fixed_throttle {
+            Some(_) => spec.condition.with_gamma(point.flight_path_angle),
+            None => spec.condition,
+        },
+        ..*spec
+    };
+    let (largest, value) =
+        r.iter().enumerate().fold(
+            (0, 0.0f64),
+            |(i, m), (j, x)| if x.abs() > m { (j, x.abs()) } else { (i, m) },
+        );
+    if value > CONVERGED {
+        let diagnosis = alpha_violation(&problem, &point).map(|v| {
+            format!(
+                "no trim exists inside the model's alpha data: the search ends at alpha {:.1} deg ({})",
+                v.needed.to_degrees(),
+                v.meaning
+            )
+        });
+        return Err(TrimError::NoConvergence {
+            diagnosis,
+            residual_name: RESIDUAL_NAMES[largest],
+            residual: value,
+            iterations: total_iterations,
+            best: Box::new(point),
+        });
+    }
+    let violations = violations(&problem, &point);
+    if !violations.is_empty() {
+        return Err(TrimError::Limit {
+            violations,
+            best: Box::new(point),
+        });
+    }
+    Ok(point)
+}
+
+/// The best solution from the neighbour `start` and the cold starts, and the total
+/// iterations.
+fn best_solution(problem: &Problem, start: Option<&TrimPoint>) -> ([f64; N], [f64; N], usize) {
+    let [alpha_min, alpha_max] = problem.aircraft.aerodynamics.data_range().alpha;
     let alpha0 = problem
         .lift_alpha(problem.guess_load_factor())
         .unwrap_or(0.05)
@@ -646,56 +832,63 @@ pub fn trim_from(
     ]
     .map(|(alpha, throttle)| problem.initial_guess(alpha, throttle));
     let starts = start.map(|p| problem.guess_from(p)).into_iter().chain(cold);
-    let mut best: Option<([f64; N], [f64; N], usize)> = None;
+    let mut best: Option<([f64; N], [f64; N])> = None;
     let mut total_iterations = 0;
     for guess in starts {
-        let (z, r, iterations) = solve(&problem, guess);
+        let (z, r, iterations) = solve(problem, guess);
         total_iterations += iterations;
-        let size = r.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let better = best
+        let size = max_abs(&r).max(max_abs(&z));
+        if best
             .as_ref()
-            .is_none_or(|(_, rb, _)| size < rb.iter().fold(0.0f64, |m, x| m.max(x.abs())));
-        if better {
-            best = Some((z, r, total_iterations));
+            .is_none_or(|(zb, rb)| size < max_abs(rb).max(max_abs(zb)))
+        {
+            best = Some((z, r));
         }
-        if size <= 1e-12 {
+        if size <= 1e-12 || max_abs(&r) <= 1e-12 {
             break;
         }
     }
-    let (z, r, _) = best.expect("at least one start");
-    let point = trim_point(&problem, &z, &r, total_iterations);
-    let (largest, value) =
-        r.iter().enumerate().fold(
-            (0, 0.0f64),
-            |(i, m), (j, x)| if x.abs() > m { (j, x.abs()) } else { (i, m) },
-        );
-    if value > 1e-9 {
-        let diagnosis = violations(aircraft, &point)
-            .first()
-            .filter(|v| v.quantity == "alpha")
-            .map(|v| {
-                format!(
-                    "no trim exists inside the model's alpha data: the search ends at alpha {:.1} deg ({})",
-                    v.needed.to_degrees(),
-                    v.meaning
-                )
-            });
-        return Err(TrimError::NoConvergence {
-            diagnosis,
-            residual_name: RESIDUAL_NAMES[largest],
-            residual: value,
-            iterations: total_iterations,
-            best: Box::new(point),
-        });
+    let (z, r) = best.expect("at least one start");
+    (z, r, total_iterations)
+}
+
+/// Why a solution is not a number, if it is not: a residual or unknown that is not
+/// finite (the aircraft's data overflow, or give no forces, there).
+fn non_finite(problem: &Problem, z: &[f64; N], r: &[f64; N]) -> Option<String> {
+    const UNKNOWNS: [&str; N] = [
+        "alpha",
+        "beta",
+        "phi",
+        "theta",
+        "p",
+        "q",
+        "r",
+        "elevator",
+        "aileron",
+        "rudder",
+        "throttle",
+        "internal state",
+        "rate",
+    ];
+    let where_ = format!(
+        "at {:.0} m, {} m/s",
+        problem.spec.altitude, problem.spec.airspeed
+    );
+    if let Some(i) = z.iter().position(|x| !x.is_finite()) {
+        return Some(format!(
+            "trim failed: the unknown {} is {} {where_}: the aircraft's equations cannot be solved there",
+            UNKNOWNS[i], z[i]
+        ));
     }
-    let violations = violations(aircraft, &point);
-    if !violations.is_empty() {
-        return Err(TrimError::Limit {
-            violations,
-            best: Box::new(point),
-        });
-    }
-    Ok(point)
+    r.iter().position(|x| !x.is_finite()).map(|i| {
+        format!(
+            "trim failed: the residual {} is {} {where_} (alpha {:.2} deg): the aircraft's \
+             forces or moments are not finite there; check its data",
+            RESIDUAL_NAMES[i],
+            r[i],
+            z[ALPHA].to_degrees()
+        )
+    })
 }
 
 fn trim_point(problem: &Problem, z: &[f64; N], r: &[f64; N], iterations: usize) -> TrimPoint {
@@ -717,6 +910,17 @@ fn trim_point(problem: &Problem, z: &[f64; N], r: &[f64; N], iterations: usize) 
         ),
         _ => {}
     }
+    match (problem.fixed_throttle, &problem.aircraft.propulsion) {
+        (Some(_), Propulsion::None) => notes.push(format!(
+            "no propulsion: the steady glide, its flight-path angle {:.2} deg solved",
+            gamma.to_degrees()
+        )),
+        (Some(throttle), _) => notes.push(format!(
+            "throttle held at {throttle:.3}: the flight-path angle {:.2} deg is solved",
+            gamma.to_degrees()
+        )),
+        (None, _) => {}
+    }
     notes.extend(problem.aircraft.aerodynamics.data_range().violations(
         outputs.alpha,
         outputs.beta,
@@ -730,16 +934,18 @@ fn trim_point(problem: &Problem, z: &[f64; N], r: &[f64; N], iterations: usize) 
         flight_path_angle: gamma,
         flight_path_bank: mu,
         turn_rate: xdot.psi,
-        residual: r[..6].iter().fold(0.0f64, |m, x| m.max(x.abs())),
+        residual: max_abs(&r[..6]),
         iterations,
         notes,
+        fixed_throttle: problem.fixed_throttle,
     }
 }
 
 /// Every control limit and data range the point breaks, worst (relative) first.
-fn violations(aircraft: &Aircraft, point: &TrimPoint) -> Vec<Violation> {
+fn violations(problem: &Problem, point: &TrimPoint) -> Vec<Violation> {
+    let aircraft = problem.aircraft;
     let controls = point.controls.to_array();
-    let meanings: [[&'static str; 2]; 4] = [
+    let meanings: [[&'static str; 2]; 3] = [
         [
             "the elevator cannot raise the nose enough (too slow, too much load factor, or the CG too far forward)",
             "the elevator cannot push the nose down enough (the aircraft pitches up: CG too far aft, or alpha too high)",
@@ -752,16 +958,22 @@ fn violations(aircraft: &Aircraft, point: &TrimPoint) -> Vec<Violation> {
             "not enough yaw control for this condition",
             "not enough yaw control for this condition",
         ],
-        [
-            "even idle gives too much thrust: too slow, or too steep a descent, for this altitude",
-            "too fast, or too steep a climb, for this altitude",
-        ],
     ];
     let mut out: Vec<(f64, Violation)> = Vec::new();
     for (i, [lo, hi]) in aircraft.limits.to_array().into_iter().enumerate() {
         let span = (hi - lo).max(1e-12);
         let value = controls[i];
         let tolerance = 1e-12 * span;
+        let meaning = |side: usize| {
+            match i {
+            3 if side == 0 => {
+                "even idle gives too much thrust: too slow, or too steep a descent, for this altitude"
+                    .to_string()
+            }
+            3 => throttle_meaning(problem, point, hi),
+            _ => meanings[i][side].to_string(),
+        }
+        };
         if value < lo - tolerance {
             out.push((
                 (lo - value) / span,
@@ -770,7 +982,7 @@ fn violations(aircraft: &Aircraft, point: &TrimPoint) -> Vec<Violation> {
                     needed: value,
                     limit: lo,
                     side: Side::Below,
-                    meaning: meanings[i][0],
+                    meaning: meaning(0),
                 },
             ));
         } else if value > hi + tolerance {
@@ -781,46 +993,160 @@ fn violations(aircraft: &Aircraft, point: &TrimPoint) -> Vec<Violation> {
                     needed: value,
                     limit: hi,
                     side: Side::Above,
-                    meaning: meanings[i][1],
+                    meaning: meaning(1),
                 },
             ));
         }
     }
-    let range = aircraft.aerodynamics.data_range();
-    let [lo, hi] = range.alpha;
-    let (lo, hi) = (
-        lo - range.alpha_extrapolation,
-        hi + range.alpha_extrapolation,
-    );
-    let alpha = point.outputs.alpha;
-    if alpha > hi {
-        out.push((
-            (alpha - hi) / (hi - lo),
-            Violation {
-                quantity: "alpha",
-                needed: alpha,
-                limit: hi,
-                side: Side::Above,
-                meaning: "beyond the model's data: below the stall speed for this load factor",
-            },
-        ));
-    } else if alpha < lo {
-        out.push((
-            (lo - alpha) / (hi - lo),
-            Violation {
-                quantity: "alpha",
-                needed: alpha,
-                limit: lo,
-                side: Side::Below,
-                meaning: "beyond the model's data: too fast for positive lift at this load factor",
-            },
-        ));
+    if let Some(v) = alpha_violation(problem, point) {
+        let range = aircraft.aerodynamics.data_range();
+        let span = range.alpha[1] - range.alpha[0] + 2.0 * range.alpha_extrapolation;
+        out.push(((v.needed - v.limit).abs() / span, v));
     }
     out.sort_by(|a, b| b.0.total_cmp(&a.0));
     out.into_iter().map(|(_, v)| v).collect()
 }
 
-fn check_spec(aircraft: &Aircraft, spec: &TrimSpec) -> Result<(), TrimError> {
+/// The model's alpha data (with its extrapolation), as `[lo, hi]`, rad.
+fn alpha_data(aircraft: &Aircraft) -> [f64; 2] {
+    let range = aircraft.aerodynamics.data_range();
+    let [lo, hi] = range.alpha;
+    [
+        lo - range.alpha_extrapolation,
+        hi + range.alpha_extrapolation,
+    ]
+}
+
+/// The point's alpha outside the model's data, if it is: past the stall where the lift
+/// curve peaks inside the data, else past the data themselves.
+fn alpha_violation(problem: &Problem, point: &TrimPoint) -> Option<Violation> {
+    let [lo, hi] = alpha_data(problem.aircraft);
+    let alpha = point.outputs.alpha;
+    if alpha > hi {
+        let meaning = match problem.lift_peak(lo, hi) {
+            Some(peak) => format!(
+                "below the stall speed for this load factor: the model's lift peaks at alpha {:.1} deg",
+                peak.to_degrees()
+            ),
+            None => format!(
+                "beyond the data's alpha range (up to {:.1} deg): the lift this condition needs \
+                 is more than the data reach, and they do not say where the wing stalls",
+                hi.to_degrees()
+            ),
+        };
+        Some(Violation {
+            quantity: "alpha",
+            needed: alpha,
+            limit: hi,
+            side: Side::Above,
+            meaning,
+        })
+    } else if alpha < lo {
+        Some(Violation {
+            quantity: "alpha",
+            needed: alpha,
+            limit: lo,
+            side: Side::Below,
+            meaning: format!(
+                "below the data's alpha range (down to {:.1} deg): too fast for this load factor",
+                lo.to_degrees()
+            ),
+        })
+    } else {
+        None
+    }
+}
+
+/// What a throttle above its maximum means, from the same condition trimmed at other
+/// airspeeds (10 percent steps from the point, within the alpha and Mach data): above
+/// the ceiling where no airspeed needs less than the maximum, else too fast or too slow
+/// (the back side of the power curve) for the altitude.
+fn throttle_meaning(problem: &Problem, point: &TrimPoint, max: f64) -> String {
+    let spec = problem.spec;
+    let climb = if spec.condition.gamma() > 0.0 {
+        ", or too steep a climb"
+    } else {
+        ""
+    };
+    let [lo, hi] = alpha_data(problem.aircraft);
+    let sound = problem
+        .aircraft
+        .environment
+        .atmosphere
+        .at(spec.altitude)
+        .speed_of_sound;
+    let [_, mach_max] = problem.aircraft.aerodynamics.data_range().mach;
+    // (airspeed, throttle needed) along each side, from the point outwards.
+    let walk = |step: f64| {
+        let mut out = vec![(spec.airspeed, point.controls.throttle)];
+        let mut previous = point.clone();
+        for k in 1..=12 {
+            let airspeed = spec.airspeed * (1.0 + step * k as f64);
+            if airspeed < MIN_TRIM_AIRSPEED.max(0.3 * spec.airspeed) || airspeed / sound > mach_max
+            {
+                break;
+            }
+            let sub = Problem {
+                spec: TrimSpec { airspeed, ..spec },
+                ..*problem
+            };
+            let (z, r, _) = solve(&sub, sub.guess_from(&previous));
+            if max_abs(&r) > CONVERGED {
+                break;
+            }
+            let p = trim_point(&sub, &z, &r, 0);
+            if !(lo..=hi).contains(&p.outputs.alpha) {
+                break;
+            }
+            out.push((airspeed, p.controls.throttle));
+            previous = p;
+        }
+        out
+    };
+    let slower = walk(-0.1);
+    let faster = walk(0.1);
+    let (v_min, t_min) =
+        slower
+            .iter()
+            .chain(&faster)
+            .copied()
+            .fold((spec.airspeed, f64::INFINITY), |b, p| {
+                if p.1 < b.1 {
+                    p
+                } else {
+                    b
+                }
+            });
+    let at = format!("{:.0} m", spec.altitude);
+    if t_min > max {
+        return format!(
+            "above the ceiling for this weight{climb}: at {at} no airspeed trims within it (the \
+             least it would need is {t_min:.3}, at {v_min:.0} m/s)"
+        );
+    }
+    // The airspeed where the throttle needed crosses the maximum, between two trims.
+    let crossing = |side: &[(f64, f64)]| {
+        side.windows(2)
+            .find(|w| w[1].1 <= max)
+            .map(|w| w[0].0 + (max - w[0].1) * (w[1].0 - w[0].0) / (w[1].1 - w[0].1))
+    };
+    if v_min < spec.airspeed {
+        let limit = crossing(&slower).unwrap_or(v_min);
+        format!("too fast{climb} at {at}: the throttle's maximum holds this condition up to about {limit:.0} m/s")
+    } else {
+        let limit = crossing(&faster).unwrap_or(v_min);
+        format!(
+            "too slow{climb} at {at}, on the back side of the power curve: the throttle's maximum \
+             holds this condition from about {limit:.0} m/s"
+        )
+    }
+}
+
+fn check_spec(
+    aircraft: &Aircraft,
+    spec: &TrimSpec,
+    fixed_throttle: Option<f64>,
+) -> Result<(), TrimError> {
     let fail = |m: String| Err(TrimError::Condition(m));
     if !(MIN_ALTITUDE..=MAX_ALTITUDE).contains(&spec.altitude) {
         return fail(format!(
@@ -831,6 +1157,13 @@ fn check_spec(aircraft: &Aircraft, spec: &TrimSpec) -> Result<(), TrimError> {
     if !(spec.airspeed > 0.0 && spec.airspeed.is_finite()) {
         return fail(format!(
             "airspeed must be positive, got {} m/s",
+            spec.airspeed
+        ));
+    }
+    if spec.airspeed < MIN_TRIM_AIRSPEED {
+        return fail(format!(
+            "airspeed {} m/s is below the {MIN_TRIM_AIRSPEED} m/s trim needs: the aerodynamic \
+             angles are not defined slower",
             spec.airspeed
         ));
     }
@@ -853,15 +1186,26 @@ fn check_spec(aircraft: &Aircraft, spec: &TrimSpec) -> Result<(), TrimError> {
             gamma.to_degrees()
         ));
     }
+    if fixed_throttle.is_some() && gamma != 0.0 {
+        let why = match aircraft.propulsion {
+            Propulsion::None => format!("{} has no propulsion", aircraft.name),
+            _ => "the throttle is held".to_string(),
+        };
+        return fail(format!(
+            "{why}: the flight-path angle is solved, not given (leave gamma at 0, got {:.2} deg)",
+            gamma.to_degrees()
+        ));
+    }
     match spec.condition {
         Condition::Turn { by, .. } => match by {
             TurnBy::Bank(phi) if phi.is_nan() || phi.abs() >= 1.4 => fail(format!(
                 "bank angle {:.1} deg is too steep for a steady turn (|phi| < 80 deg)",
                 phi.to_degrees()
             )),
-            TurnBy::LoadFactor(n) if !(n > 1.0 && n < 15.0) => {
-                fail(format!("a level turn needs a load factor above 1, got {n}"))
-            }
+            TurnBy::LoadFactor(n) if !(n >= gamma.cos() - 1e-9 && n < 15.0) => fail(format!(
+                "a steady turn needs a load factor of at least {:.3} (1 is level flight), got {n}",
+                gamma.cos()
+            )),
             TurnBy::Rate(w) if !w.is_finite() => fail("the turn rate must be finite".into()),
             _ => Ok(()),
         },

@@ -10,6 +10,7 @@ use serde_json::json;
 use sixdof::linearize::{linearize, Axes, LinearModel, Linearization};
 use sixdof::response::{compare_responses, linearity_check, ResponseOptions, Sweep, TimeSeries};
 use sixdof::simulate::{Control, Input};
+use sixdof::state::CONTROL_NAMES;
 
 use crate::args::{time, AircraftArgs, ConditionArgs};
 use crate::plot::{self, Line, Panel};
@@ -33,7 +34,7 @@ pub struct ResponseArgs {
     pub dt: f64,
     /// The linear model: longitudinal, longitudinal_alpha, lateral, lateral_beta or full
     /// (default: longitudinal_alpha for elevator and throttle inputs, lateral_beta for
-    /// aileron and rudder).
+    /// aileron and rudder, full for inputs on both).
     #[arg(long)]
     pub model: Option<String>,
     /// Also find the input amplitude at which the linear prediction departs from the
@@ -74,14 +75,38 @@ pub fn run(args: ResponseArgs) -> Result<()> {
     let spec = args.condition.spec(&aircraft)?;
     let point = sixdof::trim::trim(&aircraft, &spec)?;
     let lin = linearize(&aircraft, &point, Axes::Stability);
+    let lateral = |c: Control| matches!(c, Control::Aileron | Control::Rudder);
+    let mixed = args.inputs.iter().any(|i| lateral(i.control))
+        && args.inputs.iter().any(|i| !lateral(i.control));
     let name = args.model.clone().unwrap_or_else(|| {
-        match args.inputs[0].control {
-            Control::Elevator | Control::Throttle => "longitudinal_alpha",
-            Control::Aileron | Control::Rudder => "lateral_beta",
+        if mixed {
+            "full"
+        } else if lateral(args.inputs[0].control) {
+            "lateral_beta"
+        } else {
+            "longitudinal_alpha"
         }
         .to_string()
     });
+    if mixed && args.model.is_none() {
+        eprintln!(
+            "note: the inputs move both longitudinal and lateral controls: the full model is used"
+        );
+    }
     let model = model(&lin, &name)?;
+    if let Some(input) = args.inputs.iter().find(|i| {
+        !model
+            .inputs
+            .iter()
+            .any(|u| u == CONTROL_NAMES[i.control.index()])
+    }) {
+        bail!(
+            "the {name} model has no {} input: give --model full for inputs on both the \
+             longitudinal and the lateral controls",
+            CONTROL_NAMES[input.control.index()]
+        );
+    }
+    super::simulate::warn_unstable(&aircraft, &point, args.duration);
     let options = ResponseOptions {
         duration: args.duration,
         dt: args.dt,
@@ -122,6 +147,9 @@ pub fn run(args: ResponseArgs) -> Result<()> {
     if let (Some(path), Some(check)) = (&args.linearity_plot, &linearity) {
         plot::linearity(path, &title, check)?;
     }
+    for warning in &comparison.warnings {
+        eprintln!("warning: {warning}");
+    }
     if args.json {
         return crate::emit_json(&json!({
             "units": "SI",
@@ -145,6 +173,7 @@ pub fn run(args: ResponseArgs) -> Result<()> {
                 "curve": c.curve.iter().map(|p| json!({ "amplitude": p.amplitude, "errors": p.errors, "largest": p.largest, "state": p.state })).collect::<Vec<_>>(),
             })),
             "notes": comparison.notes,
+            "warnings": comparison.warnings,
         }));
     }
     let mut s = format!("response of {title}\nlinear {name} model (exact discretization, dt {} s) against the nonlinear simulation (RK4), {} s\n\n", args.dt, args.duration);

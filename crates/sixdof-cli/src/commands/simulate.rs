@@ -6,40 +6,53 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use serde_json::json;
-use sixdof::simulate::{simulate, Input, Method, Options, Sample, TimeHistory, Tolerances};
+use sixdof::simulate::inputs::{table_unit, InputError, UnitSource};
+use sixdof::simulate::stiffness::{fastest_rate, rk4_step_refusal, unstable_roots};
+use sixdof::simulate::{
+    default_ground, simulate_with_ground, Control, Input, Method, Options, Sample, TimeHistory,
+    Tolerances,
+};
 use sixdof::state::{CONTROL_NAMES, STATE_NAMES};
+use sixdof::trim::TrimPoint;
 use sixdof::{Aircraft, Controls, State};
 
-use crate::args::{angle, time, AircraftArgs, ConditionArgs};
+use crate::args::{angle, length, time, AircraftArgs, ConditionArgs};
 use crate::{plot, report};
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
     #[command(flatten)]
     pub aircraft: AircraftArgs,
-    /// Start from the trim of the condition options (--gamma, --bank, --turn-rate, ...).
-    #[arg(long)]
+    /// Start from the trim of the condition options (--gamma, --bank, --turn-rate, ...):
+    /// the default, kept for older command lines.
+    #[arg(long, conflicts_with = "untrimmed")]
     pub trim: bool,
+    /// Start untrimmed, from --alpha, --theta, --phi, --elevator and --throttle at the
+    /// condition's altitude and speed (--alpha, --theta, --phi or --elevator imply it).
+    #[arg(long)]
+    pub untrimmed: bool,
     #[command(flatten)]
     pub condition: ConditionArgs,
-    /// Without --trim: initial angle of attack.
+    /// Untrimmed start: initial angle of attack (default 0).
     #[arg(long, value_parser = angle, allow_hyphen_values = true)]
     pub alpha: Option<f64>,
-    /// Without --trim: initial pitch angle (default: alpha, so level flight).
+    /// Untrimmed start: initial pitch angle (default: alpha, so level flight).
     #[arg(long, value_parser = angle, allow_hyphen_values = true)]
     pub theta: Option<f64>,
-    /// Without --trim: initial roll angle.
-    #[arg(long, value_parser = angle, allow_hyphen_values = true, default_value = "0")]
-    pub phi: f64,
+    /// Untrimmed start: initial roll angle (default 0).
+    #[arg(long, value_parser = angle, allow_hyphen_values = true)]
+    pub phi: Option<f64>,
     /// Initial heading.
     #[arg(long, value_parser = angle, allow_hyphen_values = true, default_value = "0")]
     pub psi: f64,
-    /// Without --trim: throttle, 0..1.
-    #[arg(long, default_value_t = 0.5)]
-    pub throttle: f64,
-    /// Without --trim: elevator.
-    #[arg(long, value_parser = angle, allow_hyphen_values = true, default_value = "0")]
-    pub elevator: f64,
+    /// Throttle, 0..1. Untrimmed start: the initial throttle (default 0.5). Trimmed
+    /// start: the throttle held while the trim solves the flight-path angle (a steady
+    /// glide or climb at that throttle).
+    #[arg(long)]
+    pub throttle: Option<f64>,
+    /// Untrimmed start: initial elevator (default 0).
+    #[arg(long, value_parser = angle, allow_hyphen_values = true)]
+    pub elevator: Option<f64>,
     /// Length of the simulation, e.g. 60s.
     #[arg(long, value_parser = time, default_value = "60s")]
     pub duration: f64,
@@ -53,7 +66,12 @@ pub struct SimulateArgs {
     /// elevator:doublet:2deg:1s:1s (shapes: step, pulse, doublet, ramp, sine, table).
     /// May be given more than once.
     #[arg(long = "input", allow_hyphen_values = true)]
-    pub inputs: Vec<Input>,
+    pub inputs: Vec<InputArg>,
+    /// Elevation of the ground, where the run stops, e.g. 300m, or `none`. Default: sea
+    /// level under a start above it, none under a start at or below sea level (a
+    /// sea-level reference condition is flight in sea-level air).
+    #[arg(long, allow_hyphen_values = true)]
+    pub ground_elevation: Option<String>,
     /// Write the time history here: every state, the controls, alpha, beta, airspeed,
     /// Mach, dynamic pressure and load factor (SI units, radians).
     #[arg(long)]
@@ -66,6 +84,26 @@ pub struct SimulateArgs {
     pub json: bool,
 }
 
+/// An `--input` as given and as read.
+#[derive(Debug, Clone)]
+pub struct InputArg {
+    /// The text on the command line.
+    pub text: String,
+    /// The input it describes.
+    pub input: Input,
+}
+
+impl std::str::FromStr for InputArg {
+    type Err = InputError;
+
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        Ok(Self {
+            text: text.to_string(),
+            input: text.parse()?,
+        })
+    }
+}
+
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
 pub enum MethodArg {
     /// Classical Runge-Kutta 4, fixed step --dt.
@@ -76,17 +114,42 @@ pub enum MethodArg {
 
 pub fn run(args: SimulateArgs) -> Result<()> {
     let aircraft = args.aircraft.load()?;
-    let (initial, controls, start) = initial_state(&aircraft, &args)?;
+    let Start {
+        state: initial,
+        controls,
+        text: start,
+        trim: trimmed,
+    } = initial_state(&aircraft, &args)?;
+    let ground = match args.ground_elevation.as_deref() {
+        None => default_ground(initial.altitude),
+        Some("none") => None,
+        Some(text) => Some(
+            length(text)
+                .map_err(anyhow::Error::msg)
+                .context("--ground-elevation takes an elevation such as 300m, or none")?,
+        ),
+    };
+    let method = match args.method {
+        MethodArg::Rk4 => Method::Rk4,
+        MethodArg::Dp45 => Method::DormandPrince(Tolerances::default()),
+    };
+    if method == Method::Rk4 {
+        if let Some(refusal) =
+            rk4_step_refusal(fastest_rate(&aircraft, &initial, &controls), args.dt)
+        {
+            bail!("{refusal}");
+        }
+    }
+    if let Some(point) = &trimmed {
+        warn_unstable(&aircraft, point, args.duration);
+    }
     let options = Options {
         duration: args.duration,
         dt: args.dt,
-        method: match args.method {
-            MethodArg::Rk4 => Method::Rk4,
-            MethodArg::Dp45 => Method::DormandPrince(Tolerances::default()),
-        },
-        inputs: args.inputs.clone(),
+        method,
+        inputs: args.inputs.iter().map(|i| i.input.clone()).collect(),
     };
-    let history = simulate(&aircraft, &initial, &controls, &options)?;
+    let history = simulate_with_ground(&aircraft, &initial, &controls, &options, ground)?;
     if let Some(path) = &args.csv {
         write_csv(&aircraft, &history, path)
             .with_context(|| format!("cannot write {}", path.display()))?;
@@ -95,40 +158,97 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         let title = format!("{}: {}", aircraft.name, start);
         plot::time_history(path, &title, &history)?;
     }
+    let tables = table_units(&args.inputs)?;
     if args.json {
-        crate::emit_json(&summary_json(&aircraft, &history, &start))?;
+        crate::emit_json(&summary_json(
+            &aircraft, &history, &args, &start, ground, &tables,
+        ))?;
     } else {
-        crate::emit(&summary_table(&aircraft, &history, &args, &start))?;
+        crate::emit(&summary_table(&aircraft, &history, &args, &start, &tables))?;
     }
     for warning in &history.warnings {
         eprintln!("warning: {warning}");
     }
     match &history.stop {
         Some(stop) if stop.is_failure() => bail!("{stop}"),
-        Some(stop) => eprintln!("note: {stop}"),
+        Some(stop) => eprintln!("note: the run ended early: {stop}"),
         None => {}
     }
     Ok(())
 }
 
-/// The initial state and controls, and a phrase saying where they came from.
-fn initial_state(
-    aircraft: &Aircraft,
-    args: &SimulateArgs,
-) -> Result<(State<f64>, Controls<f64>, String)> {
-    if args.trim {
-        if args.alpha.is_some() || args.theta.is_some() || args.phi != 0.0 {
-            bail!("--alpha, --theta and --phi set an untrimmed start: leave them out with --trim");
+/// Warns, before a run of `duration` s from a trim, of each unstable root of the trim's
+/// linearization that at least doubles a disturbance within the run.
+pub fn warn_unstable(aircraft: &Aircraft, point: &TrimPoint, duration: f64) {
+    for root in unstable_roots(aircraft, &point.state, &point.controls) {
+        if root.time_to_double < duration {
+            eprintln!("warning: {root}");
         }
+    }
+}
+
+/// The unit each table input's values are read in, as a sentence.
+fn table_units(inputs: &[InputArg]) -> Result<Vec<String>> {
+    let mut out = Vec::new();
+    for arg in inputs {
+        let parts: Vec<&str> = arg.text.split(':').map(str::trim).collect();
+        if parts.get(1) != Some(&"table") || arg.input.control == Control::Throttle {
+            continue;
+        }
+        let (scale, source) = table_unit(
+            arg.input.control,
+            std::path::Path::new(parts[2]),
+            parts.get(3).copied(),
+        )
+        .map_err(anyhow::Error::msg)?;
+        let unit = if scale == 1.0 { "rad" } else { "deg" };
+        let why = match source {
+            UnitSource::Given => "as the input gives",
+            UnitSource::Header => "as the file's header names",
+            UnitSource::Default => {
+                "by default: name the unit in the header, e.g. `time,elevator (deg)`, or as table:FILE:deg"
+            }
+        };
+        out.push(format!("input {}: values in {unit}, {why}", arg.text));
+    }
+    Ok(out)
+}
+
+/// Where a run starts.
+struct Start {
+    state: State<f64>,
+    controls: Controls<f64>,
+    /// A phrase saying where the start came from.
+    text: String,
+    /// The trim point of a trimmed start.
+    trim: Option<TrimPoint>,
+}
+
+fn initial_state(aircraft: &Aircraft, args: &SimulateArgs) -> Result<Start> {
+    let untrimmed_options = args.alpha.is_some()
+        || args.theta.is_some()
+        || args.phi.is_some()
+        || args.elevator.is_some();
+    if !(args.untrimmed || untrimmed_options) {
         let spec = args.condition.spec(aircraft)?;
-        let point = sixdof::trim::trim(aircraft, &spec).context("cannot trim for --trim")?;
+        let point = match args.throttle {
+            Some(throttle) => sixdof::trim::trim_at_throttle(aircraft, &spec, throttle, None)
+                .context("cannot trim at the --throttle given")?,
+            None => sixdof::trim::trim(aircraft, &spec)
+                .context("cannot trim the start (--untrimmed starts without a trim)")?,
+        };
         let mut state = point.state;
         state.psi = args.psi;
-        return Ok((
+        let start = format!("trimmed {}", report::condition_text(&point));
+        return Ok(Start {
             state,
-            point.controls,
-            format!("trimmed {}", report::condition_text(&point)),
-        ));
+            controls: point.controls,
+            text: start,
+            trim: Some(point),
+        });
+    }
+    if args.trim {
+        bail!("--alpha, --theta, --phi and --elevator set an untrimmed start: leave them out with --trim");
     }
     let c = &args.condition;
     if c.bank.is_some()
@@ -138,7 +258,7 @@ fn initial_state(
         || c.roll_rate.is_some()
         || c.gamma != 0.0
     {
-        bail!("the condition options (--gamma, --bank, --turn-rate, --load-factor, --pull-up-rate, --roll-rate) need --trim");
+        bail!("the condition options (--gamma, --bank, --turn-rate, --load-factor, --pull-up-rate, --roll-rate) describe a trim: leave out --untrimmed, --alpha, --theta, --phi and --elevator");
     }
     let spec = c.spec(aircraft)?;
     let alpha = args.alpha.unwrap_or(0.0);
@@ -146,16 +266,16 @@ fn initial_state(
         u: spec.airspeed * alpha.cos(),
         w: spec.airspeed * alpha.sin(),
         theta: args.theta.unwrap_or(alpha),
-        phi: args.phi,
+        phi: args.phi.unwrap_or(0.0),
         psi: args.psi,
         altitude: spec.altitude,
         ..State::zero()
     };
     let controls = Controls {
-        elevator: args.elevator,
+        elevator: args.elevator.unwrap_or(0.0),
         aileron: 0.0,
         rudder: 0.0,
-        throttle: args.throttle,
+        throttle: args.throttle.unwrap_or(0.5),
     };
     let start = format!(
         "untrimmed start at {:.0} m, {:.2} m/s, alpha {:.2} deg",
@@ -163,7 +283,12 @@ fn initial_state(
         spec.airspeed,
         alpha.to_degrees()
     );
-    Ok((state, controls, start))
+    Ok(Start {
+        state,
+        controls,
+        text: start,
+        trim: None,
+    })
 }
 
 /// Column names of the CSV, in order.
@@ -237,11 +362,52 @@ const SUMMARY: [Column; 7] = [
     ("load factor", "-", |s| s.outputs.load_factor),
 ];
 
+/// The lateral rows, shown when the lateral states move.
+const LATERAL: [Column; 5] = [
+    ("roll rate p", "deg/s", |s| s.state.p.to_degrees()),
+    ("yaw rate r", "deg/s", |s| s.state.r.to_degrees()),
+    ("phi", "deg", |s| s.state.phi.to_degrees()),
+    ("heading psi", "deg", |s| s.state.psi.to_degrees()),
+    ("east", "m", |s| s.state.east),
+];
+
+/// True where beta, p, r, phi or the heading leave their initial values (by more than
+/// rounding, 1e-9 rad or rad/s).
+fn lateral_motion(history: &TimeHistory) -> bool {
+    let first = &history.samples[0];
+    let of = |s: &Sample| {
+        [
+            s.outputs.beta,
+            s.state.p,
+            s.state.r,
+            s.state.phi,
+            s.state.psi,
+        ]
+    };
+    history.samples.iter().any(|s| {
+        of(s)
+            .iter()
+            .zip(of(first))
+            .any(|(x, x0)| (x - x0).abs() > 1e-9)
+    })
+}
+
+/// The end of a run that stopped before its duration, as a sentence.
+fn ended_early(history: &TimeHistory, duration: f64) -> Option<String> {
+    history.stop.as_ref().map(|stop| {
+        format!(
+            "the run ended early, at {:.2} s of the {duration:.2} s asked: {stop}",
+            stop.time
+        )
+    })
+}
+
 fn summary_table(
     aircraft: &Aircraft,
     history: &TimeHistory,
     args: &SimulateArgs,
     start: &str,
+    tables: &[String],
 ) -> String {
     let first = &history.samples[0];
     let last = history
@@ -249,7 +415,7 @@ fn summary_table(
         .last()
         .expect("the initial sample is always there");
     let mut s = format!(
-        "simulated {} for {:.2} s ({} samples, {}, dt {} s) from a {}\n\n",
+        "simulated {} for {:.2} s ({} samples, {}, dt {} s) from a {}\n",
         aircraft.name,
         last.time,
         history.samples.len(),
@@ -260,11 +426,25 @@ fn summary_table(
         args.dt,
         start
     );
+    if let Some(text) = ended_early(history, args.duration) {
+        s.push_str(&text);
+        s.push('\n');
+    }
+    for text in tables {
+        s.push_str(text);
+        s.push('\n');
+    }
+    s.push('\n');
     s.push_str(&format!(
         "  {:<14} {:>6} {:>12} {:>12} {:>12} {:>12}\n",
         "", "unit", "initial", "final", "min", "max"
     ));
-    for (name, unit, value) in SUMMARY {
+    let lateral: &[Column] = if lateral_motion(history) {
+        &LATERAL
+    } else {
+        &[]
+    };
+    for (name, unit, value) in SUMMARY.iter().chain(lateral) {
         let values: Vec<f64> = history.samples.iter().map(value).collect();
         let min = values.iter().copied().fold(f64::INFINITY, f64::min);
         let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -287,7 +467,14 @@ fn summary_table(
     s
 }
 
-fn summary_json(aircraft: &Aircraft, history: &TimeHistory, start: &str) -> serde_json::Value {
+fn summary_json(
+    aircraft: &Aircraft,
+    history: &TimeHistory,
+    args: &SimulateArgs,
+    start: &str,
+    ground: Option<f64>,
+    tables: &[String],
+) -> serde_json::Value {
     let last = history
         .samples
         .last()
@@ -305,8 +492,12 @@ fn summary_json(aircraft: &Aircraft, history: &TimeHistory, start: &str) -> serd
         "start": start,
         "samples": history.samples.len(),
         "duration": last.time,
+        "requested_duration": args.duration,
+        "ended_early": history.stop.is_some(),
+        "ground_elevation": ground,
         "stop": history.stop.as_ref().map(|s| s.to_string()),
         "warnings": history.warnings,
+        "table_units": tables,
         "final": final_values,
     })
 }

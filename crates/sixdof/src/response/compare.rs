@@ -9,23 +9,22 @@
 //! what the linear models mean by them). The perturbation is taken from a second run
 //! without the input: for a steady trim that run stays at the trim, so this is the
 //! perturbation from trim with the trim's steady motion (heading in a turn, position,
-//! altitude in a climb) and its residual drift subtracted exactly.
+//! altitude in a climb) and its residual drift subtracted exactly. The runs assume no
+//! ground: a trim at a sea-level reference condition may dip below sea level.
 
 use super::linear::{input_channels, linear_response};
 use super::{check_model, ResponseError, ResponseOptions, TimeSeries};
 use crate::aircraft::Aircraft;
-use crate::linearize::{full_model, state_in_stability_axes, Axes, LinearModel};
-use crate::modes::eigenvalues;
-use crate::simulate::{controls_at, simulate, Input, Method, Options, Sample, Shape};
+use crate::linearize::{state_in_stability_axes, Axes, LinearModel};
+use crate::simulate::stiffness::fastest_rate;
+use crate::simulate::{
+    clipped_controls, simulate_with_ground, Input, Method, Options, Sample, Shape,
+};
 use crate::state::{Controls, CONTROL_NAMES};
 use crate::trim::TrimPoint;
 use crate::units::DEGREE;
 
-/// The largest `|lambda| dt` of the aircraft's fastest mode the nonlinear RK4 simulation
-/// accepts. RK4's stability region reaches 2.785 on the negative real axis and 2.828 on
-/// the imaginary axis; its error in that mode is small only for `|lambda| dt` well
-/// below 1.
-pub const RK4_STABILITY_LIMIT: f64 = 2.5;
+pub use crate::simulate::stiffness::RK4_STABILITY_LIMIT;
 
 /// The largest difference between the linear and the nonlinear response of one state.
 #[derive(Debug, Clone, PartialEq)]
@@ -55,6 +54,9 @@ pub struct ResponseComparison {
     pub differences: Vec<StateDifference>,
     /// What the user should know: a control held at its limit, an instantaneous trim.
     pub notes: Vec<String>,
+    /// Where the simulation with the input left the aerodynamic data (the first time
+    /// for each of alpha, beta and Mach): from there on it is extrapolation.
+    pub warnings: Vec<String>,
 }
 
 impl ResponseComparison {
@@ -190,7 +192,9 @@ pub fn compare_responses(
 ) -> Result<ResponseComparison, ResponseError> {
     let linear = linear_response(model, inputs, options)?;
     let setup = Setup::new(aircraft, point, model, axes, options)?;
-    let nonlinear = setup.forced(inputs)?.map_err(Stop::into_error)?;
+    let (nonlinear, warnings) = setup
+        .forced_with_warnings(inputs)?
+        .map_err(Stop::into_error)?;
     let differences = differences(&linear, &nonlinear);
     let mut notes = Vec::new();
     if point.spec.condition.is_instantaneous() {
@@ -201,7 +205,16 @@ pub fn compare_responses(
         ));
     }
     notes.extend(clamped_controls(aircraft, point, inputs, &linear.time));
+    let clips: Vec<String> = clipped_controls(aircraft, &point.controls, inputs, &linear.time)
+        .iter()
+        .map(ToString::to_string)
+        .collect();
+    let warnings = warnings
+        .into_iter()
+        .filter(|w| !clips.contains(w))
+        .collect();
     Ok(ResponseComparison {
+        warnings,
         linear,
         nonlinear,
         differences,
@@ -428,8 +441,8 @@ impl Stop {
 }
 
 /// A nonlinear run: the model's quantities at each sample (`[sample][state]`, absolute
-/// values) and the controls applied.
-type Run = (Vec<Vec<f64>>, Vec<Controls<f64>>);
+/// values), the controls applied and the simulation's warnings.
+type Run = (Vec<Vec<f64>>, Vec<Controls<f64>>, Vec<String>);
 
 /// Everything the nonlinear runs of one trim point and model share, and the reference
 /// run without input.
@@ -480,9 +493,7 @@ impl<'a> Setup<'a> {
                     })
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let fastest = eigenvalues(&full_model(aircraft, point, Axes::Body).a)
-            .iter()
-            .fold(0.0f64, |m, l| m.max(l.norm()));
+        let fastest = fastest_rate(aircraft, &point.state, &point.controls);
         if !fastest.is_finite() {
             return Err(ResponseError::NonFinite {
                 what: "an eigenvalue of the full model at the trim".into(),
@@ -505,7 +516,7 @@ impl<'a> Setup<'a> {
             controls,
             reference: Vec::new(),
         };
-        let (reference, _) = setup
+        let (reference, _, _) = setup
             .run(&[], "without the input")?
             .map_err(Stop::into_error)?;
         setup.reference = reference;
@@ -525,11 +536,12 @@ impl<'a> Setup<'a> {
             method: Method::Rk4,
             inputs: inputs.to_vec(),
         };
-        let history = simulate(
+        let history = simulate_with_ground(
             self.aircraft,
             &self.point.state,
             &self.point.controls,
             &options,
+            None,
         )?;
         if let Some(stop) = history.stop {
             return Ok(Err(Stop {
@@ -540,7 +552,7 @@ impl<'a> Setup<'a> {
         }
         let values = history.samples.iter().map(|s| self.values(s)).collect();
         let controls = history.samples.iter().map(|s| s.controls).collect();
-        Ok(Ok((values, controls)))
+        Ok(Ok((values, controls, history.warnings)))
     }
 
     /// The model's quantities at one sample (absolute values, not perturbations).
@@ -566,7 +578,15 @@ impl<'a> Setup<'a> {
     /// The run with the inputs as a perturbation from the reference run, or why it
     /// stopped early (the inner error).
     fn forced(&self, inputs: &[Input]) -> Result<Result<TimeSeries, Stop>, ResponseError> {
-        let (values, controls) = match self.run(inputs, "with the input")? {
+        Ok(self.forced_with_warnings(inputs)?.map(|(series, _)| series))
+    }
+
+    /// [`Self::forced`], and the simulation's warnings.
+    fn forced_with_warnings(
+        &self,
+        inputs: &[Input],
+    ) -> Result<Result<(TimeSeries, Vec<String>), Stop>, ResponseError> {
+        let (values, controls, warnings) = match self.run(inputs, "with the input")? {
             Ok(run) => run,
             Err(stop) => return Ok(Err(stop)),
         };
@@ -584,17 +604,20 @@ impl<'a> Setup<'a> {
             .iter()
             .map(|&c| controls.iter().map(|u| u.to_array()[c] - trim[c]).collect())
             .collect();
-        Ok(Ok(TimeSeries {
-            source: "nonlinear".into(),
-            states: self.model.states.clone(),
-            units: self.model.state_units.clone(),
-            time: (0..values.len())
-                .map(|k| k as f64 * self.options.dt)
-                .collect(),
-            values: series,
-            inputs: self.model.inputs.clone(),
-            input_values,
-        }))
+        Ok(Ok((
+            TimeSeries {
+                source: "nonlinear".into(),
+                states: self.model.states.clone(),
+                units: self.model.state_units.clone(),
+                time: (0..values.len())
+                    .map(|k| k as f64 * self.options.dt)
+                    .collect(),
+                values: series,
+                inputs: self.model.inputs.clone(),
+                input_values,
+            },
+            warnings,
+        )))
     }
 }
 
@@ -646,28 +669,10 @@ fn clamped_controls(
     inputs: &[Input],
     time: &[f64],
 ) -> Vec<String> {
-    let limits = aircraft.limits.to_array();
-    let mut first: [Option<f64>; 4] = [None; 4];
-    for &t in time {
-        let wanted = controls_at(&point.controls, inputs, t).to_array();
-        for (c, value) in wanted.iter().enumerate() {
-            let [lo, hi] = limits[c];
-            if (*value < lo || *value > hi) && first[c].is_none() {
-                first[c] = Some(t);
-            }
-        }
-    }
-    first
+    clipped_controls(aircraft, &point.controls, inputs, time)
         .iter()
-        .enumerate()
-        .filter_map(|(c, t)| {
-            t.map(|t| {
-                format!(
-                    "the {} input passes its limit from t = {t:.3} s: the simulation holds it \
-                     at the limit, the linear model does not",
-                    CONTROL_NAMES[c]
-                )
-            })
+        .map(|clip| {
+            format!("{clip}: the simulation holds it at the limit, the linear model does not")
         })
         .collect()
 }

@@ -172,13 +172,7 @@ pub enum ResponseError {
     },
     /// The nonlinear simulation's RK4 step is outside its stability region for the
     /// fastest mode of the aircraft.
-    #[error(
-        "the aircraft is too stiff for RK4 at dt = {dt} s: its fastest mode has |lambda| = \
-         {fastest:.4} 1/s, and |lambda| dt = {:.3} exceeds {limit} (RK4's stability region); \
-         use dt below {:.4} s",
-        fastest * dt,
-        limit / fastest
-    )]
+    #[error("{}", crate::simulate::stiffness::rk4_step_refusal(*fastest, *dt).unwrap_or_default())]
     TooStiff {
         /// Largest eigenvalue magnitude of the full model at the trim, 1/s.
         fastest: f64,

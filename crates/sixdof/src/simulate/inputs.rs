@@ -10,9 +10,14 @@
 //! | `doublet` | `amplitude:start:width` | `+amplitude` for `width`, then `-amplitude` for `width` |
 //! | `ramp` | `amplitude:start:duration` | rises linearly to `amplitude` over `duration`, then holds |
 //! | `sine` | `amplitude:period[:start]` | `amplitude sin(2 pi (t - start) / period)` from `start` |
-//! | `table` | `FILE` | CSV of `time,value` (s, and rad or 0..1), interpolated linearly, held at the ends |
+//! | `table` | `FILE[:UNIT]` | CSV of `time,value`, interpolated linearly, held at the ends |
 //!
 //! Example: `elevator:doublet:2deg:1s:1s`.
+//!
+//! A table's times are in seconds, its throttle values in throttle units (0..1). Its
+//! surface values are in the unit `table:FILE:deg` (or `:rad`) gives, else in the unit
+//! its header names for the value column (`time,elevator (deg)`, `[deg]` or `_deg`),
+//! else in radians; a unit given both ways must agree. [`table_unit`] says which.
 
 use std::fmt;
 use std::path::Path;
@@ -284,8 +289,13 @@ impl std::str::FromStr for Input {
                 }
             }
             "table" => {
-                want(1, "a CSV file of time,value")?;
-                Shape::Table(read_table(Path::new(args[0])).map_err(fail)?)
+                if !(1..=2).contains(&args.len()) {
+                    return Err(fail("table takes FILE or FILE:UNIT (deg or rad)".into()));
+                }
+                let path = Path::new(args[0]);
+                let (scale, _) = table_unit(control, path, args.get(1).copied()).map_err(fail)?;
+                let points = read_table(path).map_err(fail)?;
+                Shape::Table(points.into_iter().map(|(t, v)| (t, v * scale)).collect())
             }
             _ => {
                 return Err(fail(format!(
@@ -295,6 +305,89 @@ impl std::str::FromStr for Input {
         };
         Ok(Input { control, shape })
     }
+}
+
+/// Where the unit of a table's values comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum UnitSource {
+    /// `table:FILE:UNIT`.
+    Given,
+    /// The file's header.
+    Header,
+    /// Neither: radians for a surface, throttle units for the throttle.
+    Default,
+}
+
+/// The factor to SI (rad, or throttle units) and the unit's name of the values of the
+/// table `path` on `control`, with the unit `given` in the input text (module docs).
+pub fn table_unit(
+    control: Control,
+    path: &Path,
+    given: Option<&str>,
+) -> Result<(f64, UnitSource), String> {
+    let name = path.display();
+    let Some(kind) = control.amplitude_kind() else {
+        return match given {
+            None | Some("1") => Ok((1.0, UnitSource::Default)),
+            Some(unit) => Err(format!(
+                "a throttle table is in throttle units (0..1), not '{unit}'"
+            )),
+        };
+    };
+    let factor = |unit: &str| parse(&format!("1{unit}"), kind).ok();
+    let given = given
+        .map(|unit| {
+            factor(unit).ok_or_else(|| format!("'{unit}' is not an angle unit (deg or rad)"))
+        })
+        .transpose()?;
+    let header = header_unit(path)?
+        .map(|unit| {
+            factor(&unit).ok_or_else(|| {
+                format!("{name}: the header's unit '{unit}' is not an angle unit (deg or rad)")
+            })
+        })
+        .transpose()?;
+    match (given, header) {
+        (Some(g), Some(h)) if (g - h).abs() > 1e-15 => Err(format!(
+            "{name}: the header names another unit than the input gives"
+        )),
+        (Some(g), _) => Ok((g, UnitSource::Given)),
+        (None, Some(h)) => Ok((h, UnitSource::Header)),
+        (None, None) => Ok((1.0, UnitSource::Default)),
+    }
+}
+
+/// The unit the header line of a table names for its value column: `(UNIT)`, `[UNIT]`
+/// or a `_UNIT` suffix; `None` without a header or a unit.
+fn header_unit(path: &Path) -> Result<Option<String>, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let Some(first) = text
+        .lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty() && !l.starts_with('#'))
+    else {
+        return Ok(None);
+    };
+    let Some(value) = first.split(',').nth(1).map(str::trim) else {
+        return Ok(None);
+    };
+    if value.parse::<f64>().is_ok() {
+        return Ok(None);
+    }
+    let bracketed = |open: char, close: char| {
+        let start = value.find(open)? + 1;
+        let end = value[start..].find(close)? + start;
+        Some(value[start..end].trim().to_string())
+    };
+    Ok(bracketed('(', ')')
+        .or_else(|| bracketed('[', ']'))
+        .or_else(|| {
+            value
+                .rsplit_once('_')
+                .map(|(_, u)| u.to_string())
+                .filter(|u| u == "deg" || u == "rad")
+        }))
 }
 
 /// Reads a `time,value` CSV (a header line is allowed); times must increase.
@@ -322,7 +415,7 @@ fn read_table(path: &Path) -> Result<Vec<(f64, f64)>, String> {
             _ if i == 0 && cell(0).is_none() => {}
             _ => {
                 return Err(format!(
-                    "{name}:{line}: expected two numbers, time (s) and value (rad or 0..1)"
+                    "{name}:{line}: expected two numbers, time (s) and value"
                 ))
             }
         }

@@ -5,9 +5,15 @@
 //! The simulation stops, and says when and why, when the aircraft reaches the ground,
 //! leaves the atmosphere model, slows below the speed the aerodynamics need, or a
 //! state stops being finite.
+//!
+//! The ground: [`simulate`] puts it at sea level under a start above sea level, and
+//! assumes none under a start at or below it (a sea-level reference condition is flight
+//! in sea-level air, and the atmosphere model goes on to -5000 m);
+//! [`simulate_with_ground`] takes it, or none, explicitly.
 
 pub mod inputs;
 pub mod integrators;
+pub mod stiffness;
 
 use std::fmt;
 
@@ -29,9 +35,16 @@ pub const INTEGRATOR_STATES: usize = 13 + MAX_INTERNAL_STATES;
 /// [`State`]; [`quaternion_derivative`] is its time derivative.
 pub type IntegratorState = [f64; INTEGRATOR_STATES];
 
-/// How far below altitude 0 (m) the aircraft must be to have reached the ground: level
-/// flight at sea level must not be cut off by rounding errors of a few nanometres.
+/// How far below the ground elevation (m) the aircraft must be to have reached it:
+/// level flight at the ground's height must not be cut off by rounding errors of a few
+/// nanometres.
 pub const GROUND_TOLERANCE: f64 = 1e-3;
+
+/// The ground [`simulate`] assumes under a start at `altitude` (m): sea level under a
+/// start above it, none under a start at or below it (module docs).
+pub fn default_ground(altitude: f64) -> Option<f64> {
+    (altitude > 0.0).then_some(0.0)
+}
 
 /// Below this airspeed (m/s) the aerodynamic angles and coefficients are undefined.
 pub const MIN_AIRSPEED: f64 = 1.0;
@@ -74,7 +87,7 @@ pub struct Sample {
 /// Why a simulation ended before its duration.
 #[derive(Debug, Clone, PartialEq)]
 pub enum StopReason {
-    /// Altitude reached zero (less [`GROUND_TOLERANCE`]).
+    /// Altitude reached the ground elevation (less [`GROUND_TOLERANCE`]).
     Ground,
     /// Altitude left the atmosphere model's range.
     LeftAtmosphere {
@@ -150,8 +163,92 @@ pub struct TimeHistory {
     /// Why it ended early, if it did.
     pub stop: Option<Stop>,
     /// Where the flight left the aerodynamic model's data (the first time for each of
-    /// alpha, beta and Mach): from there on the results are extrapolation.
+    /// alpha, beta and Mach): from there on the results are extrapolation. Then each
+    /// control an input drove past a limit ([`Clip`]).
     pub warnings: Vec<String>,
+}
+
+/// A control an input drove past one of its limits, where the simulation held it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Clip {
+    /// The control's name.
+    pub control: &'static str,
+    /// The limit it was held at (rad, or throttle units).
+    pub limit: f64,
+    /// Which limit: `minimum` or `maximum`.
+    pub bound: &'static str,
+    /// First and last output time it was past the limit, s.
+    pub first: f64,
+    /// See `first`.
+    pub last: f64,
+    /// Largest amount past the limit (rad, or throttle units).
+    pub excess: f64,
+}
+
+impl fmt::Display for Clip {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let show = |x: f64| {
+            if self.control == "throttle" {
+                format!("{x:.3}")
+            } else {
+                format!("{:.2} deg", x.to_degrees())
+            }
+        };
+        write!(
+            f,
+            "the {} input was clipped at its {} {} from t = {:.3} s to t = {:.3} s, by up to {}",
+            self.control,
+            self.bound,
+            show(self.limit),
+            self.first,
+            self.last,
+            show(self.excess)
+        )
+    }
+}
+
+/// The controls `inputs` drive past their limits from `initial` at the times `times`
+/// (s): which, first and last time, and by how much, one entry per control and limit.
+pub fn clipped_controls(
+    aircraft: &Aircraft,
+    initial: &Controls<f64>,
+    inputs: &[Input],
+    times: &[f64],
+) -> Vec<Clip> {
+    let limits = aircraft.limits.to_array();
+    let mut clips: Vec<Clip> = Vec::new();
+    for &t in times {
+        let wanted = controls_at(initial, inputs, t).to_array();
+        for (c, value) in wanted.into_iter().enumerate() {
+            let [lo, hi] = limits[c];
+            let (limit, bound, excess) = if value > hi {
+                (hi, "maximum", value - hi)
+            } else if value < lo {
+                (lo, "minimum", lo - value)
+            } else {
+                continue;
+            };
+            let control = crate::state::CONTROL_NAMES[c];
+            match clips
+                .iter_mut()
+                .find(|k| k.control == control && k.bound == bound)
+            {
+                Some(k) => {
+                    k.last = t;
+                    k.excess = k.excess.max(excess);
+                }
+                None => clips.push(Clip {
+                    control,
+                    limit,
+                    bound,
+                    first: t,
+                    last: t,
+                    excess,
+                }),
+            }
+        }
+    }
+    clips
 }
 
 /// Why a simulation could not start.
@@ -258,12 +355,31 @@ pub fn controls_at(initial: &Controls<f64>, inputs: &[Input], t: f64) -> Control
     Controls::from_array(&c)
 }
 
-/// Simulates from a state with initial controls (clamped to their limits as they move).
+/// Simulates from a state with initial controls (clamped to their limits as they move),
+/// over the ground of [`default_ground`].
 pub fn simulate(
     aircraft: &Aircraft,
     initial: &State<f64>,
     controls: &Controls<f64>,
     options: &Options,
+) -> Result<TimeHistory, SimulationError> {
+    simulate_with_ground(
+        aircraft,
+        initial,
+        controls,
+        options,
+        default_ground(initial.altitude),
+    )
+}
+
+/// [`simulate`] over the ground at elevation `ground` (m), or over none: then it stops
+/// only at the bottom of the atmosphere model. A start below the ground is refused.
+pub fn simulate_with_ground(
+    aircraft: &Aircraft,
+    initial: &State<f64>,
+    controls: &Controls<f64>,
+    options: &Options,
+    ground: Option<f64>,
 ) -> Result<TimeHistory, SimulationError> {
     if !(options.dt > 0.0 && options.dt.is_finite()) {
         return Err(SimulationError::Options(format!(
@@ -277,12 +393,39 @@ pub fn simulate(
             options.duration
         )));
     }
-    let steps = (options.duration / options.dt).round() as usize;
-    if steps > 10_000_000 {
+    if options.dt > options.duration && options.duration > 0.0 {
+        return Err(SimulationError::Options(format!(
+            "the time step {} s is longer than the duration {} s",
+            options.dt, options.duration
+        )));
+    }
+    let steps = (options.duration / options.dt).round();
+    if steps > 10_000_000.0 {
         return Err(SimulationError::Options(format!(
             "{steps} steps is too many: use a larger --dt or a shorter --duration"
         )));
     }
+    if (steps * options.dt - options.duration).abs() > 1e-6 * options.dt {
+        return Err(SimulationError::Options(format!(
+            "the duration {} s is not a whole number of time steps of {} s",
+            options.duration, options.dt
+        )));
+    }
+    let steps = steps as usize;
+    if let Some(ground) = ground {
+        if !ground.is_finite() {
+            return Err(SimulationError::Options(format!(
+                "the ground elevation must be finite, got {ground} m"
+            )));
+        }
+        if initial.altitude < ground - GROUND_TOLERANCE {
+            return Err(SimulationError::InitialState(format!(
+                "the start at {} m is below the ground at {ground} m",
+                initial.altitude
+            )));
+        }
+    }
+    let unflyable = |y: &IntegratorState| unflyable(y, ground);
     if let Some(reason) = unflyable(&pack(initial)) {
         return Err(SimulationError::InitialState(
             Stop { time: 0.0, reason }.to_string(),
@@ -352,6 +495,12 @@ pub fn simulate(
         }
         samples.push(s);
     }
+    let times: Vec<f64> = samples.iter().map(|s| s.time).collect();
+    warnings.extend(
+        clipped_controls(aircraft, controls, &options.inputs, &times)
+            .iter()
+            .map(Clip::to_string),
+    );
     Ok(TimeHistory {
         samples,
         stop,
@@ -378,7 +527,7 @@ fn normalize_quaternion(y: &mut IntegratorState) {
 }
 
 /// Why an integrator state cannot be flown on, if it cannot.
-fn unflyable(y: &IntegratorState) -> Option<StopReason> {
+fn unflyable(y: &IntegratorState, ground: Option<f64>) -> Option<StopReason> {
     if let Some(i) = y.iter().position(|x| !x.is_finite()) {
         let state = match i {
             0..=5 => STATE_NAMES[i].to_string(),
@@ -389,10 +538,10 @@ fn unflyable(y: &IntegratorState) -> Option<StopReason> {
         return Some(StopReason::NonFinite { state });
     }
     let altitude = y[12];
-    if altitude < -GROUND_TOLERANCE {
+    if ground.is_some_and(|g| altitude < g - GROUND_TOLERANCE) {
         return Some(StopReason::Ground);
     }
-    if altitude > MAX_ALTITUDE {
+    if !(MIN_ALTITUDE..=MAX_ALTITUDE).contains(&altitude) {
         return Some(StopReason::LeftAtmosphere { altitude });
     }
     let airspeed = (y[0] * y[0] + y[1] * y[1] + y[2] * y[2]).sqrt();
