@@ -789,13 +789,26 @@ fn trim_solve(
             |(i, m), (j, x)| if x.abs() > m { (j, x.abs()) } else { (i, m) },
         );
     if value > CONVERGED {
-        let diagnosis = alpha_violation(&problem, &point).map(|v| {
-            format!(
-                "no trim exists inside the model's alpha data: the search ends at alpha {:.1} deg ({})",
-                v.needed.to_degrees(),
-                v.meaning
-            )
-        });
+        let [lo, hi] = alpha_data(aircraft);
+        let diagnosis = alpha_violation(&problem, &point)
+            .map(|v| {
+                format!(
+                    "no trim exists inside the model's alpha data: the search ends at alpha {:.1} deg ({})",
+                    v.needed.to_degrees(),
+                    v.meaning
+                )
+            })
+            .or_else(|| {
+                // The search stops at the peak of the lift curve: below the stall speed.
+                let peak = problem.lift_peak(lo, hi)?;
+                (point.outputs.alpha > peak - 3f64.to_radians()).then(|| {
+                    format!(
+                        "below the stall speed for this load factor: the model's lift peaks at \
+                         alpha {:.1} deg, where the search ends",
+                        peak.to_degrees()
+                    )
+                })
+            });
         return Err(TrimError::NoConvergence {
             diagnosis,
             residual_name: RESIDUAL_NAMES[largest],
@@ -837,14 +850,19 @@ fn best_solution(problem: &Problem, start: Option<&TrimPoint>) -> ([f64; N], [f6
     for guess in starts {
         let (z, r, iterations) = solve(problem, guess);
         total_iterations += iterations;
-        let size = max_abs(&r).max(max_abs(&z));
-        if best
-            .as_ref()
-            .is_none_or(|(zb, rb)| size < max_abs(rb).max(max_abs(zb)))
-        {
+        // A residual at a non-finite point is no better than a non-finite residual.
+        let size = |z: &[f64; N], r: &[f64; N]| {
+            if max_abs(z).is_finite() {
+                max_abs(r)
+            } else {
+                f64::INFINITY
+            }
+        };
+        let this = size(&z, &r);
+        if best.as_ref().is_none_or(|(zb, rb)| this < size(zb, rb)) {
             best = Some((z, r));
         }
-        if size <= 1e-12 || max_abs(&r) <= 1e-12 {
+        if this <= 1e-12 {
             break;
         }
     }
@@ -1025,12 +1043,13 @@ fn alpha_violation(problem: &Problem, point: &TrimPoint) -> Option<Violation> {
     if alpha > hi {
         let meaning = match problem.lift_peak(lo, hi) {
             Some(peak) => format!(
-                "below the stall speed for this load factor: the model's lift peaks at alpha {:.1} deg",
+                "beyond the model's data: below the stall speed for this load factor (the \
+                 model's lift peaks at alpha {:.1} deg)",
                 peak.to_degrees()
             ),
             None => format!(
-                "beyond the data's alpha range (up to {:.1} deg): the lift this condition needs \
-                 is more than the data reach, and they do not say where the wing stalls",
+                "beyond the model's data: the lift this condition needs is past the data's alpha \
+                 range (up to {:.1} deg), which does not say where the wing stalls",
                 hi.to_degrees()
             ),
         };
@@ -1048,7 +1067,8 @@ fn alpha_violation(problem: &Problem, point: &TrimPoint) -> Option<Violation> {
             limit: lo,
             side: Side::Below,
             meaning: format!(
-                "below the data's alpha range (down to {:.1} deg): too fast for this load factor",
+                "beyond the model's data: past the data's alpha range (down to {:.1} deg), too \
+                 fast for this load factor",
                 lo.to_degrees()
             ),
         })
@@ -1120,8 +1140,8 @@ fn throttle_meaning(problem: &Problem, point: &TrimPoint, max: f64) -> String {
     let at = format!("{:.0} m", spec.altitude);
     if t_min > max {
         return format!(
-            "above the ceiling for this weight{climb}: at {at} no airspeed trims within it (the \
-             least it would need is {t_min:.3}, at {v_min:.0} m/s)"
+            "above the ceiling for this weight{climb}: at {at} no airspeed within the model's data \
+             trims at full throttle (the least throttle needed is {t_min:.3}, at {v_min:.0} m/s)"
         );
     }
     // The airspeed where the throttle needed crosses the maximum, between two trims.
@@ -1203,7 +1223,8 @@ fn check_spec(
                 phi.to_degrees()
             )),
             TurnBy::LoadFactor(n) if !(n >= gamma.cos() - 1e-9 && n < 15.0) => fail(format!(
-                "a steady turn needs a load factor of at least {:.3} (1 is level flight), got {n}",
+                "a steady turn needs a load factor above 1 (exactly 1 is level flight; in a climb \
+                 or descent at least cos(gamma) = {:.3}), got {n}",
                 gamma.cos()
             )),
             TurnBy::Rate(w) if !w.is_finite() => fail("the turn rate must be finite".into()),

@@ -445,6 +445,7 @@ fn summary_table(
         &[]
     };
     for (name, unit, value) in SUMMARY.iter().chain(lateral) {
+        let value = |s: &Sample| report::tidy(value(s));
         let values: Vec<f64> = history.samples.iter().map(value).collect();
         let min = values.iter().copied().fold(f64::INFINITY, f64::min);
         let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);

@@ -279,3 +279,220 @@ fn leaving_the_aerodynamic_data_is_reported_with_its_time() {
         .unwrap();
     assert!((first.time - t).abs() < 1e-9);
 }
+
+// ---- The ground, the step, clipped controls, table units, unstable trims ----
+
+use sixdof::aircraft::builtin;
+use sixdof::linearize::{full_model, Axes};
+use sixdof::modes::eigenvalues;
+use sixdof::simulate::stiffness::{fastest_rate, jacobian, unstable_roots};
+use sixdof::simulate::{clipped_controls, simulate_with_ground, Input, Shape};
+use sixdof::trim::{trim, Condition, TrimSpec, TurnBy};
+use sixdof::units::DEGREE;
+
+fn reference_trim(name: &str, condition: Condition) -> (sixdof::Aircraft, sixdof::trim::TrimPoint) {
+    let aircraft = builtin::get(name).unwrap();
+    let spec = TrimSpec {
+        altitude: aircraft.reference.altitude,
+        airspeed: aircraft.reference.speed,
+        condition,
+    };
+    let point = trim(&aircraft, &spec).unwrap();
+    (aircraft, point)
+}
+
+#[test]
+fn a_sea_level_trim_is_not_a_crash_but_a_set_ground_is() {
+    let (navion, point) = reference_trim("navion", Condition::WingsLevel { gamma: 0.0 });
+    assert_eq!(point.state.altitude, 0.0);
+    let options = Options {
+        inputs: vec!["elevator:doublet:2deg:1s:1s".parse().unwrap()],
+        ..options(20.0, 0.01, Method::Rk4)
+    };
+    let history = simulate(&navion, &point.state, &point.controls, &options).unwrap();
+    assert!(history.stop.is_none(), "{:?}", history.stop);
+    let lowest = history
+        .samples
+        .iter()
+        .map(|s| s.state.altitude)
+        .fold(f64::INFINITY, f64::min);
+    // The nose-down half of the doublet takes it below sea level, in sea-level air.
+    assert!(lowest < -1.0, "lowest {lowest}");
+    // With the ground at sea level given, the same run stops there, at the first sample
+    // below it.
+    let grounded =
+        simulate_with_ground(&navion, &point.state, &point.controls, &options, Some(0.0)).unwrap();
+    let stop = grounded.stop.expect("it reaches the ground");
+    assert_eq!(stop.reason, StopReason::Ground);
+    let first_below = history
+        .samples
+        .iter()
+        .find(|s| s.state.altitude < -1e-3)
+        .unwrap();
+    assert_relative_eq!(stop.time + 0.01, first_below.time, epsilon = 1e-9);
+    // A start below a given ground is refused.
+    let err = simulate_with_ground(
+        &navion,
+        &point.state,
+        &point.controls,
+        &options,
+        Some(100.0),
+    )
+    .unwrap_err();
+    assert!(err.to_string().contains("below the ground"), "{err}");
+}
+
+#[test]
+fn a_step_longer_than_the_run_or_not_dividing_it_is_refused() {
+    let body = inert_body(tumbling_mass(), 0.0);
+    let x0 = State {
+        u: 30.0,
+        altitude: 1000.0,
+        ..State::zero()
+    };
+    let err = simulate(&body, &x0, &NO_CONTROLS, &options(5.0, 10.0, Method::Rk4)).unwrap_err();
+    assert!(
+        err.to_string().contains("longer than the duration"),
+        "{err}"
+    );
+    let err = simulate(&body, &x0, &NO_CONTROLS, &options(1.0, 0.3, Method::Rk4)).unwrap_err();
+    assert!(err.to_string().contains("whole number"), "{err}");
+}
+
+#[test]
+fn the_rk4_stability_limit_comes_from_the_fastest_root_of_the_jacobian() {
+    // Two independent Jacobians of the same equations: the simulation's and the
+    // linearization's full model (body axes) agree, and so their fastest roots.
+    let (f16, point) = reference_trim("f16", Condition::WingsLevel { gamma: 0.0 });
+    let a = jacobian(&f16, &point.state, &point.controls);
+    let full = full_model(&f16, &point, Axes::Body).a;
+    assert_eq!(a.shape(), full.shape());
+    for (x, y) in a.iter().zip(full.iter()) {
+        assert_relative_eq!(x, y, epsilon = 1e-12, max_relative = 1e-12);
+    }
+    let fastest = eigenvalues(&full)
+        .iter()
+        .fold(0.0f64, |m, l| m.max(l.norm()));
+    assert_relative_eq!(
+        fastest_rate(&f16, &point.state, &point.controls),
+        fastest,
+        max_relative = 1e-12
+    );
+    assert!(sixdof::simulate::stiffness::rk4_step_refusal(fastest, 2.4 / fastest).is_none());
+    let refusal = sixdof::simulate::stiffness::rk4_step_refusal(fastest, 2.6 / fastest).unwrap();
+    assert!(refusal.contains("too stiff"), "{refusal}");
+}
+
+#[test]
+fn the_f16_turn_at_0_3_rad_per_s_has_its_unstable_root_and_departs_on_time() {
+    let (f16, point) = reference_trim(
+        "f16",
+        Condition::Turn {
+            by: TurnBy::Rate(0.3),
+            gamma: 0.0,
+            sideslip: sixdof::trim::Sideslip::Zero,
+        },
+    );
+    let roots = unstable_roots(&f16, &point.state, &point.controls);
+    let root = roots.first().expect("the turn is unstable");
+    assert!(root.root.im.abs() < 1e-9, "a real root: {}", root.root);
+    // The figure, +0.576 1/s, against the linearization's own eigenvalues.
+    assert_relative_eq!(root.root.re, 0.576, epsilon = 5e-4);
+    let largest = eigenvalues(&full_model(&f16, &point, Axes::Body).a)
+        .iter()
+        .fold(f64::NEG_INFINITY, |m, l| m.max(l.re));
+    assert_relative_eq!(root.root.re, largest, max_relative = 1e-12);
+    assert_relative_eq!(root.time_to_double, 2f64.ln() / root.root.re);
+    assert_relative_eq!(root.time_to_visible, 1e13f64.ln() / root.root.re);
+    // Held with no input, it leaves the trim (by 1 deg of alpha) within a few doubling
+    // times of the predicted visible time, and not long before it.
+    let history = simulate(
+        &f16,
+        &point.state,
+        &point.controls,
+        &options(80.0, 0.01, Method::Rk4),
+    )
+    .unwrap();
+    let departure = history
+        .samples
+        .iter()
+        .find(|s| (s.outputs.alpha - point.outputs.alpha).abs() > DEGREE)
+        .map(|s| s.time)
+        .expect("it departs within 80 s");
+    assert!(
+        departure > 0.5 * root.time_to_visible
+            && departure < root.time_to_visible + 10.0 * root.time_to_double,
+        "departure at {departure} s, predicted visible at {} s",
+        root.time_to_visible
+    );
+}
+
+#[test]
+fn clipped_controls_say_which_when_and_by_how_much() {
+    let (navion, point) = reference_trim("navion", Condition::WingsLevel { gamma: 0.0 });
+    let [_, hi] = navion.limits.elevator;
+    let input = Input {
+        control: sixdof::simulate::Control::Elevator,
+        shape: Shape::Pulse {
+            amplitude: hi + 5.0 * DEGREE,
+            start: 1.0,
+            width: 2.0,
+        },
+    };
+    let times: Vec<f64> = (0..=500).map(|k| k as f64 * 0.01).collect();
+    let clips = clipped_controls(
+        &navion,
+        &point.controls,
+        std::slice::from_ref(&input),
+        &times,
+    );
+    assert_eq!(clips.len(), 1);
+    let clip = &clips[0];
+    assert_eq!((clip.control, clip.bound), ("elevator", "maximum"));
+    assert_relative_eq!(clip.first, 1.0, epsilon = 1e-12);
+    assert_relative_eq!(clip.last, 2.99, epsilon = 1e-9);
+    assert_relative_eq!(
+        clip.excess,
+        point.controls.elevator + 5.0 * DEGREE,
+        epsilon = 1e-12
+    );
+    // The simulation reports it among its warnings.
+    let options = Options {
+        inputs: vec![input],
+        ..options(5.0, 0.01, Method::Rk4)
+    };
+    let history = simulate(&navion, &point.state, &point.controls, &options).unwrap();
+    assert!(
+        history
+            .warnings
+            .iter()
+            .any(|w| w.contains("elevator input was clipped")),
+        "{:?}",
+        history.warnings
+    );
+}
+
+#[test]
+fn a_table_input_is_read_in_the_unit_it_states() {
+    let dir = std::env::temp_dir().join(format!("sixdof-table-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let write = |name: &str, text: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        path.display().to_string()
+    };
+    let value = |text: &str| match text.parse::<Input>().unwrap().shape {
+        Shape::Table(points) => points[1].1,
+        other => panic!("{other:?}"),
+    };
+    let deg = write("deg.csv", "time,elevator (deg)\n0,0\n1,2\n");
+    let plain = write("plain.csv", "0,0\n1,2\n");
+    assert_relative_eq!(value(&format!("elevator:table:{deg}")), 2.0 * DEGREE);
+    assert_relative_eq!(value(&format!("elevator:table:{plain}:deg")), 2.0 * DEGREE);
+    assert_relative_eq!(value(&format!("elevator:table:{plain}")), 2.0);
+    let err = format!("elevator:table:{deg}:rad")
+        .parse::<Input>()
+        .unwrap_err();
+    assert!(err.to_string().contains("another unit"), "{err}");
+    std::fs::remove_dir_all(dir).unwrap();
+}

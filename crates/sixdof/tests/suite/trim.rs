@@ -370,3 +370,263 @@ fn the_f16_low_speed_trim_extrapolates_past_its_tables_and_says_so() {
         "{message}"
     );
 }
+
+// ---- Glides, load factor 1, limit diagnosis, non-finite points ----
+
+use sixdof::aircraft::{Aerodynamics, Propulsion};
+use sixdof::trim::{trim_at_throttle, MIN_TRIM_AIRSPEED};
+
+/// The Navion without its engine, with a parabolic polar `C_D = cd0 + k C_L^2`.
+fn navion_glider(cd0: f64, k: f64) -> Aircraft {
+    let mut glider = builtin::get("navion").unwrap();
+    glider.propulsion = Propulsion::None;
+    let Aerodynamics::Derivatives(d) = &mut glider.aerodynamics else {
+        unreachable!("the Navion is a derivative aircraft")
+    };
+    d.drag.zero = cd0;
+    d.drag.alpha = 0.0;
+    d.drag.k = k;
+    glider
+}
+
+/// Lift and drag coefficients of a derivative aircraft at a steady, wings-level point
+/// with no pitch rate, from the file's coefficients (not from the equations of motion).
+fn lift_and_drag(aircraft: &Aircraft, point: &sixdof::trim::TrimPoint) -> (f64, f64) {
+    let Aerodynamics::Derivatives(d) = &aircraft.aerodynamics else {
+        unreachable!()
+    };
+    let alpha = point.outputs.alpha;
+    let dv = (point.outputs.airspeed - d.reference_speed) / d.reference_speed;
+    let cl = d.lift.zero
+        + d.lift.alpha * alpha
+        + d.lift.elevator * point.controls.elevator
+        + d.lift.u * dv;
+    let cd = d.drag.zero + d.drag.alpha * alpha + d.drag.k * cl * cl + d.drag.u * dv;
+    (cl, cd)
+}
+
+#[test]
+fn an_aircraft_without_propulsion_trims_in_a_glide_with_tan_gamma_minus_d_over_l() {
+    let glider = navion_glider(0.03, 0.05);
+    let point = trim(
+        &glider,
+        &reference(&glider, Condition::WingsLevel { gamma: 0.0 }),
+    )
+    .unwrap();
+    assert!(point.residual < 1e-9);
+    assert_eq!(point.fixed_throttle, Some(0.0));
+    let gamma = point.flight_path_angle;
+    assert!(gamma < 0.0, "a glider descends: gamma {gamma}");
+    assert_eq!(point.spec.condition.gamma(), gamma);
+    let (cl, cd) = lift_and_drag(&glider, &point);
+    assert_relative_eq!(gamma.tan(), -cd / cl, max_relative = 1e-9);
+    // Lift carries the weight's component normal to the path: L = W cos(gamma).
+    let lift = cl * point.outputs.dynamic_pressure * glider.geometry.wing_area;
+    assert_relative_eq!(lift, glider.weight() * gamma.cos(), max_relative = 1e-9);
+    // Asking a glider for a flight-path angle is refused, not ignored.
+    let err = trim(
+        &glider,
+        &reference(&glider, Condition::WingsLevel { gamma: -0.05 }),
+    )
+    .unwrap_err();
+    assert!(err.to_string().contains("no propulsion"), "{err}");
+}
+
+#[test]
+fn the_best_glide_of_a_parabolic_polar_is_at_cl_sqrt_cd0_over_k() {
+    let (cd0, k) = (0.03, 0.05);
+    let glider = navion_glider(cd0, k);
+    let gamma_at = |v: f64| {
+        let spec = TrimSpec {
+            airspeed: v,
+            ..reference(&glider, Condition::WingsLevel { gamma: 0.0 })
+        };
+        trim(&glider, &spec).unwrap().flight_path_angle
+    };
+    // Golden-section search for the shallowest glide (largest gamma) over airspeed.
+    let (mut a, mut b) = (30.0, 60.0);
+    let ratio = (5f64.sqrt() - 1.0) / 2.0;
+    for _ in 0..60 {
+        let (c, d) = (b - ratio * (b - a), a + ratio * (b - a));
+        if gamma_at(c) > gamma_at(d) {
+            b = d;
+        } else {
+            a = c;
+        }
+    }
+    let spec = TrimSpec {
+        airspeed: 0.5 * (a + b),
+        ..reference(&glider, Condition::WingsLevel { gamma: 0.0 })
+    };
+    let best = trim(&glider, &spec).unwrap();
+    let (cl, cd) = lift_and_drag(&glider, &best);
+    assert_relative_eq!(cl, (cd0 / k).sqrt(), max_relative = 1e-4);
+    // And the glide ratio there is 1 / (2 sqrt(cd0 k)).
+    assert_relative_eq!(cl / cd, 0.5 / (cd0 * k).sqrt(), max_relative = 1e-6);
+}
+
+#[test]
+fn trim_at_the_level_throttle_is_level_and_more_throttle_climbs() {
+    let navion = builtin::get("navion").unwrap();
+    let spec = reference(&navion, Condition::WingsLevel { gamma: 0.0 });
+    let level = trim(&navion, &spec).unwrap();
+    let held = trim_at_throttle(&navion, &spec, level.controls.throttle, None).unwrap();
+    assert!(
+        held.flight_path_angle.abs() < 1e-9,
+        "{}",
+        held.flight_path_angle
+    );
+    assert_relative_eq!(held.outputs.alpha, level.outputs.alpha, epsilon = 1e-9);
+    assert_eq!(held.fixed_throttle, Some(level.controls.throttle));
+    let more = trim_at_throttle(&navion, &spec, level.controls.throttle + 0.1, None).unwrap();
+    let less = trim_at_throttle(&navion, &spec, level.controls.throttle - 0.1, None).unwrap();
+    assert!(more.flight_path_angle > 0.0 && less.flight_path_angle < 0.0);
+    // Along the path, the extra thrust lifts the weight: W sin(gamma) = T - D, with the
+    // thrust along body x at alpha to the path.
+    let Propulsion::Thrust(thrust) = &navion.propulsion else {
+        unreachable!()
+    };
+    for p in [&more, &less] {
+        let (cl, cd) = lift_and_drag(&navion, p);
+        let qs = p.outputs.dynamic_pressure * navion.geometry.wing_area;
+        let rho = navion.environment.atmosphere.at(0.0).density;
+        let t = p.controls.throttle
+            * thrust.max_thrust
+            * (rho / thrust.sea_level_density).powf(thrust.density_exponent)
+            * (p.outputs.airspeed / thrust.reference_speed).powf(thrust.speed_exponent);
+        let along = t * p.outputs.alpha.cos() - cd * qs;
+        assert_relative_eq!(
+            navion.weight() * p.flight_path_angle.sin(),
+            along,
+            max_relative = 1e-6
+        );
+        assert!(cl > 0.0);
+    }
+    // A held throttle outside its limits is refused.
+    assert!(trim_at_throttle(&navion, &spec, 1.5, None).is_err());
+}
+
+#[test]
+fn load_factor_one_is_level_flight() {
+    for name in builtin::names() {
+        let aircraft = builtin::get(name).unwrap();
+        let level = trim(
+            &aircraft,
+            &reference(&aircraft, Condition::WingsLevel { gamma: 0.0 }),
+        )
+        .unwrap();
+        let turn = trim(
+            &aircraft,
+            &reference(
+                &aircraft,
+                Condition::Turn {
+                    by: TurnBy::LoadFactor(1.0),
+                    gamma: 0.0,
+                    sideslip: Sideslip::Zero,
+                },
+            ),
+        )
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_relative_eq!(turn.outputs.alpha, level.outputs.alpha, epsilon = 1e-9);
+        assert!(turn.state.phi.abs() < 1e-9 && turn.turn_rate.abs() < 1e-9);
+        assert_relative_eq!(turn.outputs.load_factor, 1.0, epsilon = 1e-9);
+    }
+}
+
+#[test]
+fn above_the_ceiling_the_throttle_limit_says_so() {
+    // The Navion's thrust lapses with density; at 7000 m no airspeed within its data
+    // trims with full throttle. Checked here by trimming a range of airspeeds: every one
+    // that balances needs a throttle above 1.
+    let navion = builtin::get("navion").unwrap();
+    let at = |v: f64| TrimSpec {
+        altitude: 7000.0,
+        airspeed: v,
+        condition: Condition::WingsLevel { gamma: 0.0 },
+    };
+    for v in [50.0, 60.0, 70.0, 80.0] {
+        match trim(&navion, &at(v)) {
+            Err(TrimError::Limit { best, .. }) => {
+                assert!(
+                    best.controls.throttle > 1.0,
+                    "{v} m/s: {}",
+                    best.controls.throttle
+                )
+            }
+            other => panic!("{v} m/s: {other:?}"),
+        }
+    }
+    let err = trim(&navion, &at(60.0)).unwrap_err().to_string();
+    assert!(
+        err.contains("above the ceiling") && !err.contains("too fast"),
+        "{err}"
+    );
+    // At sea level, past the top speed, it is too fast.
+    let err = trim(
+        &navion,
+        &TrimSpec {
+            altitude: 0.0,
+            ..at(85.0)
+        },
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        err.contains("too fast") && !err.contains("ceiling"),
+        "{err}"
+    );
+}
+
+#[test]
+fn alpha_past_the_data_is_a_stall_only_where_the_lift_curve_peaks() {
+    // The Navion's linear lift never peaks: slow flight runs out of data, not into a stall.
+    let navion = builtin::get("navion").unwrap();
+    let spec = TrimSpec {
+        airspeed: 25.0,
+        ..reference(&navion, Condition::WingsLevel { gamma: 0.0 })
+    };
+    let err = trim(&navion, &spec).unwrap_err().to_string();
+    assert!(
+        err.contains("past the data's alpha range") && !err.contains("stall speed"),
+        "{err}"
+    );
+    // The F-16's normal force coefficient peaks inside its tables (C_Z is most negative
+    // at alpha 40 deg in Stevens & Lewis's table): there it is the stall. (At 130 ft/s
+    // it still trims, at alpha 45.6 deg; at 100 ft/s it cannot.)
+    let f16 = builtin::get("f16").unwrap();
+    let spec = TrimSpec {
+        airspeed: 100.0 * sixdof::units::FOOT,
+        ..reference(&f16, Condition::WingsLevel { gamma: 0.0 })
+    };
+    let err = trim(&f16, &spec).unwrap_err().to_string();
+    assert!(err.contains("stall"), "{err}");
+}
+
+#[test]
+fn non_finite_points_and_vanishing_airspeeds_are_refused() {
+    let navion = builtin::get("navion").unwrap();
+    let spec = TrimSpec {
+        airspeed: 0.5 * MIN_TRIM_AIRSPEED,
+        ..reference(&navion, Condition::WingsLevel { gamma: 0.0 })
+    };
+    let err = trim(&navion, &spec).unwrap_err().to_string();
+    assert!(err.contains("below the 1 m/s"), "{err}");
+    // Coefficients so large the forces overflow: never a converged trim.
+    let mut huge = builtin::get("navion").unwrap();
+    let Aerodynamics::Derivatives(d) = &mut huge.aerodynamics else {
+        unreachable!()
+    };
+    d.lift.alpha = 1e154;
+    d.drag.k = 1e154;
+    let result = trim(
+        &huge,
+        &reference(&huge, Condition::WingsLevel { gamma: 0.0 }),
+    );
+    match result {
+        Ok(p) => panic!("converged on a non-finite model: {p:?}"),
+        Err(e) => {
+            let text = e.to_string();
+            assert!(!text.contains("NaN deg"), "{text}");
+        }
+    }
+}
