@@ -1078,7 +1078,8 @@ fn alpha_violation(problem: &Problem, point: &TrimPoint) -> Option<Violation> {
 }
 
 /// What a throttle above its maximum means, from the same condition trimmed at other
-/// airspeeds (10 percent steps from the point, within the alpha and Mach data): above
+/// airspeeds (10 percent steps from the point, within the alpha and Mach data, each side
+/// until the throttle needed rises): above
 /// the ceiling where no airspeed needs less than the maximum, else too fast or too slow
 /// (the back side of the power curve) for the altitude.
 fn throttle_meaning(problem: &Problem, point: &TrimPoint, max: f64) -> String {
@@ -1118,7 +1119,13 @@ fn throttle_meaning(problem: &Problem, point: &TrimPoint, max: f64) -> String {
             if !(lo..=hi).contains(&p.outputs.alpha) {
                 break;
             }
+            let rising = out.last().is_some_and(|&(_, t)| p.controls.throttle > t);
             out.push((airspeed, p.controls.throttle));
+            // The throttle needed is least at one airspeed (the bottom of the power
+            // curve): once it rises walking away, it rises on.
+            if rising {
+                break;
+            }
             previous = p;
         }
         out
