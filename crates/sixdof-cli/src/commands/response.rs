@@ -12,6 +12,7 @@ use sixdof::response::{compare_responses, linearity_check, ResponseOptions, Swee
 use sixdof::simulate::{Control, Input};
 use sixdof::state::CONTROL_NAMES;
 
+use super::simulate::InputArg;
 use crate::args::{time, AircraftArgs, ConditionArgs};
 use crate::plot::{self, Line, Panel};
 use crate::report;
@@ -25,7 +26,7 @@ pub struct ResponseArgs {
     /// The input, CONTROL:SHAPE:ARGS as for simulate (elevator:doublet:1deg:1s:1s); may be
     /// given more than once.
     #[arg(long = "input", required = true, allow_hyphen_values = true)]
-    pub inputs: Vec<Input>,
+    pub inputs: Vec<InputArg>,
     /// Length of the response, e.g. 30s.
     #[arg(long, value_parser = time, default_value = "30s")]
     pub duration: f64,
@@ -75,13 +76,14 @@ pub fn run(args: ResponseArgs) -> Result<()> {
     let spec = args.condition.spec(&aircraft)?;
     let point = sixdof::trim::trim(&aircraft, &spec)?;
     let lin = linearize(&aircraft, &point, Axes::Stability);
+    let inputs: Vec<Input> = args.inputs.iter().map(|i| i.input.clone()).collect();
     let lateral = |c: Control| matches!(c, Control::Aileron | Control::Rudder);
-    let mixed = args.inputs.iter().any(|i| lateral(i.control))
-        && args.inputs.iter().any(|i| !lateral(i.control));
+    let mixed =
+        inputs.iter().any(|i| lateral(i.control)) && inputs.iter().any(|i| !lateral(i.control));
     let name = args.model.clone().unwrap_or_else(|| {
         if mixed {
             "full"
-        } else if lateral(args.inputs[0].control) {
+        } else if lateral(inputs[0].control) {
             "lateral_beta"
         } else {
             "longitudinal_alpha"
@@ -94,7 +96,7 @@ pub fn run(args: ResponseArgs) -> Result<()> {
         );
     }
     let model = model(&lin, &name)?;
-    if let Some(input) = args.inputs.iter().find(|i| {
+    if let Some(input) = inputs.iter().find(|i| {
         !model
             .inputs
             .iter()
@@ -111,21 +113,15 @@ pub fn run(args: ResponseArgs) -> Result<()> {
         duration: args.duration,
         dt: args.dt,
     };
-    let comparison = compare_responses(
-        &aircraft,
-        &point,
-        model,
-        Axes::Stability,
-        &args.inputs,
-        &options,
-    )?;
+    let comparison =
+        compare_responses(&aircraft, &point, model, Axes::Stability, &inputs, &options)?;
     let linearity = if args.linearity || args.linearity_plot.is_some() {
         Some(linearity_check(
             &aircraft,
             &point,
             model,
             Axes::Stability,
-            &args.inputs[0],
+            &inputs[0],
             &options,
             &Sweep::default(),
         )?)
@@ -155,7 +151,7 @@ pub fn run(args: ResponseArgs) -> Result<()> {
             "units": "SI",
             "trim": report::trim_json(&aircraft, &point),
             "model": name,
-            "inputs": args.inputs.iter().map(|i| format!("{i:?}")).collect::<Vec<_>>(),
+            "inputs": args.inputs.iter().map(|i| i.text.clone()).collect::<Vec<_>>(),
             "differences": comparison.differences.iter().map(|d| json!({
                 "state": d.state, "unit": d.unit, "largest": d.largest, "time": d.time,
                 "peak": d.peak, "relative": d.relative,
