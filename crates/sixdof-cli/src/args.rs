@@ -60,8 +60,10 @@ angles (bare numbers are degrees) or, for the throttle, a fraction; times take a
   doublet:AMPLITUDE:START:WIDTH   +AMPLITUDE for WIDTH, then -AMPLITUDE for WIDTH
   ramp:AMPLITUDE:START:DURATION   rises linearly to AMPLITUDE over DURATION, then holds
   sine:AMPLITUDE:PERIOD[:START]   AMPLITUDE sin(2 pi (t - START) / PERIOD) from START
-  table:FILE                      a CSV of time,value (s, and rad or 0..1), interpolated
-                                  linearly and held at the ends
+  table:FILE[:deg|rad]            a CSV of time,value (s, and 0..1 for the throttle; for
+                                  a surface the unit given, or the header's, e.g.
+                                  `time,elevator (deg)`, else rad), interpolated linearly
+                                  and held at the ends
 Example: elevator:doublet:2deg:1s:1s";
 
 /// The options of [`AircraftArgs`] and [`ConditionArgs`], which a derivatives file

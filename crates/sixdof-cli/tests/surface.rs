@@ -496,7 +496,7 @@ fn condition_options_with_derivatives_are_refused_by_name() {
 
 #[test]
 fn output_reads_as_english() {
-    let out = stdout_of(&["simulate", "--duration", "1s"]);
+    let out = stdout_of(&["simulate", "--untrimmed", "--duration", "1s"]);
     assert!(out.contains("(101 samples, RK4"), "{out}");
     assert!(out.contains("from an untrimmed start"), "{out}");
     let out = stdout_of(&["simulate", "--trim", "--duration", "1s"]);

@@ -10,7 +10,9 @@ use serde_json::json;
 use sixdof::linearize::{linearize, Axes, LinearModel, Linearization};
 use sixdof::response::{compare_responses, linearity_check, ResponseOptions, Sweep, TimeSeries};
 use sixdof::simulate::{Control, Input};
+use sixdof::state::CONTROL_NAMES;
 
+use super::simulate::InputArg;
 use crate::args::{time, AircraftArgs, ConditionArgs};
 use crate::plot::{self, Line, Panel};
 use crate::report;
@@ -24,7 +26,7 @@ pub struct ResponseArgs {
     /// The input, CONTROL:SHAPE:ARGS as for simulate (elevator:doublet:1deg:1s:1s); may be
     /// given more than once.
     #[arg(long = "input", required = true, allow_hyphen_values = true, long_help = crate::args::INPUT_HELP)]
-    pub inputs: Vec<Input>,
+    pub inputs: Vec<InputArg>,
     /// Length of the response, e.g. 30s.
     #[arg(long, value_parser = time, default_value = "30s")]
     pub duration: f64,
@@ -33,7 +35,7 @@ pub struct ResponseArgs {
     pub dt: f64,
     /// The linear model: longitudinal, longitudinal_alpha, lateral, lateral_beta or full
     /// (default: longitudinal_alpha for elevator and throttle inputs, lateral_beta for
-    /// aileron and rudder).
+    /// aileron and rudder, full for inputs on both).
     #[arg(long)]
     pub model: Option<String>,
     /// Also find the input amplitude at which the linear prediction departs from the
@@ -74,33 +76,52 @@ pub fn run(args: ResponseArgs) -> Result<()> {
     let spec = args.condition.spec(&aircraft)?;
     let point = sixdof::trim::trim(&aircraft, &spec)?;
     let lin = linearize(&aircraft, &point, Axes::Stability);
+    let inputs: Vec<Input> = args.inputs.iter().map(|i| i.input.clone()).collect();
+    let lateral = |c: Control| matches!(c, Control::Aileron | Control::Rudder);
+    let mixed =
+        inputs.iter().any(|i| lateral(i.control)) && inputs.iter().any(|i| !lateral(i.control));
     let name = args.model.clone().unwrap_or_else(|| {
-        match args.inputs[0].control {
-            Control::Elevator | Control::Throttle => "longitudinal_alpha",
-            Control::Aileron | Control::Rudder => "lateral_beta",
+        if mixed {
+            "full"
+        } else if lateral(inputs[0].control) {
+            "lateral_beta"
+        } else {
+            "longitudinal_alpha"
         }
         .to_string()
     });
+    if mixed && args.model.is_none() {
+        eprintln!(
+            "note: the inputs move both longitudinal and lateral controls: the full model is used"
+        );
+    }
     let model = model(&lin, &name)?;
+    if let Some(input) = inputs.iter().find(|i| {
+        !model
+            .inputs
+            .iter()
+            .any(|u| u == CONTROL_NAMES[i.control.index()])
+    }) {
+        bail!(
+            "the {name} model has no {} input: give --model full for inputs on both the \
+             longitudinal and the lateral controls",
+            CONTROL_NAMES[input.control.index()]
+        );
+    }
+    super::simulate::warn_unstable(&aircraft, &point, args.duration);
     let options = ResponseOptions {
         duration: args.duration,
         dt: args.dt,
     };
-    let comparison = compare_responses(
-        &aircraft,
-        &point,
-        model,
-        Axes::Stability,
-        &args.inputs,
-        &options,
-    )?;
+    let comparison =
+        compare_responses(&aircraft, &point, model, Axes::Stability, &inputs, &options)?;
     let linearity = if args.linearity || args.linearity_plot.is_some() {
         Some(linearity_check(
             &aircraft,
             &point,
             model,
             Axes::Stability,
-            &args.inputs[0],
+            &inputs[0],
             &options,
             &Sweep::default(),
         )?)
@@ -122,12 +143,15 @@ pub fn run(args: ResponseArgs) -> Result<()> {
     if let (Some(path), Some(check)) = (&args.linearity_plot, &linearity) {
         plot::linearity(path, &title, check)?;
     }
+    for warning in &comparison.warnings {
+        eprintln!("warning: {warning}");
+    }
     if args.json {
         return crate::emit_json(&json!({
             "units": "SI",
             "trim": report::trim_json(&aircraft, &point),
             "model": name,
-            "inputs": args.inputs.iter().map(|i| format!("{i:?}")).collect::<Vec<_>>(),
+            "inputs": args.inputs.iter().map(|i| i.text.clone()).collect::<Vec<_>>(),
             "differences": comparison.differences.iter().map(|d| json!({
                 "state": d.state, "unit": d.unit, "largest": d.largest, "time": d.time,
                 "peak": d.peak, "relative": d.relative,
@@ -145,6 +169,7 @@ pub fn run(args: ResponseArgs) -> Result<()> {
                 "curve": c.curve.iter().map(|p| json!({ "amplitude": p.amplitude, "errors": p.errors, "largest": p.largest, "state": p.state })).collect::<Vec<_>>(),
             })),
             "notes": comparison.notes,
+            "warnings": comparison.warnings,
         }));
     }
     let mut s = format!("response of {title}\nlinear {name} model (exact discretization, dt {} s) against the nonlinear simulation (RK4), {} s\n\n", args.dt, args.duration);

@@ -4,7 +4,7 @@
 //! attack changes at the rate the equations of motion give for it.
 
 use sixdof::aircraft::builtin;
-use sixdof::simulate::{simulate, simulate_in, Method, Options, TimeHistory};
+use sixdof::simulate::{default_ground, simulate, simulate_in, Method, Options, TimeHistory};
 use sixdof::trim::{trim, Condition, Sideslip, TrimSpec, TurnBy};
 use sixdof::units::DEGREE;
 use sixdof::world::{Wind, WindProfile, World};
@@ -34,7 +34,16 @@ fn still_and_windy(
     let point = trim(aircraft, &spec).unwrap();
     let still = simulate(aircraft, &point.state, &point.controls, &options(seconds)).unwrap();
     let start = world.earth_relative(0.0, &point.state);
-    let windy = simulate_in(aircraft, world, &start, &point.controls, &options(seconds)).unwrap();
+    let ground = default_ground(start.altitude);
+    let windy = simulate_in(
+        aircraft,
+        world,
+        &start,
+        &point.controls,
+        &options(seconds),
+        ground,
+    )
+    .unwrap();
     assert!(still.stop.is_none() && windy.stop.is_none());
     (still, windy)
 }
