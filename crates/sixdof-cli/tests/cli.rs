@@ -1,29 +1,10 @@
 //! The real `sixdof` binary on the real built-in aircraft.
 
-use assert_cmd::Command;
 use predicates::prelude::*;
 use serde_json::Value;
 
-fn sixdof() -> Command {
-    Command::cargo_bin("sixdof").unwrap()
-}
-
-fn temp(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("sixdof-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
-
-fn json_of(args: &[&str]) -> Value {
-    let out = sixdof()
-        .args(args)
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    serde_json::from_slice(&out).expect("stdout is one JSON document")
-}
+mod common;
+use common::{json_of, sixdof, temp};
 
 #[test]
 fn aircraft_list_names_every_builtin() {

@@ -1,32 +1,12 @@
 //! Defaults that fly, trims people expect, and simulate saying what it does: the real
 //! `sixdof` binary on the built-in aircraft.
 
-use assert_cmd::Command;
 use predicates::prelude::*;
-use serde_json::Value;
+
+mod common;
+use common::{json_of, sixdof, temp};
 
 const BUILTINS: [&str; 4] = ["navion", "b747", "aerosonde", "f16"];
-
-fn sixdof() -> Command {
-    Command::cargo_bin("sixdof").unwrap()
-}
-
-fn temp(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("sixdof-flight-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
-
-fn json_of(args: &[&str]) -> Value {
-    let out = sixdof()
-        .args(args)
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    serde_json::from_slice(&out).expect("stdout is one JSON document")
-}
 
 #[test]
 fn simulate_with_no_options_flies_the_whole_duration_for_every_builtin() {

@@ -2,19 +2,11 @@
 //! reason, or its result says why a figure is unavailable; nothing hangs, reads without
 //! bound or prints a number that is not finite with exit 0.
 
-use assert_cmd::Command;
 use predicates::prelude::*;
 use serde_json::Value;
 
-fn sixdof() -> Command {
-    Command::cargo_bin("sixdof").unwrap()
-}
-
-fn temp(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("sixdof-hardening-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
+mod common;
+use common::{sixdof, temp};
 
 /// The Navion's aircraft file, as `sixdof aircraft show navion --file` prints it.
 fn navion() -> String {

@@ -1,18 +1,10 @@
 //! `sixdof analyze --html` (the shareable report) and `analyze --derivatives`.
 
-use assert_cmd::Command;
 use predicates::prelude::*;
 use serde_json::Value;
 
-fn sixdof() -> Command {
-    Command::cargo_bin("sixdof").unwrap()
-}
-
-fn temp(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("sixdof-report-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
+mod common;
+use common::{sixdof, temp};
 
 fn derivatives_file() -> std::path::PathBuf {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/b747-derivatives.toml")

@@ -4,40 +4,10 @@
 
 use std::path::PathBuf;
 
-use assert_cmd::Command;
 use serde_json::Value;
 
-fn sixdof() -> Command {
-    Command::cargo_bin("sixdof").unwrap()
-}
-
-/// A fresh directory of this test run.
-fn temp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("sixdof-surface-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
-
-fn json_of(args: &[&str]) -> Value {
-    let out = sixdof()
-        .args(args)
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    serde_json::from_slice(&out).expect("stdout is one JSON document")
-}
-
-fn stdout_of(args: &[&str]) -> String {
-    let out = sixdof().args(args).assert().success();
-    String::from_utf8(out.get_output().stdout.clone()).unwrap()
-}
-
-fn stderr_of_failure(args: &[&str]) -> String {
-    let out = sixdof().args(args).assert().failure();
-    String::from_utf8(out.get_output().stderr.clone()).unwrap()
-}
+mod common;
+use common::{json_of, sixdof, stderr_of_failure, stdout_of, temp};
 
 /// Width and height of a PNG file, px (the IHDR chunk).
 fn png_size(path: &std::path::Path) -> (u32, u32) {
