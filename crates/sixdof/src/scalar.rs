@@ -9,7 +9,7 @@
 use num_dual::DualNum;
 
 /// A real number, or a dual number over `f64` that carries derivatives along.
-pub trait Scalar: DualNum<Primitive = f64> + Copy {
+pub trait Scalar: DualNum<Primitive = f64> + Copy + 'static {
     /// The value without its derivative part.
     fn value(&self) -> f64 {
         self.re()
@@ -20,4 +20,4 @@ pub trait Scalar: DualNum<Primitive = f64> + Copy {
     }
 }
 
-impl<T: DualNum<Primitive = f64> + Copy> Scalar for T {}
+impl<T: DualNum<Primitive = f64> + Copy + 'static> Scalar for T {}

@@ -3,19 +3,28 @@
 //! The state is the 12 rigid-body states of theory.md in the order
 //! `u v w p q r phi theta psi north east altitude` (body-axis velocity m/s, body rates
 //! rad/s, Euler angles 3-2-1 rad, flat-Earth position m, altitude = -z_D), followed by
-//! the internal states of the aircraft's force models (an engine's power lag). Controls
-//! are `elevator aileron rudder throttle` (rad, rad, rad, 0..1).
+//! the internal states of the aircraft's force models (an engine's power lag, an actuator,
+//! a filter). Controls are the four with a role in the seed's models, `elevator aileron
+//! rudder throttle` (rad, rad, rad, 0..1), then the further controls an aircraft declares
+//! (flaps, speed brake, gear ...), in its order ([`crate::aircraft::ControlSet`]).
+//!
+//! Both are fixed-capacity arrays, so that a state is `Copy` and the right-hand side
+//! allocates nothing; an aircraft uses the first of them that it declares.
 
 use crate::scalar::Scalar;
 
 /// Number of rigid-body states.
 pub const RIGID_BODY_STATES: usize = 12;
-/// Room for internal states of force models (the F-16's engine power needs one).
-pub const MAX_INTERNAL_STATES: usize = 1;
+/// Room for internal states of force models (engine spools, actuators, filters).
+pub const MAX_INTERNAL_STATES: usize = 8;
 /// Length of the full state array.
 pub const MAX_STATES: usize = RIGID_BODY_STATES + MAX_INTERNAL_STATES;
-/// Number of controls.
+/// Number of controls with a role: elevator, aileron, rudder, throttle.
 pub const CONTROLS: usize = 4;
+/// Room for further controls without a role (flaps, speed brake, gear ...).
+pub const MAX_OTHER_CONTROLS: usize = 8;
+/// Length of the full control array.
+pub const MAX_CONTROLS: usize = CONTROLS + MAX_OTHER_CONTROLS;
 
 /// Names of the rigid-body states, in order.
 pub const STATE_NAMES: [&str; RIGID_BODY_STATES] = [
@@ -25,9 +34,9 @@ pub const STATE_NAMES: [&str; RIGID_BODY_STATES] = [
 pub const STATE_UNITS: [&str; RIGID_BODY_STATES] = [
     "m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s", "rad", "rad", "rad", "m", "m", "m",
 ];
-/// Names of the controls, in order.
+/// Names of the controls with a role, in order.
 pub const CONTROL_NAMES: [&str; CONTROLS] = ["elevator", "aileron", "rudder", "throttle"];
-/// Units of the controls, in order.
+/// Units of the controls with a role, in order.
 pub const CONTROL_UNITS: [&str; CONTROLS] = ["rad", "rad", "rad", "1"];
 
 /// The state of the aircraft (see the module documentation for frames and units).
@@ -84,13 +93,13 @@ impl<T: Scalar> State<T> {
             north: x[9],
             east: x[10],
             altitude: x[11],
-            internal: [x[12]],
+            internal: std::array::from_fn(|i| x[RIGID_BODY_STATES + i]),
         }
     }
 
     /// As an array in the documented order.
     pub fn to_array(&self) -> [T; MAX_STATES] {
-        [
+        let rigid = [
             self.u,
             self.v,
             self.w,
@@ -103,13 +112,20 @@ impl<T: Scalar> State<T> {
             self.north,
             self.east,
             self.altitude,
-            self.internal[0],
-        ]
+        ];
+        std::array::from_fn(|i| {
+            if i < RIGID_BODY_STATES {
+                rigid[i]
+            } else {
+                self.internal[i - RIGID_BODY_STATES]
+            }
+        })
     }
 }
 
 /// Control positions: surfaces in rad (elevator trailing edge down, right aileron
-/// trailing edge down, rudder trailing edge left positive), throttle 0..1.
+/// trailing edge down, rudder trailing edge left positive), throttle 0..1, and the
+/// further controls in their declared units.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Controls<T> {
     /// Elevator, rad, trailing edge down positive.
@@ -120,22 +136,70 @@ pub struct Controls<T> {
     pub rudder: T,
     /// Throttle, 0..1.
     pub throttle: T,
+    /// The further controls, in the order the aircraft declares them (unused ones zero).
+    pub other: [T; MAX_OTHER_CONTROLS],
 }
 
 impl<T: Scalar> Controls<T> {
-    /// From an array in the order `elevator aileron rudder throttle`.
-    pub fn from_array(x: &[T; CONTROLS]) -> Self {
+    /// The four controls with a role, the others zero.
+    pub fn new(elevator: T, aileron: T, rudder: T, throttle: T) -> Self {
         Self {
-            elevator: x[0],
-            aileron: x[1],
-            rudder: x[2],
-            throttle: x[3],
+            elevator,
+            aileron,
+            rudder,
+            throttle,
+            other: [T::zero(); MAX_OTHER_CONTROLS],
         }
+    }
+
+    /// All zero.
+    pub fn zero() -> Self {
+        Self::from_slots(&[T::zero(); MAX_CONTROLS])
+    }
+
+    /// From an array in the order `elevator aileron rudder throttle` (the others zero).
+    pub fn from_array(x: &[T; CONTROLS]) -> Self {
+        Self::new(x[0], x[1], x[2], x[3])
     }
 
     /// As an array in the order `elevator aileron rudder throttle`.
     pub fn to_array(&self) -> [T; CONTROLS] {
         [self.elevator, self.aileron, self.rudder, self.throttle]
+    }
+
+    /// From the full array: the four with a role, then the others.
+    pub fn from_slots(x: &[T; MAX_CONTROLS]) -> Self {
+        Self {
+            other: std::array::from_fn(|i| x[CONTROLS + i]),
+            ..Self::from_array(&[x[0], x[1], x[2], x[3]])
+        }
+    }
+
+    /// The full array: the four with a role, then the others.
+    pub fn to_slots(&self) -> [T; MAX_CONTROLS] {
+        std::array::from_fn(|i| self.slot(i))
+    }
+
+    /// The control in slot `i` of [`Controls::to_slots`].
+    pub fn slot(&self, i: usize) -> T {
+        match i {
+            0 => self.elevator,
+            1 => self.aileron,
+            2 => self.rudder,
+            3 => self.throttle,
+            _ => self.other[i - CONTROLS],
+        }
+    }
+
+    /// Sets the control in slot `i` of [`Controls::to_slots`].
+    pub fn set_slot(&mut self, i: usize, value: T) {
+        match i {
+            0 => self.elevator = value,
+            1 => self.aileron = value,
+            2 => self.rudder = value,
+            3 => self.throttle = value,
+            _ => self.other[i - CONTROLS] = value,
+        }
     }
 }
 
@@ -146,5 +210,5 @@ pub fn lift_state<T: Scalar>(x: &State<f64>) -> State<T> {
 
 /// Plain `f64` controls, converted into another scalar type.
 pub fn lift_controls<T: Scalar>(c: &Controls<f64>) -> Controls<T> {
-    Controls::from_array(&c.to_array().map(T::cst))
+    Controls::from_slots(&c.to_slots().map(T::cst))
 }

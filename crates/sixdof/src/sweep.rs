@@ -193,18 +193,9 @@ pub fn build_aircraft(base: &Aircraft, values: &[(Variable, f64)]) -> Result<Air
                 }
                 aircraft = with_mass(&aircraft, value);
             }
-            Variable::Xcg => match &mut aircraft.aerodynamics {
-                crate::aircraft::Aerodynamics::F16(f16) => f16.xcg = value,
-                crate::aircraft::Aerodynamics::Graph(g) => g
-                    .set_parameter("xcg", value)
-                    .map_err(|e| format!("the CG of '{}' cannot be swept: {e}", base.name))?,
-                crate::aircraft::Aerodynamics::Derivatives(_) => {
-                    return Err(format!(
-                        "the CG of '{}' cannot be swept: its derivatives belong to one CG position",
-                        base.name
-                    ))
-                }
-            },
+            Variable::Xcg => aircraft
+                .set("xcg", value)
+                .map_err(|e| format!("the CG of '{}' cannot be swept: {e}", base.name))?,
             _ => {}
         }
     }

@@ -5,7 +5,7 @@
 use super::f16::{self as f16_model, F16Aerodynamics, F16Engine};
 use super::file::{self, FileError};
 use super::{
-    Aerodynamics, Aircraft, ControlLimits, Environment, Geometry, MassProperties, Propulsion,
+    Aerodynamics, Aircraft, ControlSet, Environment, Geometry, MassProperties, Propulsion,
     ReferenceCondition,
 };
 use crate::atmosphere::Atmosphere;
@@ -137,12 +137,7 @@ pub fn f16(options: &F16Options) -> Aircraft {
         },
         aerodynamics: Aerodynamics::F16(F16Aerodynamics::new(options.xcg)),
         propulsion: Propulsion::F16Engine(F16Engine::new()),
-        limits: ControlLimits {
-            elevator,
-            aileron,
-            rudder,
-            throttle: [0.0, 1.0],
-        },
+        controls: ControlSet::standard(elevator, aileron, rudder, [0.0, 1.0]),
         environment: Environment {
             gravity: f16_model::GRAVITY_FT_S2 * FOOT,
             atmosphere: options.atmosphere,

@@ -35,7 +35,7 @@
 
 use super::graph::{GraphAerodynamics, GraphOutputs};
 use super::tables::{Columns, Table1, Table2, TableError};
-use super::{DataRange, FlightState, ForceModel, Geometry, Loads};
+use super::{DataRange, FlightState, ForceModel, Geometry, InternalState, Loads};
 use crate::graph::table::BreakpointPool;
 use crate::graph::{Expr, GraphBuilder};
 use crate::scalar::Scalar;
@@ -220,6 +220,29 @@ impl F16Aerodynamics {
                 cnp: d("Cnp", pool)?,
             },
         })
+    }
+
+    /// The CG position as a vehicle parameter.
+    pub fn xcg_parameter(&self) -> super::Parameter {
+        super::Parameter {
+            name: "xcg".into(),
+            unit: "1",
+            description: format!(
+                "CG position, fraction of the mean chord aft of its leading edge (data at {XCG_REF})"
+            ),
+            value: self.xcg,
+        }
+    }
+
+    /// Moves the CG to `xcg` (fraction of cbar, 0 to 1), or says why not.
+    pub fn set_xcg(&mut self, xcg: f64) -> Result<(), String> {
+        if !(0.0..1.0).contains(&xcg) {
+            return Err(format!(
+                "the CG position is a fraction of the mean chord, between 0 and 1; got {xcg}"
+            ));
+        }
+        self.xcg = xcg;
+        Ok(())
     }
 
     /// The ranges of the tables: alpha -10..45 deg, beta -30..30 deg, and
@@ -483,8 +506,9 @@ fn inverse_time_constant<T: Scalar>(gap: T) -> T {
 }
 
 impl ForceModel for F16Engine {
-    fn internal_states(&self) -> &'static [(&'static str, &'static str)] {
-        &[("power", "percent")]
+    fn internal_states(&self) -> &[InternalState] {
+        static POWER: [InternalState; 1] = [InternalState::new("power", "percent", 0.0)];
+        &POWER
     }
 
     fn loads<T: Scalar>(
@@ -503,6 +527,7 @@ impl ForceModel for F16Engine {
 
     fn internal_derivatives<T: Scalar>(
         &self,
+        _geometry: &Geometry,
         _flight: &FlightState<T>,
         controls: &Controls<T>,
         internal: &[T],
@@ -511,8 +536,15 @@ impl ForceModel for F16Engine {
         out[0] = power_rate(internal[0], commanded_power(controls.throttle));
     }
 
-    fn internal_equilibrium<T: Scalar>(&self, controls: &Controls<T>, out: &mut [T]) {
+    fn internal_equilibrium<T: Scalar>(
+        &self,
+        _geometry: &Geometry,
+        _flight: &FlightState<T>,
+        controls: &Controls<T>,
+        out: &mut [T],
+    ) -> bool {
         out[0] = commanded_power(controls.throttle);
+        true
     }
 }
 
@@ -581,13 +613,18 @@ mod tests {
         assert_eq!(power_rate(20.0, 30.0), 10.0);
         assert!((power_rate(-20.0_f64, 40.0) - 6.0).abs() < 1e-12);
         let mut out = [0.0];
-        let c = Controls {
-            elevator: 0.0,
-            aileron: 0.0,
-            rudder: 0.0,
-            throttle: 0.9,
+        let c = Controls::new(0.0, 0.0, 0.0, 0.9);
+        let flight = FlightState {
+            airspeed: 150.0,
+            alpha: 0.0,
+            beta: 0.0,
+            omega: [0.0; 3],
+            altitude: 0.0,
+            density: 1.225,
+            speed_of_sound: 340.0,
+            dynamic_pressure: 0.5 * 1.225 * 150.0 * 150.0,
         };
-        F16Engine::new().internal_equilibrium(&c, &mut out);
+        assert!(F16Engine::new().internal_equilibrium(&Geometry::default(), &flight, &c, &mut out));
         assert_eq!(out[0], commanded_power(0.9));
         assert_eq!(power_rate(out[0], commanded_power(0.9)), 0.0);
     }

@@ -15,7 +15,7 @@ use super::derivatives::{
     LongitudinalCoefficients,
 };
 use super::{
-    Aerodynamics, Aircraft, ControlLimits, Environment, Geometry, MassProperties, Propulsion,
+    Aerodynamics, Aircraft, ControlSet, Environment, Geometry, MassProperties, Propulsion,
     ReferenceCondition, Thrust,
 };
 use crate::atmosphere::{MAX_ALTITUDE, MIN_ALTITUDE};
@@ -527,12 +527,7 @@ impl RawAircraft {
         };
         let surface = [-DEFAULT_SURFACE_LIMIT, DEFAULT_SURFACE_LIMIT];
         let limits = match &self.controls {
-            None => ControlLimits {
-                elevator: surface,
-                aileron: surface,
-                rudder: surface,
-                throttle: [0.0, 1.0],
-            },
+            None => ControlSet::standard(surface, surface, surface, [0.0, 1.0]),
             Some(c) => {
                 let throttle = match &c.throttle {
                     None => [0.0, 1.0],
@@ -567,12 +562,12 @@ impl RawAircraft {
                         Ok([lo, hi])
                     }
                 };
-                ControlLimits {
-                    elevator: surface_limit(&c.elevator, "elevator")?,
-                    aileron: surface_limit(&c.aileron, "aileron")?,
-                    rudder: surface_limit(&c.rudder, "rudder")?,
+                ControlSet::standard(
+                    surface_limit(&c.elevator, "elevator")?,
+                    surface_limit(&c.aileron, "aileron")?,
+                    surface_limit(&c.rudder, "rudder")?,
                     throttle,
-                }
+                )
             }
         };
         let reference = match &self.reference {
@@ -621,7 +616,7 @@ impl RawAircraft {
             geometry,
             aerodynamics,
             propulsion,
-            limits,
+            controls: limits,
             environment,
             reference,
             class,

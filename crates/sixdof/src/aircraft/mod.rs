@@ -3,6 +3,8 @@
 //! the motion variables and the controls.
 
 pub mod builtin;
+pub mod controls;
+pub mod custom;
 pub mod derivatives;
 pub mod f16;
 pub mod file;
@@ -13,9 +15,13 @@ pub mod tables;
 use crate::atmosphere::Atmosphere;
 use crate::frames::Vec3;
 use crate::scalar::Scalar;
+use std::borrow::Cow;
+
 use crate::state::{Controls, MAX_INTERNAL_STATES};
 use crate::units::STANDARD_GRAVITY;
 
+pub use controls::{ControlDef, ControlError, ControlRole, ControlSet, ControlUnit};
+pub use custom::{CustomModel, DynForceModel};
 pub use derivatives::DerivativeAerodynamics;
 pub use f16::{F16Aerodynamics, F16Engine};
 pub use propulsion::Thrust;
@@ -147,7 +153,7 @@ fn within(
 }
 
 /// Reference geometry for the aerodynamic coefficients.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct Geometry {
     /// Wing reference area S, m^2.
     pub wing_area: f64,
@@ -155,36 +161,6 @@ pub struct Geometry {
     pub span: f64,
     /// Mean aerodynamic chord c, m.
     pub chord: f64,
-}
-
-/// Position limits of the controls: `[min, max]` in rad (surfaces) or 0..1 (throttle).
-#[derive(Debug, Clone, PartialEq)]
-pub struct ControlLimits {
-    /// Elevator, rad.
-    pub elevator: [f64; 2],
-    /// Aileron, rad.
-    pub aileron: [f64; 2],
-    /// Rudder, rad.
-    pub rudder: [f64; 2],
-    /// Throttle, 0..1.
-    pub throttle: [f64; 2],
-}
-
-impl ControlLimits {
-    /// The limits in control order `elevator aileron rudder throttle`.
-    pub fn to_array(&self) -> [[f64; 2]; 4] {
-        [self.elevator, self.aileron, self.rudder, self.throttle]
-    }
-
-    /// The controls moved inside their limits.
-    pub fn clamp(&self, c: &Controls<f64>) -> Controls<f64> {
-        let limits = self.to_array();
-        let mut x = c.to_array();
-        for (xi, [lo, hi]) in x.iter_mut().zip(limits) {
-            *xi = xi.clamp(lo, hi);
-        }
-        Controls::from_array(&x)
-    }
 }
 
 /// Where the aircraft flies: gravity and atmosphere.
@@ -285,14 +261,37 @@ impl<T: Scalar> Loads<T> {
     }
 }
 
+/// An internal state a force model declares.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InternalState {
+    /// Name (`power`, `elevator_actuator`).
+    pub name: Cow<'static, str>,
+    /// Its SI unit, or the unit the model keeps it in (`percent`).
+    pub unit: Cow<'static, str>,
+    /// Value a simulation starts from where no trim gives one.
+    pub initial: f64,
+}
+
+impl InternalState {
+    /// A state with a fixed name and unit.
+    pub const fn new(name: &'static str, unit: &'static str, initial: f64) -> Self {
+        Self {
+            name: Cow::Borrowed(name),
+            unit: Cow::Borrowed(unit),
+            initial,
+        }
+    }
+}
+
 /// A model of forces and moments on the airframe: aerodynamics or propulsion.
 ///
 /// Written once for any [`Scalar`], so the same code gives simulation values and exact
-/// Jacobians. A model may own internal states (an engine's power lag); it reads them
-/// from `internal` and gives their time derivatives.
+/// Jacobians. A model may own internal states (an engine's power lag, an actuator); it
+/// reads them from `internal` and gives their time derivatives. To fly a model of one's
+/// own, wrap it in a [`CustomModel`].
 pub trait ForceModel {
-    /// Names and units of this model's internal states.
-    fn internal_states(&self) -> &'static [(&'static str, &'static str)] {
+    /// This model's internal states.
+    fn internal_states(&self) -> &[InternalState] {
         &[]
     }
 
@@ -308,6 +307,7 @@ pub trait ForceModel {
     /// Time derivatives of the internal states (writes `out`, one per internal state).
     fn internal_derivatives<T: Scalar>(
         &self,
+        _geometry: &Geometry,
         _flight: &FlightState<T>,
         _controls: &Controls<T>,
         _internal: &[T],
@@ -315,9 +315,20 @@ pub trait ForceModel {
     ) {
     }
 
-    /// Values of the internal states in equilibrium at these controls: the trim guess,
-    /// and the quasi-steady response the small-disturbance derivatives use.
-    fn internal_equilibrium<T: Scalar>(&self, _controls: &Controls<T>, _out: &mut [T]) {}
+    /// Where the model determines its internal states' steady values from the flight
+    /// state and the controls (an engine's power settles at the commanded power), writes
+    /// them to `out` and returns `true`: trim then uses them, and the small-disturbance
+    /// derivatives take the states as following the controls quasi-steadily. `false`
+    /// (the default) makes each internal state an unknown of trim, solved for a zero rate.
+    fn internal_equilibrium<T: Scalar>(
+        &self,
+        _geometry: &Geometry,
+        _flight: &FlightState<T>,
+        _controls: &Controls<T>,
+        _out: &mut [T],
+    ) -> bool {
+        false
+    }
 }
 
 /// The aerodynamic model of an aircraft.
@@ -329,6 +340,8 @@ pub enum Aerodynamics {
     F16(F16Aerodynamics),
     /// A function graph of the flight variables and controls.
     Graph(graph::GraphAerodynamics),
+    /// A model written by the user.
+    Custom(CustomModel),
 }
 
 /// The ranges over which a model's data hold; outside them results are extrapolation.
@@ -397,11 +410,19 @@ impl Aerodynamics {
             },
             Aerodynamics::F16(a) => a.data_range(),
             Aerodynamics::Graph(a) => a.data_range(),
+            Aerodynamics::Custom(a) => a.data_range(),
         }
     }
 }
 
 impl ForceModel for Aerodynamics {
+    fn internal_states(&self) -> &[InternalState] {
+        match self {
+            Aerodynamics::Custom(a) => a.internal_states(),
+            _ => &[],
+        }
+    }
+
     fn loads<T: Scalar>(
         &self,
         geometry: &Geometry,
@@ -413,6 +434,33 @@ impl ForceModel for Aerodynamics {
             Aerodynamics::Derivatives(a) => a.loads(geometry, flight, controls, internal),
             Aerodynamics::F16(a) => a.loads(geometry, flight, controls, internal),
             Aerodynamics::Graph(a) => a.loads(geometry, flight, controls, internal),
+            Aerodynamics::Custom(a) => a.loads(geometry, flight, controls, internal),
+        }
+    }
+
+    fn internal_derivatives<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T],
+        out: &mut [T],
+    ) {
+        if let Aerodynamics::Custom(a) = self {
+            a.internal_derivatives(geometry, flight, controls, internal, out);
+        }
+    }
+
+    fn internal_equilibrium<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        out: &mut [T],
+    ) -> bool {
+        match self {
+            Aerodynamics::Custom(a) => a.internal_equilibrium(geometry, flight, controls, out),
+            _ => true,
         }
     }
 }
@@ -426,14 +474,17 @@ pub enum Propulsion {
     Thrust(Thrust),
     /// The F-16's engine of Stevens & Lewis: thrust tables and a power lag.
     F16Engine(F16Engine),
+    /// A model written by the user.
+    Custom(CustomModel),
 }
 
 impl ForceModel for Propulsion {
-    fn internal_states(&self) -> &'static [(&'static str, &'static str)] {
+    fn internal_states(&self) -> &[InternalState] {
         match self {
             Propulsion::None => &[],
             Propulsion::Thrust(t) => t.internal_states(),
             Propulsion::F16Engine(e) => e.internal_states(),
+            Propulsion::Custom(m) => m.internal_states(),
         }
     }
 
@@ -448,11 +499,13 @@ impl ForceModel for Propulsion {
             Propulsion::None => Loads::zero(),
             Propulsion::Thrust(t) => t.loads(geometry, flight, controls, internal),
             Propulsion::F16Engine(e) => e.loads(geometry, flight, controls, internal),
+            Propulsion::Custom(m) => m.loads(geometry, flight, controls, internal),
         }
     }
 
     fn internal_derivatives<T: Scalar>(
         &self,
+        geometry: &Geometry,
         flight: &FlightState<T>,
         controls: &Controls<T>,
         internal: &[T],
@@ -460,16 +513,30 @@ impl ForceModel for Propulsion {
     ) {
         match self {
             Propulsion::None => {}
-            Propulsion::Thrust(t) => t.internal_derivatives(flight, controls, internal, out),
-            Propulsion::F16Engine(e) => e.internal_derivatives(flight, controls, internal, out),
+            Propulsion::Thrust(t) => {
+                t.internal_derivatives(geometry, flight, controls, internal, out)
+            }
+            Propulsion::F16Engine(e) => {
+                e.internal_derivatives(geometry, flight, controls, internal, out)
+            }
+            Propulsion::Custom(m) => {
+                m.internal_derivatives(geometry, flight, controls, internal, out)
+            }
         }
     }
 
-    fn internal_equilibrium<T: Scalar>(&self, controls: &Controls<T>, out: &mut [T]) {
+    fn internal_equilibrium<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        out: &mut [T],
+    ) -> bool {
         match self {
-            Propulsion::None => {}
-            Propulsion::Thrust(t) => t.internal_equilibrium(controls, out),
-            Propulsion::F16Engine(e) => e.internal_equilibrium(controls, out),
+            Propulsion::None => true,
+            Propulsion::Thrust(t) => t.internal_equilibrium(geometry, flight, controls, out),
+            Propulsion::F16Engine(e) => e.internal_equilibrium(geometry, flight, controls, out),
+            Propulsion::Custom(m) => m.internal_equilibrium(geometry, flight, controls, out),
         }
     }
 }
@@ -492,8 +559,8 @@ pub struct Aircraft {
     pub aerodynamics: Aerodynamics,
     /// Propulsion model.
     pub propulsion: Propulsion,
-    /// Control position limits.
-    pub limits: ControlLimits,
+    /// The controls: names, units, limits, roles, and the settings trim holds.
+    pub controls: ControlSet,
     /// Gravity and atmosphere.
     pub environment: Environment,
     /// The flight condition of the data (the default trim point).
@@ -502,17 +569,94 @@ pub struct Aircraft {
     pub class: Option<String>,
 }
 
+/// A vehicle parameter: a number of the aircraft's model that a user may set
+/// (`--set NAME=VALUE`), such as a CG position.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Parameter {
+    /// Name.
+    pub name: String,
+    /// Unit (`1` for a fraction or a plain number).
+    pub unit: &'static str,
+    /// What it is, in words.
+    pub description: String,
+    /// Its value now.
+    pub value: f64,
+}
+
+/// A setting the aircraft cannot take.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SetError {
+    /// A control that cannot be held there.
+    #[error(transparent)]
+    Control(#[from] ControlError),
+    /// Neither a control nor a parameter of this aircraft.
+    #[error("{aircraft} has no control or parameter '{name}'; {known}")]
+    Unknown {
+        /// The aircraft.
+        aircraft: String,
+        /// The name asked for.
+        name: String,
+        /// What it does have, in words.
+        known: String,
+    },
+    /// A parameter value the model cannot take.
+    #[error("{name} = {value}: {reason}")]
+    Value {
+        /// The parameter.
+        name: String,
+        /// The value asked for.
+        value: f64,
+        /// Why not.
+        reason: String,
+    },
+}
+
 impl Aircraft {
     /// Names and units of the internal states, aerodynamics' first, then propulsion's.
-    pub fn internal_states(&self) -> Vec<(&'static str, &'static str)> {
-        let mut names = self.aerodynamics.internal_states().to_vec();
-        names.extend_from_slice(self.propulsion.internal_states());
-        names
+    pub fn internal_states(&self) -> Vec<(&str, &str)> {
+        self.internal_state_defs()
+            .map(|s| (s.name.as_ref(), s.unit.as_ref()))
+            .collect()
+    }
+
+    /// The internal states as the force models declare them, aerodynamics' first.
+    pub fn internal_state_defs(&self) -> impl Iterator<Item = &InternalState> {
+        self.aerodynamics
+            .internal_states()
+            .iter()
+            .chain(self.propulsion.internal_states())
+    }
+
+    /// Number of internal states.
+    pub fn internal_count(&self) -> usize {
+        self.aerodynamics.internal_states().len() + self.propulsion.internal_states().len()
     }
 
     /// Number of states: 12 rigid-body states plus the internal ones.
     pub fn state_count(&self) -> usize {
-        crate::state::RIGID_BODY_STATES + self.internal_states().len()
+        crate::state::RIGID_BODY_STATES + self.internal_count()
+    }
+
+    /// The declared initial values of the internal states.
+    pub fn initial_internal(&self) -> [f64; MAX_INTERNAL_STATES] {
+        let mut out = [0.0; MAX_INTERNAL_STATES];
+        for (o, s) in out.iter_mut().zip(self.internal_state_defs()) {
+            *o = s.initial;
+        }
+        out
+    }
+
+    /// Why this aircraft cannot be flown, if it cannot: more internal states than a
+    /// state has room for.
+    pub fn check_shape(&self) -> Result<(), String> {
+        let n = self.internal_count();
+        if n > MAX_INTERNAL_STATES {
+            return Err(format!(
+                "{} has {n} internal states; at most {MAX_INTERNAL_STATES} are supported",
+                self.name
+            ));
+        }
+        Ok(())
     }
 
     /// The sum of aerodynamic and propulsive loads.
@@ -545,9 +689,15 @@ impl Aircraft {
         let n_prop = self.propulsion.internal_states().len();
         let (aero_internal, prop_internal) = internal.split_at(n_aero);
         let (aero_out, prop_out) = out.split_at_mut(n_aero);
-        self.aerodynamics
-            .internal_derivatives(flight, controls, aero_internal, aero_out);
+        self.aerodynamics.internal_derivatives(
+            &self.geometry,
+            flight,
+            controls,
+            aero_internal,
+            aero_out,
+        );
         self.propulsion.internal_derivatives(
+            &self.geometry,
             flight,
             controls,
             &prop_internal[..n_prop],
@@ -556,17 +706,100 @@ impl Aircraft {
         out
     }
 
-    /// Equilibrium values of the internal states at these controls.
+    /// Steady values of the internal states at this flight state and these controls,
+    /// and which of them the models determine ([`ForceModel::internal_equilibrium`]);
+    /// the others are left at `internal`.
     pub fn internal_equilibrium<T: Scalar>(
         &self,
+        flight: &FlightState<T>,
         controls: &Controls<T>,
-    ) -> [T; MAX_INTERNAL_STATES] {
-        let mut out = [T::zero(); MAX_INTERNAL_STATES];
+        internal: &[T; MAX_INTERNAL_STATES],
+    ) -> ([T; MAX_INTERNAL_STATES], [bool; MAX_INTERNAL_STATES]) {
+        let mut out = *internal;
+        let mut known = [false; MAX_INTERNAL_STATES];
         let n_aero = self.aerodynamics.internal_states().len();
+        let n_prop = self.propulsion.internal_states().len();
         let (aero_out, prop_out) = out.split_at_mut(n_aero);
-        self.aerodynamics.internal_equilibrium(controls, aero_out);
-        self.propulsion.internal_equilibrium(controls, prop_out);
-        out
+        if self
+            .aerodynamics
+            .internal_equilibrium(&self.geometry, flight, controls, aero_out)
+        {
+            known[..n_aero].fill(true);
+        }
+        if self.propulsion.internal_equilibrium(
+            &self.geometry,
+            flight,
+            controls,
+            &mut prop_out[..n_prop],
+        ) {
+            known[n_aero..n_aero + n_prop].fill(true);
+        }
+        (out, known)
+    }
+
+    /// The vehicle parameters the models declare.
+    pub fn parameters(&self) -> Vec<Parameter> {
+        match &self.aerodynamics {
+            Aerodynamics::F16(a) => vec![a.xcg_parameter()],
+            Aerodynamics::Graph(g) => g
+                .parameters()
+                .map(|(name, value)| Parameter {
+                    name: name.to_string(),
+                    unit: "1",
+                    description: format!("parameter {name} of the aerodynamic model"),
+                    value,
+                })
+                .collect(),
+            _ => Vec::new(),
+        }
+    }
+
+    /// Sets a control's trim setting (in its unit: rad or 0..1) or a vehicle parameter,
+    /// by name.
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), SetError> {
+        if self.controls.get(name).is_ok() {
+            return Ok(self.controls.set(name, value)?);
+        }
+        if !self.parameters().iter().any(|p| p.name == name) {
+            let parameters: Vec<String> = self.parameters().into_iter().map(|p| p.name).collect();
+            let others: Vec<&str> = self
+                .controls
+                .defs()
+                .iter()
+                .filter(|d| d.role.is_none())
+                .map(|d| d.name.as_str())
+                .collect();
+            let list = |v: &[&str]| {
+                if v.is_empty() {
+                    "none".to_string()
+                } else {
+                    v.join(", ")
+                }
+            };
+            let p: Vec<&str> = parameters.iter().map(String::as_str).collect();
+            return Err(SetError::Unknown {
+                aircraft: self.name.clone(),
+                name: name.into(),
+                known: format!(
+                    "its parameters are {}, its controls held in trim {}",
+                    list(&p),
+                    list(&others)
+                ),
+            });
+        }
+        let reason = match &mut self.aerodynamics {
+            Aerodynamics::F16(a) => a.set_xcg(value).err(),
+            Aerodynamics::Graph(g) => g.set_parameter(name, value).err().map(|e| e.to_string()),
+            _ => None,
+        };
+        match reason {
+            None => Ok(()),
+            Some(reason) => Err(SetError::Value {
+                name: name.into(),
+                value,
+                reason,
+            }),
+        }
     }
 
     /// A calm world of the aircraft's own gravity and atmosphere.

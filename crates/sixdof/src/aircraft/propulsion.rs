@@ -55,6 +55,16 @@ impl ForceModel for Thrust {
             ..Loads::zero()
         }
     }
+
+    fn internal_equilibrium<T: Scalar>(
+        &self,
+        _geometry: &Geometry,
+        _flight: &FlightState<T>,
+        _controls: &Controls<T>,
+        _out: &mut [T],
+    ) -> bool {
+        true
+    }
 }
 
 /// `ratio^exponent`, with the common exponents 0, 1 and -1 (constant thrust, thrust

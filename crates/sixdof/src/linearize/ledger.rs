@@ -111,13 +111,17 @@ impl DimensionalDerivatives {
         let omega = stability_to_body(a0, &[z[3], z[4], z[5]]);
         let altitude = DualSVec64::<ND>::from(x.altitude);
         let flight = flight_state(aircraft, &velocity, &omega, altitude);
-        let controls = Controls::from_array(&[z[6], z[7], z[8], z[9]]);
+        let controls = Controls {
+            other: point.controls.other.map(DualSVec64::<ND>::from),
+            ..Controls::new(z[6], z[7], z[8], z[9])
+        };
         // Internal states (an engine's power) follow the controls quasi-steadily: at the
         // trim they are in equilibrium, and the seed's model has no state for them.
-        let mut internal = x.internal.map(DualSVec64::<ND>::from);
-        if !aircraft.internal_states().is_empty() {
-            internal = aircraft.internal_equilibrium(&controls);
-        }
+        let (internal, _) = aircraft.internal_equilibrium(
+            &flight,
+            &controls,
+            &x.internal.map(DualSVec64::<ND>::from),
+        );
         let loads = aircraft.loads(&flight, &controls, &internal);
         let force = body_to_stability(a0, &loads.force);
         let moment = body_to_stability(a0, &loads.moment);

@@ -28,9 +28,7 @@ use crate::frames::{
     stability_to_body_dcm, transpose,
 };
 use crate::scalar::Scalar;
-use crate::state::{
-    Controls, State, CONTROLS, CONTROL_NAMES, CONTROL_UNITS, MAX_STATES, STATE_NAMES, STATE_UNITS,
-};
+use crate::state::{Controls, State, RIGID_BODY_STATES, STATE_NAMES, STATE_UNITS};
 use crate::trim::TrimPoint;
 
 pub use coupling::CouplingAudit;
@@ -127,8 +125,10 @@ impl LinearModel {
     }
 }
 
-/// Number of dual-number directions: every state and every control.
-const NX: usize = MAX_STATES + CONTROLS;
+/// Dual-number directions per evaluation of the full model's Jacobian: its columns are
+/// taken this many at a time, so that the dual numbers are no wider than an aircraft's
+/// states and controls need.
+const CHUNK: usize = 8;
 
 /// `x' = f(x, u)` with the velocity and rate states in the stability axes of a trim
 /// alpha `alpha0` and the Euler angles of those axes. The stability axes are fixed in the
@@ -211,38 +211,47 @@ pub fn state_in_stability_axes(x: &State<f64>, alpha0: f64) -> State<f64> {
 }
 
 /// The exact Jacobians of the full nonlinear model at a trim point: every rigid-body
-/// state, the internal states, and the four controls.
+/// state, the internal states, and every control the aircraft declares (one column of
+/// `B` each, in declared order).
 pub fn full_model(aircraft: &Aircraft, point: &TrimPoint, axes: Axes) -> LinearModel {
     let x0 = match axes {
         Axes::Body => point.state,
         Axes::Stability => to_stability_axes(point),
     };
     let alpha0 = point.outputs.alpha;
-    let xa = x0.to_array();
-    let ua = point.controls.to_array();
-    let z: [DualSVec64<NX>; NX] = std::array::from_fn(|i| {
-        let re = if i < MAX_STATES {
-            xa[i]
-        } else {
-            ua[i - MAX_STATES]
-        };
-        DualSVec64::<NX>::from_re(re).derivative(i)
-    });
-    let x = State::from_array(&std::array::from_fn(|i| z[i]));
-    let u = Controls::from_array(&std::array::from_fn(|i| z[MAX_STATES + i]));
-    let f = match axes {
-        Axes::Body => state_derivative(aircraft, &x, &u),
-        Axes::Stability => stability_state_derivative(aircraft, alpha0, &x, &u),
-    }
-    .to_array();
     let n = aircraft.state_count();
-    let jac: Vec<[f64; NX]> = f
-        .iter()
-        .map(|fi| {
-            let eps = fi.eps.unwrap_generic(nalgebra::Const::<NX>, nalgebra::U1);
-            std::array::from_fn(|j| eps[j])
-        })
-        .collect();
+    let defs = aircraft.controls.defs();
+    // Column j is state j for j < n, else the control defs[j - n].
+    let columns = n + defs.len();
+    let mut jac = vec![vec![0.0; columns]; n];
+    for first in (0..columns).step_by(CHUNK) {
+        type D = DualSVec64<CHUNK>;
+        let mut xa = x0.to_array().map(D::from_re);
+        let mut ua = point.controls.to_slots().map(D::from_re);
+        for k in 0..CHUNK.min(columns - first) {
+            let j = first + k;
+            if j < n {
+                xa[j] = xa[j].derivative(k);
+            } else {
+                let slot = defs[j - n].slot();
+                ua[slot] = ua[slot].derivative(k);
+            }
+        }
+        let x = State::from_array(&xa);
+        let u = Controls::from_slots(&ua);
+        let f = match axes {
+            Axes::Body => state_derivative(aircraft, &x, &u),
+            Axes::Stability => stability_state_derivative(aircraft, alpha0, &x, &u),
+        }
+        .to_array();
+        for (row, fi) in jac.iter_mut().zip(&f) {
+            if let Some(eps) = fi.eps.0.as_ref() {
+                for k in 0..CHUNK.min(columns - first) {
+                    row[first + k] = eps[k];
+                }
+            }
+        }
+    }
     let mut states: Vec<String> = STATE_NAMES.iter().map(|s| s.to_string()).collect();
     let mut units: Vec<String> = STATE_UNITS.iter().map(|s| s.to_string()).collect();
     for (name, unit) in aircraft.internal_states() {
@@ -254,10 +263,10 @@ pub fn full_model(aircraft: &Aircraft, point: &TrimPoint, axes: Axes) -> LinearM
         name: "full".into(),
         states,
         state_units: units,
-        inputs: CONTROL_NAMES.iter().map(|s| s.to_string()).collect(),
-        input_units: CONTROL_UNITS.iter().map(|s| s.to_string()).collect(),
+        inputs: defs.iter().map(|d| d.name.clone()).collect(),
+        input_units: defs.iter().map(|d| d.unit.symbol().to_string()).collect(),
         a: DMatrix::from_fn(n, n, |r, c| jac[r][c]),
-        b: DMatrix::from_fn(n, CONTROLS, |r, c| jac[r][MAX_STATES + c]),
+        b: DMatrix::from_fn(n, defs.len(), |r, c| jac[r][n + c]),
     }
 }
 
@@ -286,7 +295,16 @@ pub fn linearize(aircraft: &Aircraft, point: &TrimPoint, axes: Axes) -> Lineariz
     let derivatives = DimensionalDerivatives::of_aircraft(aircraft, point);
     let models = SmallDisturbanceModels::assemble(&derivatives);
     let full_stability = full_model(aircraft, point, Axes::Stability);
-    let engine_lag = !aircraft.internal_states().is_empty();
+    // The throttle acts through a lagged state (an engine's power) where its column of B
+    // reaches an internal state's rate.
+    let engine_lag = full_stability
+        .inputs
+        .iter()
+        .position(|i| i == "throttle")
+        .is_some_and(|c| {
+            (RIGID_BODY_STATES..full_stability.states.len())
+                .any(|r| full_stability.b[(r, c)] != 0.0)
+        });
     let comparisons =
         small_disturbance::compare(&models, &full_stability, &derivatives, point, engine_lag);
     let coupling = CouplingAudit::of(

@@ -725,7 +725,7 @@ fn watched_states(
     }
     use crate::simulate::Control;
     let wanted: [&[&str]; 2] = match input.control {
-        Control::Elevator | Control::Throttle => [&["alpha", "w"], &["q"]],
+        Control::Elevator | Control::Throttle | Control::Other { .. } => [&["alpha", "w"], &["q"]],
         Control::Aileron | Control::Rudder => [&["beta", "v"], &["p"]],
     };
     wanted
@@ -811,8 +811,13 @@ fn amplitude_limit(
 ) -> Result<f64, ResponseError> {
     let c = unit.control.index();
     let name = CONTROL_NAMES[c];
-    let [lo, hi] = aircraft.limits.to_array()[c];
-    let trim = point.controls.to_array()[c];
+    let [lo, hi] = aircraft
+        .controls
+        .defs()
+        .iter()
+        .find(|d| d.slot() == c)
+        .map_or([0.0; 2], |d| d.limits);
+    let trim = point.controls.slot(c);
     let (mut up, mut down) = (0.0f64, 0.0f64);
     for k in 0..=2 * steps {
         let v = unit.shape.value(k as f64 * 0.5 * dt);

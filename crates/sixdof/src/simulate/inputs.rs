@@ -12,7 +12,10 @@
 //! | `sine` | `amplitude:period[:start]` | `amplitude sin(2 pi (t - start) / period)` from `start` |
 //! | `table` | `FILE[:UNIT]` | CSV of `time,value`, interpolated linearly, held at the ends |
 //!
-//! Example: `elevator:doublet:2deg:1s:1s`.
+//! Example: `elevator:doublet:2deg:1s:1s`. The control is one of the four with a role
+//! (`elevator`/`de`, `aileron`/`da`, `rudder`/`dr`, `throttle`/`dt`) or, with
+//! [`Input::parse_for`], any control the aircraft declares (`flaps:step:10deg:1s`),
+//! an angle or a fraction as it declares it.
 //!
 //! A table's times are in seconds, its throttle values in throttle units (0..1). Its
 //! surface values are in the unit `table:FILE:deg` (or `:rad`) gives, else in the unit
@@ -22,6 +25,7 @@
 use std::fmt;
 use std::path::Path;
 
+use crate::aircraft::{ControlSet, ControlUnit};
 use crate::units::{parse, Kind};
 
 /// A control the input acts on.
@@ -35,26 +39,62 @@ pub enum Control {
     Rudder,
     /// Throttle, 0..1.
     Throttle,
+    /// A control without a role, by its slot in [`crate::state::Controls`].
+    Other {
+        /// Slot in [`crate::state::Controls::to_slots`].
+        slot: usize,
+        /// Unit of its position.
+        unit: ControlUnit,
+    },
 }
 
 impl Control {
-    /// Index in the control order `elevator aileron rudder throttle`.
+    /// Slot in [`crate::state::Controls::to_slots`] (`elevator aileron rudder throttle`
+    /// first).
     pub fn index(self) -> usize {
-        self as usize
+        match self {
+            Control::Elevator => 0,
+            Control::Aileron => 1,
+            Control::Rudder => 2,
+            Control::Throttle => 3,
+            Control::Other { slot, .. } => slot,
+        }
     }
 
-    fn parse(name: &str) -> Option<Self> {
+    /// The control of this name: a role's name or short name, else one of `controls`.
+    fn parse(name: &str, controls: Option<&ControlSet>) -> Option<Self> {
         match name {
             "elevator" | "de" => Some(Control::Elevator),
             "aileron" | "da" => Some(Control::Aileron),
             "rudder" | "dr" => Some(Control::Rudder),
             "throttle" | "dt" => Some(Control::Throttle),
-            _ => None,
+            _ => {
+                let def = controls?.get(name).ok()?;
+                Some(match def.role {
+                    Some(role) => [
+                        Control::Elevator,
+                        Control::Aileron,
+                        Control::Rudder,
+                        Control::Throttle,
+                    ][role.slot()],
+                    None => Control::Other {
+                        slot: def.slot(),
+                        unit: def.unit,
+                    },
+                })
+            }
         }
     }
 
     fn amplitude_kind(self) -> Option<Kind> {
-        (self != Control::Throttle).then_some(Kind::Angle)
+        match self {
+            Control::Throttle
+            | Control::Other {
+                unit: ControlUnit::Fraction,
+                ..
+            } => None,
+            _ => Some(Kind::Angle),
+        }
     }
 }
 
@@ -203,20 +243,33 @@ impl fmt::Display for InputError {
 
 impl std::error::Error for InputError {}
 
+/// The four controls with a role (module docs).
 impl std::str::FromStr for Input {
     type Err = InputError;
 
     fn from_str(text: &str) -> Result<Self, Self::Err> {
+        Input::parse(text, None)
+    }
+}
+
+impl Input {
+    /// An input on any control of `controls` (module docs).
+    pub fn parse_for(text: &str, controls: &ControlSet) -> Result<Self, InputError> {
+        Input::parse(text, Some(controls))
+    }
+
+    fn parse(text: &str, controls: Option<&ControlSet>) -> Result<Self, InputError> {
         let fail = |reason: String| InputError {
             text: text.to_string(),
             reason,
         };
         let parts: Vec<&str> = text.split(':').map(str::trim).collect();
-        let control = Control::parse(parts[0]).ok_or_else(|| {
-            fail(format!(
-                "unknown control '{}' (one of elevator, aileron, rudder, throttle)",
-                parts[0]
-            ))
+        let control = Control::parse(parts[0], controls).ok_or_else(|| {
+            let names = match controls {
+                Some(c) => c.names().join(", "),
+                None => "elevator, aileron, rudder, throttle".to_string(),
+            };
+            fail(format!("unknown control '{}' (one of {names})", parts[0]))
         })?;
         let shape_name = parts.get(1).copied().unwrap_or("");
         let args = parts.get(2..).unwrap_or(&[]);
@@ -226,7 +279,15 @@ impl std::str::FromStr for Input {
                 .parse::<f64>()
                 .ok()
                 .filter(|x| x.is_finite())
-                .ok_or_else(|| fail(format!("'{s}' is not a throttle amount (a number)"))),
+                .ok_or_else(|| {
+                    fail(format!(
+                        "'{s}' is not a {} amount (a number)",
+                        match control {
+                            Control::Throttle => "throttle",
+                            _ => "control",
+                        }
+                    ))
+                }),
         };
         let time = |s: &str| parse(s, Kind::Time).map_err(|e| fail(e.to_string()));
         let positive_time = |s: &str| {

@@ -173,7 +173,7 @@ pub struct TimeHistory {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Clip {
     /// The control's name.
-    pub control: &'static str,
+    pub control: String,
     /// The limit it was held at (rad, or throttle units).
     pub limit: f64,
     /// Which limit: `minimum` or `maximum`.
@@ -184,12 +184,14 @@ pub struct Clip {
     pub last: f64,
     /// Largest amount past the limit (rad, or throttle units).
     pub excess: f64,
+    /// Whether the control is a fraction (throttle units) rather than an angle.
+    pub fraction: bool,
 }
 
 impl fmt::Display for Clip {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let show = |x: f64| {
-            if self.control == "throttle" {
+            if self.fraction {
                 format!("{x:.3}")
             } else {
                 format!("{:.2} deg", x.to_degrees())
@@ -216,12 +218,12 @@ pub fn clipped_controls(
     inputs: &[Input],
     times: &[f64],
 ) -> Vec<Clip> {
-    let limits = aircraft.limits.to_array();
     let mut clips: Vec<Clip> = Vec::new();
     for &t in times {
-        let wanted = controls_at(initial, inputs, t).to_array();
-        for (c, value) in wanted.into_iter().enumerate() {
-            let [lo, hi] = limits[c];
+        let wanted = controls_at(initial, inputs, t);
+        for def in aircraft.controls.defs() {
+            let value = wanted.slot(def.slot());
+            let [lo, hi] = def.limits;
             let (limit, bound, excess) = if value > hi {
                 (hi, "maximum", value - hi)
             } else if value < lo {
@@ -229,22 +231,23 @@ pub fn clipped_controls(
             } else {
                 continue;
             };
-            let control = crate::state::CONTROL_NAMES[c];
+            let control = &def.name;
             match clips
                 .iter_mut()
-                .find(|k| k.control == control && k.bound == bound)
+                .find(|k| k.control == *control && k.bound == bound)
             {
                 Some(k) => {
                     k.last = t;
                     k.excess = k.excess.max(excess);
                 }
                 None => clips.push(Clip {
-                    control,
+                    control: control.clone(),
                     limit,
                     bound,
                     first: t,
                     last: t,
                     excess,
+                    fraction: def.unit == crate::aircraft::ControlUnit::Fraction,
                 }),
             }
         }
@@ -355,11 +358,12 @@ pub fn quaternion_derivative(
 
 /// The controls at time `t`: the initial controls plus every input.
 pub fn controls_at(initial: &Controls<f64>, inputs: &[Input], t: f64) -> Controls<f64> {
-    let mut c = initial.to_array();
+    let mut c = *initial;
     for input in inputs {
-        c[input.control.index()] += input.shape.value(t);
+        let i = input.control.index();
+        c.set_slot(i, c.slot(i) + input.shape.value(t));
     }
-    Controls::from_array(&c)
+    c
 }
 
 /// Simulates from a state with initial controls (clamped to their limits as they move),
@@ -462,7 +466,7 @@ pub fn simulate_in(
     }
     let control_at = |t: f64| {
         aircraft
-            .limits
+            .controls
             .clamp(&controls_at(controls, &options.inputs, t))
     };
     let sample = |t: f64, y: &IntegratorState| {

@@ -1,0 +1,217 @@
+//! The steady flight conditions trim solves for, and the checks a condition must pass
+//! before it is solved.
+
+use crate::aircraft::{Aircraft, ControlRole, Propulsion};
+use crate::atmosphere::{MAX_ALTITUDE, MIN_ALTITUDE};
+
+use super::TrimError;
+
+/// The lowest airspeed trim accepts, m/s: below it the aerodynamic angles are not
+/// defined (the simulation's [`crate::simulate::MIN_AIRSPEED`]).
+pub const MIN_TRIM_AIRSPEED: f64 = crate::simulate::MIN_AIRSPEED;
+
+/// How a turn is given.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TurnBy {
+    /// Turn rate `psi'`, rad/s (positive to the right).
+    Rate(f64),
+    /// Roll angle `phi` (Euler), rad.
+    Bank(f64),
+    /// Normal load factor (> 1); turns to the right.
+    LoadFactor(f64),
+}
+
+/// The sideslip rule of a turn.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Sideslip {
+    /// Coordinated: zero sideslip.
+    #[default]
+    Zero,
+    /// Zero lateral specific force (the ball centred).
+    ZeroLateralAcceleration,
+    /// A given sideslip angle, rad.
+    Given(f64),
+}
+
+/// How a pull-up is given.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PullUpBy {
+    /// Pitch rate `theta' = q`, rad/s.
+    Rate(f64),
+    /// Normal load factor.
+    LoadFactor(f64),
+}
+
+/// A steady flight condition.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Condition {
+    /// Wings level, straight, at flight-path angle `gamma` (rad; 0 is level).
+    WingsLevel {
+        /// Flight-path angle, rad, positive climbing.
+        gamma: f64,
+    },
+    /// Steady turn: `phi' = theta' = 0`, `psi'` constant.
+    Turn {
+        /// Turn rate, bank or load factor.
+        by: TurnBy,
+        /// Flight-path angle, rad.
+        gamma: f64,
+        /// Sideslip rule.
+        sideslip: Sideslip,
+    },
+    /// Steady pull-up at the instant the wings are level and the flight path has angle
+    /// `gamma`: `phi = psi' = 0`, `theta' = q`.
+    PullUp {
+        /// Pitch rate or load factor.
+        by: PullUpBy,
+        /// Flight-path angle at the instant, rad.
+        gamma: f64,
+    },
+    /// Steady roll at the instant the wings are level: `theta' = psi' = 0`, `phi' = p`.
+    Roll {
+        /// Roll rate, rad/s.
+        rate: f64,
+        /// Flight-path angle at the instant, rad.
+        gamma: f64,
+    },
+}
+
+impl Condition {
+    /// The condition's kind as the JSON output names it.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Condition::WingsLevel { .. } => "wings_level",
+            Condition::Turn { .. } => "turn",
+            Condition::PullUp { .. } => "pull_up",
+            Condition::Roll { .. } => "roll",
+        }
+    }
+
+    /// True for the conditions whose accelerations are zero at one instant only.
+    pub fn is_instantaneous(&self) -> bool {
+        matches!(self, Condition::PullUp { .. } | Condition::Roll { .. })
+    }
+
+    /// The same condition at flight-path angle `gamma`, rad.
+    pub fn with_gamma(self, gamma: f64) -> Self {
+        match self {
+            Condition::WingsLevel { .. } => Condition::WingsLevel { gamma },
+            Condition::Turn { by, sideslip, .. } => Condition::Turn {
+                by,
+                gamma,
+                sideslip,
+            },
+            Condition::PullUp { by, .. } => Condition::PullUp { by, gamma },
+            Condition::Roll { rate, .. } => Condition::Roll { rate, gamma },
+        }
+    }
+
+    /// The flight-path angle of the condition, rad.
+    pub fn gamma(&self) -> f64 {
+        match *self {
+            Condition::WingsLevel { gamma }
+            | Condition::Turn { gamma, .. }
+            | Condition::PullUp { gamma, .. }
+            | Condition::Roll { gamma, .. } => gamma,
+        }
+    }
+}
+
+/// What to trim: where, how fast, and the condition.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrimSpec {
+    /// Altitude, m.
+    pub altitude: f64,
+    /// True airspeed, m/s.
+    pub airspeed: f64,
+    /// The steady condition.
+    pub condition: Condition,
+}
+
+pub(super) fn check_spec(
+    aircraft: &Aircraft,
+    spec: &TrimSpec,
+    fixed_throttle: Option<f64>,
+) -> Result<(), TrimError> {
+    let fail = |m: String| Err(TrimError::Condition(m));
+    let missing: Vec<&str> = ControlRole::ALL[..3]
+        .iter()
+        .filter(|role| aircraft.controls.role(**role).is_none())
+        .map(|role| role.name())
+        .collect();
+    if !missing.is_empty() {
+        return fail(format!(
+            "{} has no {}: trim solves for the elevator, aileron and rudder",
+            aircraft.name,
+            missing.join(" or ")
+        ));
+    }
+    if !(MIN_ALTITUDE..=MAX_ALTITUDE).contains(&spec.altitude) {
+        return fail(format!(
+            "altitude {} m is outside the atmosphere model ({MIN_ALTITUDE} to {MAX_ALTITUDE} m)",
+            spec.altitude
+        ));
+    }
+    if !(spec.airspeed > 0.0 && spec.airspeed.is_finite()) {
+        return fail(format!(
+            "airspeed must be positive, got {} m/s",
+            spec.airspeed
+        ));
+    }
+    if spec.airspeed < MIN_TRIM_AIRSPEED {
+        return fail(format!(
+            "airspeed {} m/s is below the {MIN_TRIM_AIRSPEED} m/s trim needs: the aerodynamic \
+             angles are not defined slower",
+            spec.airspeed
+        ));
+    }
+    let mach = spec.airspeed
+        / aircraft
+            .environment
+            .atmosphere
+            .at(spec.altitude)
+            .speed_of_sound;
+    let [_, mach_max] = aircraft.aerodynamics.data_range().mach;
+    if mach > mach_max {
+        return fail(format!(
+            "Mach {mach:.3} is beyond the model's data (Mach {mach_max} at most)"
+        ));
+    }
+    let gamma = spec.condition.gamma();
+    if gamma.is_nan() || gamma.abs() >= 1.4 {
+        return fail(format!(
+            "flight-path angle {:.1} deg is not a steady condition sixdof trims (|gamma| < 80 deg)",
+            gamma.to_degrees()
+        ));
+    }
+    if fixed_throttle.is_some() && gamma != 0.0 {
+        let why = match aircraft.propulsion {
+            Propulsion::None => format!("{} has no propulsion", aircraft.name),
+            _ => "the throttle is held".to_string(),
+        };
+        return fail(format!(
+            "{why}: the flight-path angle is solved, not given (leave gamma at 0, got {:.2} deg)",
+            gamma.to_degrees()
+        ));
+    }
+    match spec.condition {
+        Condition::Turn { by, .. } => match by {
+            TurnBy::Bank(phi) if phi.is_nan() || phi.abs() >= 1.4 => fail(format!(
+                "bank angle {:.1} deg is too steep for a steady turn (|phi| < 80 deg)",
+                phi.to_degrees()
+            )),
+            TurnBy::LoadFactor(n) if !(n >= gamma.cos() - 1e-9 && n < 15.0) => fail(format!(
+                "a steady turn needs a load factor above 1 (exactly 1 is level flight; in a climb \
+                 or descent at least cos(gamma) = {:.3}), got {n}",
+                gamma.cos()
+            )),
+            TurnBy::Rate(w) if !w.is_finite() => fail("the turn rate must be finite".into()),
+            _ => Ok(()),
+        },
+        Condition::PullUp {
+            by: PullUpBy::LoadFactor(n),
+            ..
+        } if !(n.is_finite() && n.abs() < 15.0) => fail(format!("load factor {n} is out of range")),
+        _ => Ok(()),
+    }
+}

@@ -1,0 +1,112 @@
+//! Levenberg-Marquardt iteration (Marquardt 1963; Nocedal & Wright, *Numerical
+//! Optimization*, 10.3) on the exact Jacobian of the trim residuals.
+
+use nalgebra::{Const, DimMin, SVector};
+
+use super::problem::{
+    Problem, Vector, ALPHA, BASE, BETA, CONTROLS0, MAX_UNKNOWNS, THETA, THROTTLE,
+};
+use crate::aircraft::ControlRole;
+
+/// The largest surface deflection the solver searches, rad (60 deg).
+pub(super) const SURFACE_SEARCH_LIMIT: f64 = 1.0471975511965976;
+/// Convergence: every residual below this (SI units). Near it the iteration converges
+/// quadratically, so stopping this low leaves the solution at rounding level, the same
+/// from any start (a sweep's warm starts and a cold trim agree to 1e-12).
+pub(super) const TOLERANCE: f64 = 1e-14;
+pub(super) const MAX_ITERATIONS: usize = 100;
+/// A trim is converged when every residual is below this (SI units).
+pub(super) const CONVERGED: f64 = 1e-9;
+
+/// The largest `|x|`, infinite where any `x` is not finite: a NaN never reads as small.
+pub(super) fn max_abs(r: &[f64]) -> f64 {
+    r.iter().fold(0.0f64, |m, x| {
+        if x.is_finite() {
+            m.max(x.abs())
+        } else {
+            f64::INFINITY
+        }
+    })
+}
+
+/// Levenberg-Marquardt from `z`: returns the best point, its residuals and the
+/// iterations used. It stops at once on a non-finite start, and accepts only finite
+/// steps.
+fn solve_n<const N: usize>(problem: &Problem, mut z: [f64; N]) -> ([f64; N], [f64; N], usize)
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    let sum_sq = |r: &[f64; N]| r.iter().map(|x| x * x).sum::<f64>();
+    let (mut r, mut jac) = problem.linearized(&z);
+    let mut lambda = 1e-8;
+    let mut iterations = 0;
+    while iterations < MAX_ITERATIONS && max_abs(&r).is_finite() && max_abs(&r) > TOLERANCE {
+        iterations += 1;
+        let rv = SVector::<f64, N>::from_column_slice(&r);
+        let jt = jac.transpose();
+        let jtj = jt * jac;
+        let gradient = jt * rv;
+        let mut accepted = false;
+        for _ in 0..30 {
+            let mut damped = jtj;
+            for i in 0..N {
+                damped[(i, i)] += lambda * jtj[(i, i)].max(1e-12);
+            }
+            let Some(step) = damped.lu().solve(&(-gradient)) else {
+                lambda *= 10.0;
+                continue;
+            };
+            // Keep angles where the equations make sense.
+            let mut trial = z;
+            for i in 0..N {
+                trial[i] += step[i];
+            }
+            trial[ALPHA] = trial[ALPHA].clamp(-1.4, 1.4);
+            trial[BETA] = trial[BETA].clamp(-1.4, 1.4);
+            trial[THETA] = trial[THETA].clamp(-1.55, 1.55);
+            if problem.fixed_throttle.is_some() {
+                trial[THROTTLE] = trial[THROTTLE].clamp(-1.4, 1.4);
+            }
+            // Surfaces stay within twice their travel (and 60 deg): beyond that the
+            // tables' extrapolation has no meaning, and a limit is reported instead.
+            for (i, role) in ControlRole::ALL[..3].iter().enumerate() {
+                let [lo, hi] = problem.aircraft.controls.limits(*role);
+                let reach = (2.0 * lo.abs().max(hi.abs())).min(SURFACE_SEARCH_LIMIT);
+                trial[CONTROLS0 + i] = trial[CONTROLS0 + i].clamp(-reach, reach);
+            }
+            let mut r_trial = [0.0; N];
+            problem.residuals(&trial, &mut r_trial);
+            if max_abs(&trial).is_finite()
+                && max_abs(&r_trial).is_finite()
+                && sum_sq(&r_trial) < sum_sq(&r)
+            {
+                z = trial;
+                lambda = (lambda * 0.1).max(1e-15);
+                accepted = true;
+                break;
+            }
+            lambda *= 10.0;
+        }
+        if !accepted {
+            break;
+        }
+        (r, jac) = problem.linearized(&z);
+    }
+    (z, r, iterations)
+}
+
+/// Levenberg-Marquardt from `z` ([`solve_n`]) in as many unknowns as the problem has:
+/// [`BASE`] when every internal state takes its model's steady value (the Jacobian's
+/// dual numbers are then no wider than they must be), else all [`MAX_UNKNOWNS`], the
+/// unused ones pinned at zero.
+pub(super) fn solve(problem: &Problem, z: Vector) -> (Vector, Vector, usize) {
+    fn pad<const N: usize>(x: [f64; N]) -> Vector {
+        std::array::from_fn(|i| if i < N { x[i] } else { 0.0 })
+    }
+    if problem.unknowns() == BASE {
+        let (z, r, n) = solve_n::<BASE>(problem, std::array::from_fn(|i| z[i]));
+        (pad(z), pad(r), n)
+    } else {
+        solve_n::<MAX_UNKNOWNS>(problem, z)
+    }
+}
