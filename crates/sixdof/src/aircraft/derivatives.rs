@@ -8,6 +8,9 @@
 //! C_Y, C_l, C_n = C_b beta + C_p (p b/2V) + C_r (r b/2V) + C_da da + C_dr dr
 //! ```
 //!
+//! and each coefficient adds `C_x,c c` for every further control `c` it names (flaps,
+//! speed brake: per rad, or per unit of a fraction).
+//!
 //! Lift and drag act in the stability axes of the current alpha (`X_s = -D`, `Z_s = -L`),
 //! the side force along body y. The roll and yaw moment derivatives, and the rates `p`,
 //! `r` they multiply, are in the stability axes of the current alpha unless the data say
@@ -36,6 +39,15 @@ pub struct LongitudinalCoefficients {
     pub elevator: f64,
     /// Per unit `(V - V_ref) / V_ref`.
     pub u: f64,
+    /// Per unit of each further control: `(slot in Controls, derivative)`.
+    pub controls: Vec<(usize, f64)>,
+}
+
+/// `base + sum c_i C_i` over the further controls of a coefficient.
+fn further<T: Scalar>(base: T, terms: &[(usize, f64)], controls: &Controls<T>) -> T {
+    terms
+        .iter()
+        .fold(base, |sum, &(slot, d)| sum + controls.slot(slot) * d)
 }
 
 /// Drag coefficient: `C_D = zero + alpha a + k C_L*^2 + u (V - V_ref)/V_ref`.
@@ -49,6 +61,8 @@ pub struct DragCoefficients {
     pub k: f64,
     /// Per unit `(V - V_ref) / V_ref`.
     pub u: f64,
+    /// Per unit of each further control: `(slot in Controls, derivative)`.
+    pub controls: Vec<(usize, f64)>,
 }
 
 /// Side-force, rolling- or yawing-moment coefficient derivatives (per rad; rates with b/2V).
@@ -64,6 +78,8 @@ pub struct LateralCoefficients {
     pub aileron: f64,
     /// Per rad of rudder.
     pub rudder: f64,
+    /// Per unit of each further control: `(slot in Controls, derivative)`.
+    pub controls: Vec<(usize, f64)>,
 }
 
 /// The axes the rolling and yawing moment derivatives are given in.
@@ -115,11 +131,12 @@ impl DerivativeAerodynamics {
 
 impl LateralCoefficients {
     fn eval<T: Scalar>(&self, beta: T, p_hat: T, r_hat: T, controls: &Controls<T>) -> T {
-        beta * self.beta
+        let base = beta * self.beta
             + p_hat * self.p
             + r_hat * self.r
             + controls.aileron * self.aileron
-            + controls.rudder * self.rudder
+            + controls.rudder * self.rudder;
+        further(base, &self.controls, controls)
     }
 }
 
@@ -155,13 +172,18 @@ impl ForceModel for DerivativeAerodynamics {
         let de = controls.elevator;
 
         let static_lift = |c: &LongitudinalCoefficients| {
-            alpha * c.alpha + q_hat * c.q + de * c.elevator + speed_ratio * c.u + c.zero
+            let base = alpha * c.alpha + q_hat * c.q + de * c.elevator + speed_ratio * c.u + c.zero;
+            further(base, &c.controls, controls)
         };
         let c_lift = static_lift(&self.lift);
-        let c_drag = alpha * self.drag.alpha
-            + c_lift * c_lift * self.drag.k
-            + speed_ratio * self.drag.u
-            + self.drag.zero;
+        let c_drag = further(
+            alpha * self.drag.alpha
+                + c_lift * c_lift * self.drag.k
+                + speed_ratio * self.drag.u
+                + self.drag.zero,
+            &self.drag.controls,
+            controls,
+        );
         let c_pitch = static_lift(&self.pitch);
         let beta = flight.beta;
         let c_side = self.side.eval(beta, p_hat, r_hat, controls);

@@ -15,8 +15,8 @@ use super::derivatives::{
     LongitudinalCoefficients,
 };
 use super::{
-    Aerodynamics, Aircraft, ControlSet, Environment, Geometry, MassProperties, Propulsion,
-    ReferenceCondition, Thrust,
+    Aerodynamics, Aircraft, ControlSet, ControlUnit, Environment, Geometry, MassProperties,
+    Propulsion, ReferenceCondition, Thrust,
 };
 use crate::atmosphere::{MAX_ALTITUDE, MIN_ALTITUDE};
 
@@ -309,34 +309,90 @@ struct RawGeometry {
     chord: Positive,
 }
 
-#[derive(Deserialize, Default)]
-#[serde(deny_unknown_fields, default)]
-struct RawLongitudinal {
-    zero: Real,
-    alpha: Real,
-    alpha_dot: Real,
-    q: Real,
-    elevator: Real,
-    u: Real,
+/// A TOML table read in the file's order, its keys with their places.
+struct Ordered<V>(Vec<(Spanned<String>, V)>);
+
+impl<V> Default for Ordered<V> {
+    fn default() -> Self {
+        Ordered(Vec::new())
+    }
 }
 
-#[derive(Deserialize, Default)]
-#[serde(deny_unknown_fields, default)]
-struct RawDrag {
-    zero: Real,
-    alpha: Real,
-    k: Real,
-    u: Real,
+impl<'de, V: Deserialize<'de>> Deserialize<'de> for Ordered<V> {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visit<V>(std::marker::PhantomData<V>);
+        impl<'de, V: Deserialize<'de>> serde::de::Visitor<'de> for Visit<V> {
+            type Value = Ordered<V>;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a table")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut map: A,
+            ) -> Result<Self::Value, A::Error> {
+                let mut entries = Vec::new();
+                while let Some(key) = map.next_key::<Spanned<String>>()? {
+                    entries.push((key, map.next_value()?));
+                }
+                Ok(Ordered(entries))
+            }
+        }
+        d.deserialize_map(Visit(std::marker::PhantomData))
+    }
 }
 
-#[derive(Deserialize, Default)]
-#[serde(deny_unknown_fields, default)]
-struct RawLateral {
-    beta: Real,
-    p: Real,
-    r: Real,
-    aileron: Real,
-    rudder: Real,
+/// One coefficient's derivatives: the model's own keys, and the further controls' names.
+type RawCoefficients = Ordered<Real>;
+
+/// The keys each kind of coefficient takes, besides the further controls.
+const LONGITUDINAL_KEYS: [&str; 6] = ["zero", "alpha", "alpha_dot", "q", "elevator", "u"];
+const DRAG_KEYS: [&str; 4] = ["zero", "alpha", "k", "u"];
+const LATERAL_KEYS: [&str; 5] = ["beta", "p", "r", "aileron", "rudder"];
+
+/// The values of a coefficient's own keys (in the order of `keys`, zero where not
+/// given) and its derivatives by the further controls `(slot, value)`.
+fn coefficients<const K: usize>(
+    raw: &RawCoefficients,
+    keys: [&str; K],
+    controls: &ControlSet,
+    table: &str,
+) -> Result<([f64; K], Vec<(usize, f64)>), SpanError> {
+    let mut own = [0.0; K];
+    let mut others = Vec::new();
+    for (key, value) in &raw.0 {
+        let name = key.get_ref().as_str();
+        if let Some(i) = keys.iter().position(|k| *k == name) {
+            own[i] = value.0;
+            continue;
+        }
+        match controls.get(name) {
+            Ok(def) if def.role.is_none() => others.push((def.slot(), value.0)),
+            _ => {
+                let further: Vec<&str> = controls
+                    .defs()
+                    .iter()
+                    .filter(|d| d.role.is_none())
+                    .map(|d| d.name.as_str())
+                    .collect();
+                let declared = if further.is_empty() {
+                    "no further control is declared in [controls]".to_string()
+                } else {
+                    format!(
+                        "or a control declared in [controls]: {}",
+                        further.join(", ")
+                    )
+                };
+                return Err((
+                    key.span(),
+                    format!(
+                        "unknown key '{name}' in [aero.{table}]: expected one of {}, {declared}",
+                        keys.join(", ")
+                    ),
+                ));
+            }
+        }
+    }
+    Ok((own, others))
 }
 
 #[derive(Deserialize, Clone, Copy, Default)]
@@ -355,17 +411,17 @@ struct RawAero {
     lateral_axes: RawLateralAxes,
     alpha_range: Option<Spanned<Interval>>,
     #[serde(default)]
-    lift: RawLongitudinal,
+    lift: RawCoefficients,
     #[serde(default)]
-    drag: RawDrag,
+    drag: RawCoefficients,
     #[serde(default)]
-    side: RawLateral,
+    side: RawCoefficients,
     #[serde(default)]
-    roll: RawLateral,
+    roll: RawCoefficients,
     #[serde(default)]
-    pitch: RawLongitudinal,
+    pitch: RawCoefficients,
     #[serde(default)]
-    yaw: RawLateral,
+    yaw: RawCoefficients,
 }
 
 #[derive(Deserialize)]
@@ -381,14 +437,32 @@ struct RawPropulsion {
     direction: Option<Spanned<Numbers<3>>>,
 }
 
+/// A further control: its limits (rad), or its limits and unit.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum RawControl {
+    Limits(Interval),
+    Declared(RawControlTable),
+}
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawControls {
-    elevator: Option<Spanned<Interval>>,
-    aileron: Option<Spanned<Interval>>,
-    rudder: Option<Spanned<Interval>>,
-    throttle: Option<Spanned<Interval>>,
+struct RawControlTable {
+    limits: Interval,
+    #[serde(default)]
+    unit: RawControlUnit,
 }
+
+#[derive(Deserialize, Clone, Copy, Default)]
+enum RawControlUnit {
+    #[default]
+    #[serde(rename = "rad")]
+    Rad,
+    #[serde(rename = "1")]
+    Fraction,
+}
+
+type RawControls = Ordered<Spanned<RawControl>>;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -404,29 +478,99 @@ const MAX_SURFACE_LIMIT: f64 = std::f64::consts::FRAC_PI_2;
 /// Alpha range of a derivative model whose file gives none: -10 to +20 deg.
 const DEFAULT_ALPHA_RANGE: [f64; 2] = [-10.0 * crate::units::DEGREE, 20.0 * crate::units::DEGREE];
 
-impl RawLongitudinal {
-    fn build(&self) -> LongitudinalCoefficients {
-        LongitudinalCoefficients {
-            zero: self.zero.0,
-            alpha: self.alpha.0,
-            alpha_dot: self.alpha_dot.0,
-            q: self.q.0,
-            elevator: self.elevator.0,
-            u: self.u.0,
-        }
+fn longitudinal(
+    [zero, alpha, alpha_dot, q, elevator, u]: [f64; 6],
+    controls: Vec<(usize, f64)>,
+) -> LongitudinalCoefficients {
+    LongitudinalCoefficients {
+        zero,
+        alpha,
+        alpha_dot,
+        q,
+        elevator,
+        u,
+        controls,
     }
 }
 
-impl RawLateral {
-    fn build(&self) -> LateralCoefficients {
-        LateralCoefficients {
-            beta: self.beta.0,
-            p: self.p.0,
-            r: self.r.0,
-            aileron: self.aileron.0,
-            rudder: self.rudder.0,
+fn lateral(
+    [beta, p, r, aileron, rudder]: [f64; 5],
+    controls: Vec<(usize, f64)>,
+) -> LateralCoefficients {
+    LateralCoefficients {
+        beta,
+        p,
+        r,
+        aileron,
+        rudder,
+        controls,
+    }
+}
+
+/// The controls of a file: elevator, aileron and rudder (default +-20 deg), throttle
+/// (default 0..1), and the further controls it declares, in its order.
+fn control_set(raw: Option<&RawControls>) -> Result<ControlSet, SpanError> {
+    let surface = [-DEFAULT_SURFACE_LIMIT, DEFAULT_SURFACE_LIMIT];
+    let mut roles = [surface, surface, surface, [0.0, 1.0]];
+    let mut further = Vec::new();
+    for (key, value) in raw.map_or(&[][..], |r| &r.0[..]) {
+        let name = key.get_ref().as_str();
+        let (limits, unit) = match value.get_ref() {
+            RawControl::Limits(l) => (l.0, RawControlUnit::Rad),
+            RawControl::Declared(t) => (t.limits.0, t.unit),
+        };
+        let [lo, hi] = limits;
+        let role = ["elevator", "aileron", "rudder", "throttle"]
+            .iter()
+            .position(|r| *r == name);
+        match (role, unit) {
+            (Some(3), RawControlUnit::Rad) | (_, RawControlUnit::Fraction)
+                if lo < 0.0 || hi > 1.0 =>
+            {
+                let what = if role == Some(3) {
+                    "throttle limits must lie within 0..1 (0 idle, 1 full: no reverse thrust in \
+                     this model)"
+                        .to_string()
+                } else {
+                    format!("{name} is a fraction of its travel: its limits must lie within 0..1")
+                };
+                return Err((value.span(), format!("{what}, got [{lo}, {hi}]")));
+            }
+            (Some(3), _) | (_, RawControlUnit::Fraction) => {}
+            (_, RawControlUnit::Rad) if lo < -MAX_SURFACE_LIMIT || hi > MAX_SURFACE_LIMIT => {
+                return Err((
+                    value.span(),
+                    format!(
+                        "{name} limits [{lo}, {hi}] rad must lie within +-pi/2 (90 deg): give radians"
+                    ),
+                ));
+            }
+            _ => {}
+        }
+        match role {
+            Some(i) => {
+                if !matches!(value.get_ref(), RawControl::Limits(_)) {
+                    return Err((
+                        value.span(),
+                        format!("{name} takes its limits [min, max] only: its unit is fixed"),
+                    ));
+                }
+                roles[i] = limits;
+            }
+            None => further.push((key, limits, unit)),
         }
     }
+    let [elevator, aileron, rudder, throttle] = roles;
+    let mut set = ControlSet::standard(elevator, aileron, rudder, throttle);
+    for (key, limits, unit) in further {
+        let unit = match unit {
+            RawControlUnit::Rad => ControlUnit::Angle,
+            RawControlUnit::Fraction => ControlUnit::Fraction,
+        };
+        set.declare(key.get_ref(), unit, limits, None)
+            .map_err(|e| (key.span(), e.to_string()))?;
+    }
+    Ok(set)
 }
 
 impl RawAircraft {
@@ -473,6 +617,15 @@ impl RawAircraft {
             None => DEFAULT_ALPHA_RANGE,
         };
         let reference_speed = a.reference_speed.0;
+        let controls = control_set(self.controls.as_ref())?;
+        let long = |raw: &RawCoefficients, table: &str| {
+            coefficients(raw, LONGITUDINAL_KEYS, &controls, table).map(|(k, c)| longitudinal(k, c))
+        };
+        let lat = |raw: &RawCoefficients, table: &str| {
+            coefficients(raw, LATERAL_KEYS, &controls, table).map(|(k, c)| lateral(k, c))
+        };
+        let ([zero, alpha, k, u], drag_controls) =
+            coefficients(&a.drag, DRAG_KEYS, &controls, "drag")?;
         let aerodynamics = Aerodynamics::Derivatives(DerivativeAerodynamics {
             reference_speed,
             lateral_axes: match a.lateral_axes {
@@ -480,17 +633,18 @@ impl RawAircraft {
                 RawLateralAxes::Body => LateralAxes::Body,
             },
             alpha_range,
-            lift: a.lift.build(),
+            lift: long(&a.lift, "lift")?,
             drag: DragCoefficients {
-                zero: a.drag.zero.0,
-                alpha: a.drag.alpha.0,
-                k: a.drag.k.0,
-                u: a.drag.u.0,
+                zero,
+                alpha,
+                k,
+                u,
+                controls: drag_controls,
             },
-            side: a.side.build(),
-            roll: a.roll.build(),
-            pitch: a.pitch.build(),
-            yaw: a.yaw.build(),
+            side: lat(&a.side, "side")?,
+            roll: lat(&a.roll, "roll")?,
+            pitch: long(&a.pitch, "pitch")?,
+            yaw: lat(&a.yaw, "yaw")?,
         });
         let environment = Environment::default();
         let propulsion = match &self.propulsion {
@@ -523,51 +677,6 @@ impl RawAircraft {
                     position: p.position.0,
                     direction,
                 })
-            }
-        };
-        let surface = [-DEFAULT_SURFACE_LIMIT, DEFAULT_SURFACE_LIMIT];
-        let limits = match &self.controls {
-            None => ControlSet::standard(surface, surface, surface, [0.0, 1.0]),
-            Some(c) => {
-                let throttle = match &c.throttle {
-                    None => [0.0, 1.0],
-                    Some(t) => {
-                        let [lo, hi] = t.get_ref().0;
-                        if lo < 0.0 || hi > 1.0 {
-                            return Err((
-                                t.span(),
-                                format!(
-                                "throttle limits must lie within 0..1 (0 idle, 1 full: no reverse \
-                                 thrust in this model), got [{lo}, {hi}]"
-                            ),
-                            ));
-                        }
-                        [lo, hi]
-                    }
-                };
-                let surface_limit = |limits: &Option<Spanned<Interval>>, name: &str| match limits {
-                    None => Ok(surface),
-                    Some(l) => {
-                        let [lo, hi] = l.get_ref().0;
-                        let most = MAX_SURFACE_LIMIT;
-                        if lo < -most || hi > most {
-                            return Err((
-                                l.span(),
-                                format!(
-                                "{name} limits [{lo}, {hi}] rad must lie within +-pi/2 (90 deg): \
-                                 give radians"
-                            ),
-                            ));
-                        }
-                        Ok([lo, hi])
-                    }
-                };
-                ControlSet::standard(
-                    surface_limit(&c.elevator, "elevator")?,
-                    surface_limit(&c.aileron, "aileron")?,
-                    surface_limit(&c.rudder, "rudder")?,
-                    throttle,
-                )
             }
         };
         let reference = match &self.reference {
@@ -616,7 +725,7 @@ impl RawAircraft {
             geometry,
             aerodynamics,
             propulsion,
-            controls: limits,
+            controls,
             environment,
             reference,
             class,
