@@ -22,21 +22,22 @@ use sixdof::{eom, Aircraft, Controls, State};
 
 /// Throttle 0.5, surfaces neutral.
 fn controls() -> Controls<f64> {
-    Controls {
-        elevator: 0.0,
-        aileron: 0.0,
-        rudder: 0.0,
-        throttle: 0.5,
-    }
+    Controls::new(0.0, 0.0, 0.0, 0.5)
 }
 
 /// Wings level at the reference speed and altitude, internal states in equilibrium.
 fn reference_state(aircraft: &Aircraft, controls: &Controls<f64>) -> State<f64> {
-    State {
+    let x = State {
         u: aircraft.reference.speed,
         altitude: aircraft.reference.altitude,
-        internal: aircraft.internal_equilibrium(controls),
         ..State::zero()
+    };
+    let flight = sixdof::eom::flight_state(aircraft, &[x.u, 0.0, 0.0], &[0.0; 3], x.altitude);
+    State {
+        internal: aircraft
+            .internal_equilibrium(&flight, controls, &x.internal)
+            .0,
+        ..x
     }
 }
 

@@ -212,3 +212,8 @@ pub fn lift_state<T: Scalar>(x: &State<f64>) -> State<T> {
 pub fn lift_controls<T: Scalar>(c: &Controls<f64>) -> Controls<T> {
     Controls::from_slots(&c.to_slots().map(T::cst))
 }
+
+/// Internal-state values in a full internal-state array (the rest zero).
+pub fn padded<T: Scalar>(values: &[T]) -> [T; MAX_INTERNAL_STATES] {
+    std::array::from_fn(|i| values.get(i).copied().unwrap_or_else(T::zero))
+}

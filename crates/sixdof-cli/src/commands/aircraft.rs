@@ -4,7 +4,7 @@ use anyhow::Result;
 use clap::Subcommand;
 use serde_json::{json, Value};
 use sixdof::aircraft::derivatives::{LateralCoefficients, LongitudinalCoefficients};
-use sixdof::aircraft::{builtin, Aerodynamics, Propulsion};
+use sixdof::aircraft::{builtin, Aerodynamics, ControlUnit, Propulsion};
 use sixdof::units::DEGREE;
 
 use crate::args::atmosphere_names;
@@ -85,15 +85,35 @@ fn show_json(a: &sixdof::Aircraft) -> Value {
                 .map(|(name, value)| (name.to_string(), json!(value)))
                 .collect::<serde_json::Map<String, Value>>(),
         }),
+        Aerodynamics::Custom(_) => json!({ "kind": "custom" }),
         Aerodynamics::Derivatives(d) => {
-            let longitudinal = |c: &LongitudinalCoefficients| json!({ "zero": c.zero, "alpha": c.alpha, "alpha_dot": c.alpha_dot, "q": c.q, "elevator": c.elevator, "u": c.u });
-            let lateral = |c: &LateralCoefficients| json!({ "beta": c.beta, "p": c.p, "r": c.r, "aileron": c.aileron, "rudder": c.rudder });
+            // The further controls' derivatives join each coefficient under their names.
+            let with_controls = |mut v: Value, terms: &[(usize, f64)]| {
+                for &(slot, value) in terms {
+                    if let Some(def) = a.controls.defs().iter().find(|d| d.slot() == slot) {
+                        v[def.name.as_str()] = json!(value);
+                    }
+                }
+                v
+            };
+            let longitudinal = |c: &LongitudinalCoefficients| {
+                with_controls(
+                    json!({ "zero": c.zero, "alpha": c.alpha, "alpha_dot": c.alpha_dot, "q": c.q, "elevator": c.elevator, "u": c.u }),
+                    &c.controls,
+                )
+            };
+            let lateral = |c: &LateralCoefficients| {
+                with_controls(
+                    json!({ "beta": c.beta, "p": c.p, "r": c.r, "aileron": c.aileron, "rudder": c.rudder }),
+                    &c.controls,
+                )
+            };
             json!({
                 "kind": "derivatives",
                 "lateral_axes": d.lateral_axes.to_string(),
                 "reference_speed": d.reference_speed,
                 "lift": longitudinal(&d.lift),
-                "drag": { "zero": d.drag.zero, "alpha": d.drag.alpha, "k": d.drag.k, "u": d.drag.u },
+                "drag": with_controls(json!({ "zero": d.drag.zero, "alpha": d.drag.alpha, "k": d.drag.k, "u": d.drag.u }), &d.drag.controls),
                 "side": lateral(&d.side),
                 "roll": lateral(&d.roll),
                 "pitch": longitudinal(&d.pitch),
@@ -104,6 +124,7 @@ fn show_json(a: &sixdof::Aircraft) -> Value {
     let propulsion = match &a.propulsion {
         Propulsion::None => json!({ "kind": "none" }),
         Propulsion::F16Engine(_) => json!({ "kind": "f16_engine" }),
+        Propulsion::Custom(_) => json!({ "kind": "custom" }),
         Propulsion::Thrust(t) => json!({
             "kind": "thrust",
             "max_thrust": t.max_thrust,
@@ -114,7 +135,35 @@ fn show_json(a: &sixdof::Aircraft) -> Value {
             "direction": t.direction,
         }),
     };
-    let l = &a.limits;
+    let limits: serde_json::Map<String, Value> = a
+        .controls
+        .defs()
+        .iter()
+        .map(|d| (d.name.clone(), json!(d.limits)))
+        .collect();
+    let controls: Vec<Value> = a
+        .controls
+        .defs()
+        .iter()
+        .map(|d| {
+            json!({
+                "name": d.name,
+                "unit": d.unit.symbol(),
+                "limits": d.limits,
+                "role": d.role.map(|r| r.name()),
+                "setting": d.role.is_none().then_some(d.setting),
+            })
+        })
+        .collect();
+    let parameters: serde_json::Map<String, Value> = a
+        .parameters()
+        .into_iter()
+        .map(|p| (p.name, json!(p.value)))
+        .collect();
+    let internal_states: Vec<Value> = a
+        .internal_state_defs()
+        .map(|s| json!({ "name": s.name, "unit": s.unit, "initial": s.initial }))
+        .collect();
     json!({
         "units": "SI",
         "name": a.name,
@@ -133,9 +182,10 @@ fn show_json(a: &sixdof::Aircraft) -> Value {
         "data_range": { "alpha": range.alpha, "beta": range.beta, "mach": range.mach },
         "aerodynamics": aerodynamics,
         "propulsion": propulsion,
-        "limits": {
-            "elevator": l.elevator, "aileron": l.aileron, "rudder": l.rudder, "throttle": l.throttle,
-        },
+        "limits": limits,
+        "controls": controls,
+        "parameters": parameters,
+        "internal_states": internal_states,
     })
 }
 
@@ -181,6 +231,7 @@ fn show(a: &sixdof::Aircraft) -> String {
     line(String::new());
     let range = a.aerodynamics.data_range();
     match &a.aerodynamics {
+        Aerodynamics::Custom(_) => line("aerodynamics: a user-written model".into()),
         Aerodynamics::F16(f) => {
             line(format!(
                 "aerodynamics: F-16 lookup tables (Stevens & Lewis App. A), body axes, CG at {} cbar",
@@ -245,6 +296,7 @@ fn show(a: &sixdof::Aircraft) -> String {
     }
     match &a.propulsion {
         Propulsion::None => line("propulsion: none".to_string()),
+        Propulsion::Custom(_) => line("propulsion: a user-written model".into()),
         Propulsion::F16Engine(_) => {
             line(
                 "propulsion: F-16 engine, thrust tables (idle, military, maximum) in Mach and"
@@ -264,22 +316,31 @@ fn show(a: &sixdof::Aircraft) -> String {
             ));
         }
     }
-    let l = &a.limits;
     line("controls:".to_string());
-    for (name, [lo, hi]) in [
-        ("elevator", l.elevator),
-        ("aileron", l.aileron),
-        ("rudder", l.rudder),
-    ] {
+    for d in a.controls.defs() {
+        let [lo, hi] = d.limits;
+        let x_of = |x: f64| match d.unit {
+            ControlUnit::Angle => format!("{:+.2} deg", x / DEGREE),
+            ControlUnit::Fraction => format!("{x:.2}"),
+        };
+        let range = match d.unit {
+            ControlUnit::Angle => format!("{:+.2} to {:+.2} deg", lo / DEGREE, hi / DEGREE),
+            ControlUnit::Fraction => format!("{lo:.2} to {hi:.2}"),
+        };
+        line(match d.role {
+            None => format!(
+                "  {:<9} {range}, held at {} in trim",
+                d.name,
+                x_of(d.setting)
+            ),
+            Some(_) => format!("  {:<9} {range}", d.name),
+        });
+    }
+    for p in a.parameters() {
         line(format!(
-            "  {name:<9} {:+.2} to {:+.2} deg",
-            lo / DEGREE,
-            hi / DEGREE
+            "parameter {} = {} ({})",
+            p.name, p.value, p.description
         ));
     }
-    line(format!(
-        "  throttle  {:.2} to {:.2}",
-        l.throttle[0], l.throttle[1]
-    ));
     out
 }

@@ -272,9 +272,8 @@ fn initial_state(aircraft: &Aircraft, args: &SimulateArgs) -> Result<Start> {
     };
     let controls = Controls {
         elevator: args.elevator.unwrap_or(0.0),
-        aileron: 0.0,
-        rudder: 0.0,
         throttle: args.throttle.unwrap_or(0.5),
+        ..aircraft.controls.settings()
     };
     let start = format!(
         "untrimmed start at {:.0} m, {:.2} m/s, alpha {:.2} deg",

@@ -462,17 +462,16 @@ struct Header<'a> {
 }
 
 impl Header<'_> {
-    /// The F-16's CG position (fraction of the mean chord) where it is not swept; the
-    /// other aircraft have none.
+    /// The CG position parameter `xcg` (fraction of the mean chord) where the aircraft
+    /// has one and it is not swept.
     fn xcg(&self) -> Option<f64> {
-        match &self.aircraft.aerodynamics {
-            _ if self.axes.iter().any(|a| a.variable == Variable::Xcg) => None,
-            Aerodynamics::F16(f) => Some(f.xcg),
-            Aerodynamics::Graph(g) => g
-                .parameters()
-                .find_map(|(name, value)| (name == "xcg").then_some(value)),
-            Aerodynamics::Derivatives(_) => None,
+        if self.axes.iter().any(|a| a.variable == Variable::Xcg) {
+            return None;
         }
+        self.aircraft
+            .parameters()
+            .into_iter()
+            .find_map(|p| (p.name == "xcg").then_some(p.value))
     }
 
     /// The JSON document's keys before `points`.
@@ -779,7 +778,9 @@ fn status(outcome: &Result<Analysed, TrimError>) -> (&'static str, String) {
 /// The quantity that stops a failed trim: a control, `alpha`, or empty.
 fn limiting(outcome: &Result<Analysed, TrimError>) -> &'static str {
     match outcome {
-        Err(TrimError::Limit { violations, .. }) => violations.first().map_or("", |v| v.quantity),
+        Err(TrimError::Limit { violations, .. }) => {
+            violations.first().map_or("", |v| v.quantity.name())
+        }
         Err(TrimError::NoConvergence {
             diagnosis: Some(_), ..
         }) => "alpha",

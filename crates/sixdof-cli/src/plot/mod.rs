@@ -853,12 +853,7 @@ mod tests {
                         altitude: 1000.0 + 20.0 * wave,
                         ..State::zero()
                     },
-                    controls: Controls {
-                        elevator,
-                        aileron: 0.0,
-                        rudder: 0.0,
-                        throttle: 0.5,
-                    },
+                    controls: Controls::new(elevator, 0.0, 0.0, 0.5),
                     outputs: Outputs {
                         alpha: 0.04 + 0.03 * wave,
                         beta: 0.0,

@@ -341,6 +341,9 @@ impl<'de, V: Deserialize<'de>> Deserialize<'de> for Ordered<V> {
     }
 }
 
+/// A coefficient's derivatives by the further controls: `(slot, value)`.
+type FurtherTerms = Vec<(usize, f64)>;
+
 /// One coefficient's derivatives: the model's own keys, and the further controls' names.
 type RawCoefficients = Ordered<Real>;
 
@@ -356,7 +359,7 @@ fn coefficients<const K: usize>(
     keys: [&str; K],
     controls: &ControlSet,
     table: &str,
-) -> Result<([f64; K], Vec<(usize, f64)>), SpanError> {
+) -> Result<([f64; K], FurtherTerms), SpanError> {
     let mut own = [0.0; K];
     let mut others = Vec::new();
     for (key, value) in &raw.0 {
@@ -438,11 +441,20 @@ struct RawPropulsion {
 }
 
 /// A further control: its limits (rad), or its limits and unit.
-#[derive(Deserialize)]
-#[serde(untagged)]
 enum RawControl {
     Limits(Interval),
     Declared(RawControlTable),
+}
+
+impl<'de> Deserialize<'de> for RawControl {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let value = toml::Value::deserialize(d)?;
+        let read = |e: toml::de::Error| D::Error::custom(e.message().trim().to_string());
+        match value {
+            toml::Value::Table(_) => value.try_into().map(RawControl::Declared).map_err(read),
+            _ => value.try_into().map(RawControl::Limits).map_err(read),
+        }
+    }
 }
 
 #[derive(Deserialize)]

@@ -590,12 +590,14 @@ pub enum SetError {
     #[error(transparent)]
     Control(#[from] ControlError),
     /// Neither a control nor a parameter of this aircraft.
-    #[error("{aircraft} has no control or parameter '{name}'; {known}")]
+    #[error("{aircraft} has no control or parameter '{name}'{why}; {known}")]
     Unknown {
         /// The aircraft.
         aircraft: String,
         /// The name asked for.
         name: String,
+        /// Why the model has no such parameter, where it says (`: ...`), else empty.
+        why: String,
         /// What it does have, in words.
         known: String,
     },
@@ -777,9 +779,16 @@ impl Aircraft {
                 }
             };
             let p: Vec<&str> = parameters.iter().map(String::as_str).collect();
+            let why = match (&self.aerodynamics, name) {
+                (Aerodynamics::Derivatives(_), "xcg") => {
+                    ": its derivatives belong to one CG position".to_string()
+                }
+                _ => String::new(),
+            };
             return Err(SetError::Unknown {
                 aircraft: self.name.clone(),
                 name: name.into(),
+                why,
                 known: format!(
                     "its parameters are {}, its controls held in trim {}",
                     list(&p),

@@ -4,18 +4,18 @@
 //! The unknowns are `z = [alpha, beta, phi, theta, p, q, r, elevator, aileron, rudder,
 //! throttle, rate, internal...]`: `rate` is the turn rate (turn) or pitch rate (pull-up)
 //! when the condition does not give it, and `internal...` one unknown for each internal
-//! state whose model does not give its steady value. With the throttle held, gamma takes
+//! state. With the throttle held, gamma takes
 //! the throttle's place. The residuals are the six accelerations `u' v' w' p' q' r'`,
 //! six constraints of the condition (its kinematics, the flight-path angle, the sideslip
-//! rule, the given bank, rate or load factor), and the rates of those internal states.
-//! Internal states whose steady value the model gives are set to it, and controls
-//! without a role are held at their settings.
+//! rule, the given bank, rate or load factor), and the internal states' rates. Each
+//! internal state is its own unknown, started from the steady value its model gives
+//! (or its declared initial value); controls without a role are held at their settings.
 
 use nalgebra::SMatrix;
 use num_dual::DualSVec64;
 
 use super::{Condition, PullUpBy, Sideslip, TrimSpec, TurnBy};
-use crate::aircraft::{Aircraft, FlightState};
+use crate::aircraft::Aircraft;
 use crate::eom::{flight_state, load_factor, state_derivative_and_dynamics};
 use crate::scalar::Scalar;
 use crate::state::{Controls, State, MAX_INTERNAL_STATES};
@@ -70,35 +70,18 @@ pub(super) struct Problem<'a> {
     pub fixed_throttle: Option<f64>,
     /// The controls without a role, at their settings.
     held: Controls<f64>,
-    /// Number of internal states.
+    /// Number of internal states, each an unknown.
     internal_count: usize,
-    /// Internal states that are unknowns (their models give no steady value), in order.
-    free_internal: Vec<usize>,
-    /// Whether any internal state takes the steady value its model gives.
-    any_steady: bool,
 }
 
 impl<'a> Problem<'a> {
     pub fn new(aircraft: &'a Aircraft, spec: TrimSpec, fixed_throttle: Option<f64>) -> Self {
-        let internal_count = aircraft.internal_count();
-        let flight = flight_state(
-            aircraft,
-            &[spec.airspeed, 0.0, 0.0],
-            &[0.0; 3],
-            spec.altitude,
-        );
-        let held = aircraft.controls.settings();
-        let (_, steady) =
-            aircraft.internal_equilibrium(&flight, &held, &aircraft.initial_internal());
-        let free_internal: Vec<usize> = (0..internal_count).filter(|&i| !steady[i]).collect();
         Self {
             aircraft,
             spec,
             fixed_throttle,
-            held,
-            internal_count,
-            any_steady: free_internal.len() < internal_count,
-            free_internal,
+            held: aircraft.controls.settings(),
+            internal_count: aircraft.internal_count(),
         }
     }
 
@@ -115,7 +98,7 @@ impl<'a> Problem<'a> {
 
     /// Number of unknowns (and residuals).
     pub fn unknowns(&self) -> usize {
-        BASE + self.free_internal.len()
+        BASE + self.internal_count
     }
 
     /// The name of unknown `i`.
@@ -134,8 +117,7 @@ impl<'a> Problem<'a> {
         }
     }
 
-    fn internal_name(&self, k: usize) -> String {
-        let i = self.free_internal.get(k).copied().unwrap_or(0);
+    fn internal_name(&self, i: usize) -> String {
         self.aircraft
             .internal_state_defs()
             .nth(i)
@@ -147,11 +129,14 @@ impl<'a> Problem<'a> {
         let v = T::cst(self.spec.airspeed);
         let (sa, ca) = z[ALPHA].sin_cos();
         let (sb, cb) = z[BETA].sin_cos();
-        let mut internal = [T::zero(); MAX_INTERNAL_STATES];
-        for (k, &i) in self.free_internal.iter().enumerate() {
-            internal[i] = z[BASE + k];
-        }
-        let mut x = State {
+        let internal = std::array::from_fn(|i| {
+            if i < self.internal_count {
+                z[BASE + i]
+            } else {
+                T::zero()
+            }
+        });
+        let x = State {
             u: v * ca * cb,
             v: v * sb,
             w: v * sa * cb,
@@ -171,18 +156,6 @@ impl<'a> Problem<'a> {
             other: self.held.other.map(T::cst),
             ..Controls::new(z[CONTROLS0], z[CONTROLS0 + 1], z[CONTROLS0 + 2], throttle)
         };
-        if self.any_steady {
-            let flight: FlightState<T> = flight_state(
-                self.aircraft,
-                &[x.u, x.v, x.w],
-                &[x.p, x.q, x.r],
-                x.altitude,
-            );
-            let (steady, known) = self.aircraft.internal_equilibrium(&flight, &c, &x.internal);
-            for i in (0..self.internal_count).filter(|&i| known[i]) {
-                x.internal[i] = steady[i];
-            }
-        }
         (x, c)
     }
 
@@ -235,12 +208,10 @@ impl<'a> Problem<'a> {
         };
         out[..6].copy_from_slice(&[xdot.u, xdot.v, xdot.w, xdot.p, xdot.q, xdot.r]);
         out[6..BASE].copy_from_slice(&constraints);
-        for (k, &i) in self.free_internal.iter().enumerate() {
-            out[BASE + k] = xdot.internal[i];
-        }
-        for i in self.unknowns()..out.len() {
-            out[i] = z[i];
-        }
+        out[BASE..self.unknowns()].copy_from_slice(&xdot.internal[..self.internal_count]);
+        let n = self.unknowns();
+        let end = out.len();
+        out[n..].copy_from_slice(&z[n..end]);
     }
 
     /// Residuals (`N` of them) and their exact Jacobian at `z`.
@@ -323,10 +294,20 @@ impl<'a> Problem<'a> {
             },
             rate,
         ]);
-        let initial = self.aircraft.initial_internal();
-        for (k, &i) in self.free_internal.iter().enumerate() {
-            z[BASE + k] = initial[i];
-        }
+        // Internal states where their models put them in steady flight at these
+        // controls, else at their declared initial values.
+        let controls = Controls {
+            other: self.held.other,
+            ..Controls::new(0.0, 0.0, 0.0, self.fixed_throttle.unwrap_or(throttle))
+        };
+        let velocity = [v * alpha.cos(), 0.0, v * alpha.sin()];
+        let flight = flight_state(self.aircraft, &velocity, &pqr, self.spec.altitude);
+        let (steady, _) = self.aircraft.internal_equilibrium(
+            &flight,
+            &controls,
+            &self.aircraft.initial_internal(),
+        );
+        z[BASE..self.unknowns()].copy_from_slice(&steady[..self.internal_count]);
         z
     }
 
@@ -358,9 +339,7 @@ impl<'a> Problem<'a> {
             },
             rate,
         ]);
-        for (k, &i) in self.free_internal.iter().enumerate() {
-            z[BASE + k] = x.internal[i];
-        }
+        z[BASE..self.unknowns()].copy_from_slice(&x.internal[..self.internal_count]);
         z
     }
 

@@ -95,18 +95,21 @@ where
     (z, r, iterations)
 }
 
-/// Levenberg-Marquardt from `z` ([`solve_n`]) in as many unknowns as the problem has:
-/// [`BASE`] when every internal state takes its model's steady value (the Jacobian's
-/// dual numbers are then no wider than they must be), else all [`MAX_UNKNOWNS`], the
-/// unused ones pinned at zero.
+/// Levenberg-Marquardt from `z` ([`solve_n`]) with dual numbers no wider than they
+/// must be: [`BASE`] unknowns without internal states, one more with one (an engine's
+/// power), else all [`MAX_UNKNOWNS`], the unused ones pinned at zero.
 pub(super) fn solve(problem: &Problem, z: Vector) -> (Vector, Vector, usize) {
-    fn pad<const N: usize>(x: [f64; N]) -> Vector {
-        std::array::from_fn(|i| if i < N { x[i] } else { 0.0 })
-    }
-    if problem.unknowns() == BASE {
-        let (z, r, n) = solve_n::<BASE>(problem, std::array::from_fn(|i| z[i]));
+    fn run<const N: usize>(problem: &Problem, z: &Vector) -> (Vector, Vector, usize)
+    where
+        Const<N>: DimMin<Const<N>, Output = Const<N>>,
+    {
+        let pad = |x: [f64; N]| std::array::from_fn(|i| if i < N { x[i] } else { 0.0 });
+        let (z, r, n) = solve_n::<N>(problem, std::array::from_fn(|i| z[i]));
         (pad(z), pad(r), n)
-    } else {
-        solve_n::<MAX_UNKNOWNS>(problem, z)
+    }
+    match problem.unknowns() {
+        BASE => run::<BASE>(problem, &z),
+        13 => run::<13>(problem, &z),
+        _ => solve_n::<MAX_UNKNOWNS>(problem, z),
     }
 }

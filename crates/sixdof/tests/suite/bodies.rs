@@ -1,7 +1,7 @@
 //! Test bodies: aircraft whose loads are known exactly.
 
 use sixdof::aircraft::{
-    Aerodynamics, Aircraft, ControlLimits, DerivativeAerodynamics, Environment, Geometry,
+    Aerodynamics, Aircraft, ControlSet, DerivativeAerodynamics, Environment, Geometry,
     MassProperties, Propulsion, ReferenceCondition, Thrust,
 };
 
@@ -23,12 +23,7 @@ pub fn inert_body(mass: MassProperties, gravity: f64) -> Aircraft {
             ..Default::default()
         }),
         propulsion: Propulsion::None,
-        limits: ControlLimits {
-            elevator: [-1.0, 1.0],
-            aileron: [-1.0, 1.0],
-            rudder: [-1.0, 1.0],
-            throttle: [0.0, 1.0],
-        },
+        controls: ControlSet::standard([-1.0, 1.0], [-1.0, 1.0], [-1.0, 1.0], [0.0, 1.0]),
         environment: Environment {
             gravity,
             ..Environment::default()

@@ -4,6 +4,7 @@
 use approx::assert_relative_eq;
 use sixdof::aircraft::builtin;
 use sixdof::eom::state_derivative;
+use sixdof::state::MAX_INTERNAL_STATES;
 use sixdof::{Controls, State};
 
 use super::bodies::pushed_body;
@@ -42,14 +43,9 @@ fn state_derivative_matches_a_hand_calculation() {
         north: 100.0,
         east: -50.0,
         altitude: 2000.0,
-        internal: [0.0],
+        internal: [0.0; MAX_INTERNAL_STATES],
     };
-    let controls = Controls {
-        elevator: 0.0,
-        aileron: 0.0,
-        rudder: 0.0,
-        throttle: 1.0,
-    };
+    let controls = Controls::new(0.0, 0.0, 0.0, 1.0);
     let xdot = state_derivative(&body, &x, &controls).to_array();
     for (i, (name, expected)) in HAND.iter().enumerate() {
         let error = (xdot[i] - expected).abs() / expected.abs();
@@ -75,12 +71,7 @@ fn alpha_dot_terms_are_solved_exactly_not_lagged() {
         altitude: 12_000.0,
         ..State::zero()
     };
-    let controls = Controls::<f64> {
-        elevator: -0.05,
-        aileron: 0.0,
-        rudder: 0.0,
-        throttle: 0.7,
-    };
+    let controls = Controls::<f64>::new(-0.05, 0.0, 0.0, 0.7);
     let d = sixdof::eom::dynamics(
         &b747,
         &b747.environment.atmosphere,

@@ -7,6 +7,7 @@ use sixdof::aircraft::builtin::{self, F16Options};
 use sixdof::aircraft::{Aerodynamics, ForceModel, Propulsion};
 use sixdof::atmosphere::Atmosphere;
 use sixdof::eom::state_derivative;
+use sixdof::state::padded;
 use sixdof::state::{Controls, State, MAX_STATES};
 use sixdof::units::{DEGREE, FOOT};
 
@@ -67,19 +68,14 @@ pub(super) fn state_from_air_data(
         north: north_ft * FOOT,
         east: east_ft * FOOT,
         altitude: altitude_ft * FOOT,
-        internal: [power],
+        internal: padded(&[power]),
     }
 }
 
 /// sixdof's controls from the book's throttle and `de da dr` in degrees: the same signs
 /// (see `aircraft::f16`).
 pub(super) fn controls_from_book([throttle, de, da, dr]: [f64; 4]) -> Controls<f64> {
-    Controls {
-        elevator: de * DEGREE,
-        aileron: da * DEGREE,
-        rudder: dr * DEGREE,
-        throttle,
-    }
+    Controls::new(de * DEGREE, da * DEGREE, dr * DEGREE, throttle)
 }
 
 /// The book's derivatives from sixdof's: `VT' = (u u' + v v' + w w')/VT`,
@@ -138,19 +134,19 @@ fn the_books_check_case_is_reproduced() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-/// Inputs of the Jacobian: the 13 states, then the 4 controls.
+/// Inputs of the Jacobian: the states, then the 4 controls.
 const N: usize = MAX_STATES + 4;
 
-/// `x' = f(x, u)` as a function of the 17 inputs (states, then controls).
+/// `x' = f(x, u)` as a function of the inputs (states, then controls).
 fn rhs<T: sixdof::Scalar>(aircraft: &sixdof::Aircraft, z: &[T; N]) -> [T; MAX_STATES] {
     let mut x = [T::zero(); MAX_STATES];
     x.copy_from_slice(&z[..MAX_STATES]);
-    let c = Controls {
-        elevator: z[13],
-        aileron: z[14],
-        rudder: z[15],
-        throttle: z[16],
-    };
+    let c = Controls::new(
+        z[MAX_STATES],
+        z[MAX_STATES + 1],
+        z[MAX_STATES + 2],
+        z[MAX_STATES + 3],
+    );
     state_derivative(aircraft, &State::from_array(&x), &c).to_array()
 }
 
@@ -228,7 +224,7 @@ fn at_a_breakpoint_the_exact_derivative_is_the_right_hand_one() {
     let f16 = builtin::f16(&F16Options::default());
     // Zero elevator is a breakpoint of CX(alpha, de) and Cm(alpha, de).
     let mut z = inside_cells(63.7, 0.8);
-    z[13] = 0.0;
+    z[MAX_STATES] = 0.0;
     let (_, exact) = jacobian(
         |v: SVector<DualSVec64<N>, N>| {
             let z: [DualSVec64<N>; N] = std::array::from_fn(|i| v[i]);
@@ -238,13 +234,13 @@ fn at_a_breakpoint_the_exact_derivative_is_the_right_hand_one() {
     );
     let q_dot = |de: f64| {
         let mut z = z;
-        z[13] = de;
+        z[MAX_STATES] = de;
         rhs(&f16, &z)[4]
     };
     let h = 1e-7;
     let right = (q_dot(h) - q_dot(0.0)) / h;
     let left = (q_dot(0.0) - q_dot(-h)) / h;
-    let exact = exact[(4, 13)];
+    let exact = exact[(4, MAX_STATES)];
     println!("dq'/d elevator at 0: exact {exact}, right {right}, left {left}");
     assert!((exact - right).abs() < 1e-6 * exact.abs());
     assert!((exact - left).abs() > 1e-3 * exact.abs());
@@ -308,12 +304,13 @@ fn the_f16_is_a_builtin_with_the_books_constants() {
     assert_eq!(range.mach, [0.0, 1.0]);
     // In equilibrium the power is the commanded power, and does not move.
     let c = controls_from_book([0.6, 0.0, 0.0, 0.0]);
-    let power = f16.internal_equilibrium(&c)[0];
+    let flight = sixdof::eom::flight_state(&f16, &[150.0, 0.0, 0.0], &[0.0; 3], 1000.0);
+    let power = f16.internal_equilibrium(&flight, &c, &[0.0; 8]).0[0];
     assert!((power - 0.6 * 64.94).abs() < 1e-12);
     let x = State {
         u: 150.0,
         altitude: 1000.0,
-        internal: [power],
+        internal: padded(&[power]),
         ..State::zero()
     };
     assert_eq!(state_derivative(&f16, &x, &c).internal[0], 0.0);

@@ -15,6 +15,7 @@ const NO_CONTROLS: Controls<f64> = Controls {
     aileron: 0.0,
     rudder: 0.0,
     throttle: 0.0,
+    other: [0.0; sixdof::state::MAX_OTHER_CONTROLS],
 };
 
 fn options(duration: f64, dt: f64, method: Method) -> Options {
@@ -139,7 +140,7 @@ fn euler_and_quaternion_propagation_agree() {
     let dt = 0.002;
     let history = simulate(&body, &x0, &NO_CONTROLS, &options(4.0, dt, Method::Rk4)).unwrap();
     let mut x = x0.to_array();
-    let mut f = |_t: f64, y: &[f64; 13]| {
+    let mut f = |_t: f64, y: &[f64; sixdof::state::MAX_STATES]| {
         state_derivative(&body, &State::from_array(y), &NO_CONTROLS).to_array()
     };
     for (i, sample) in history.samples.iter().enumerate().skip(1) {
@@ -430,7 +431,9 @@ fn the_f16_turn_at_0_3_rad_per_s_has_its_unstable_root_and_departs_on_time() {
 #[test]
 fn clipped_controls_say_which_when_and_by_how_much() {
     let (navion, point) = reference_trim("navion", Condition::WingsLevel { gamma: 0.0 });
-    let [_, hi] = navion.limits.elevator;
+    let [_, hi] = navion
+        .controls
+        .limits(sixdof::aircraft::ControlRole::Elevator);
     let input = Input {
         control: sixdof::simulate::Control::Elevator,
         shape: Shape::Pulse {
@@ -448,7 +451,7 @@ fn clipped_controls_say_which_when_and_by_how_much() {
     );
     assert_eq!(clips.len(), 1);
     let clip = &clips[0];
-    assert_eq!((clip.control, clip.bound), ("elevator", "maximum"));
+    assert_eq!((clip.control.as_str(), clip.bound), ("elevator", "maximum"));
     assert_relative_eq!(clip.first, 1.0, epsilon = 1e-12);
     assert_relative_eq!(clip.last, 2.99, epsilon = 1e-9);
     assert_relative_eq!(

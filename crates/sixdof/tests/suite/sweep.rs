@@ -149,7 +149,7 @@ fn failure_reasons_are_right_on_either_side_of_the_stall_and_the_thrust_limit() 
         let v = point.values[0];
         let reason = match &point.outcome {
             Ok(_) => "ok",
-            Err(TrimError::Limit { violations, .. }) => violations[0].quantity,
+            Err(TrimError::Limit { violations, .. }) => violations[0].quantity.name(),
             Err(e) => panic!("{v}: {e}"),
         };
         // Clear of the boundaries by a grid step (the elevator's small lift share moves them).
