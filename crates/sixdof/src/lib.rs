@@ -22,12 +22,16 @@
 //!   and control inputs (step, doublet, pulse, ramp, sine, table).
 //! - [`trim`]: every steady condition (wings level, turn, pull-up, roll) solved at once;
 //!   a trim that cannot be met names the limit.
+//! - [`lti`]: the linear state-space model [`lti::LinearModel`] and the eigen-solver
+//!   ([`lti::eigen()`], [`lti::eigenvalues`]) that the modules below share; it depends on
+//!   none of them.
 //! - [`linearize`]: the exact Jacobians of the full model, the dimensional-derivative
 //!   ledger and the seed's four small-disturbance models, compared.
 //! - [`modes`]: eigen-analysis, mode identification, literal approximations and
 //!   MIL-F-8785C handling qualities; [`analysis`] puts a trim point's report together.
 //! - [`response`]: transfer functions of the linear models, their exact time responses,
-//!   the nonlinear simulation beside them and the linearity check.
+//!   the nonlinear simulation beside them ([`response::compare`]) and the linearity check
+//!   over increasing input amplitudes ([`response::linearity`]).
 //! - [`sweep`]: a grid over the flight envelope, trimmed and analysed in parallel.
 //!
 //! ```
@@ -48,6 +52,7 @@ pub mod frames;
 pub mod graph;
 pub mod io;
 pub mod linearize;
+pub mod lti;
 pub mod modes;
 pub mod response;
 pub mod scalar;

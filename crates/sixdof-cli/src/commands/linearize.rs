@@ -8,8 +8,9 @@ use anyhow::{bail, Result};
 use clap::{Args, ValueEnum};
 use serde_json::{json, Map, Value};
 use sixdof::linearize::{
-    self, file, Axes, DimensionalDerivatives, LinearModel, Linearization, SmallDisturbanceModels,
+    self, file, Axes, DimensionalDerivatives, Linearization, SmallDisturbanceModels,
 };
+use sixdof::lti::LinearModel;
 
 use crate::args::{AircraftArgs, ConditionArgs};
 use crate::report;

@@ -7,8 +7,11 @@ use std::path::PathBuf;
 use anyhow::{bail, Result};
 use clap::Args;
 use serde_json::json;
-use sixdof::linearize::{linearize, Axes, LinearModel, Linearization};
-use sixdof::response::{compare_responses, linearity_check, ResponseOptions, Sweep, TimeSeries};
+use sixdof::linearize::{linearize, Axes, Linearization};
+use sixdof::lti::LinearModel;
+use sixdof::response::{
+    compare_responses, linearity_check, AmplitudeSteps, ResponseOptions, TimeSeries,
+};
 use sixdof::simulate::{Control, Input};
 use sixdof::state::CONTROL_NAMES;
 
@@ -123,7 +126,7 @@ pub fn run(args: ResponseArgs) -> Result<()> {
             Axes::Stability,
             &inputs[0],
             &options,
-            &Sweep::default(),
+            &AmplitudeSteps::default(),
         )?)
     } else {
         None

@@ -5,8 +5,8 @@ use std::fmt::Write as _;
 use anyhow::{bail, Result};
 use clap::Args;
 use serde_json::json;
-use sixdof::linearize::{linearize, Axes, LinearModel, SmallDisturbanceModels};
-use sixdof::modes::Complex;
+use sixdof::linearize::{linearize, Axes, SmallDisturbanceModels};
+use sixdof::lti::{Complex, LinearModel};
 use sixdof::response::transfer_functions;
 
 use crate::args::{AircraftArgs, ConditionArgs};

@@ -9,7 +9,7 @@
 
 use anyhow::Result;
 use nalgebra::DVector;
-use sixdof::linearize::LinearModel;
+use sixdof::lti::LinearModel;
 use sixdof::modes::Mode;
 use sixdof::response::discretize;
 
@@ -116,7 +116,7 @@ mod tests {
     use super::*;
     use sixdof::aircraft::builtin;
     use sixdof::analysis::{analyze_point, AnalysisOptions};
-    use sixdof::modes::Complex;
+    use sixdof::lti::Complex;
     use sixdof::trim::{trim, Condition, TrimSpec};
 
     /// `a0 Re(v e^(lambda t))` from the mode's eigenvalue and shape.

@@ -69,7 +69,7 @@ fn optional(x: Option<f64>) -> String {
     x.map_or("-".into(), number)
 }
 
-fn root(z: sixdof::modes::Complex) -> String {
+fn root(z: sixdof::lti::Complex) -> String {
     if z.im == 0.0 {
         format!("{:.5}", z.re)
     } else {

@@ -20,8 +20,8 @@ const DEPARTURE: RGBColor = RGBColor(200, 0, 0);
 /// the input's amplitude (deg for a surface, plain for the throttle), both axes
 /// logarithmic; each line named at its end. The threshold is a dashed line, the
 /// departure amplitude a red vertical line with its state and error, and the control's
-/// limit a grey one where it is near the swept range. A sweep that a simulation ended
-/// early says so under the title.
+/// limit a grey one where it is near the amplitudes tried. Amplitude steps that a
+/// simulation ended early say so under the title.
 ///
 /// Points with a zero or non-finite error (or amplitude) are skipped and break the
 /// line; an empty curve draws the axes and the threshold.

@@ -1000,9 +1000,10 @@ mod tests {
         assert_eq!(unwrapped, vec![170.0, 179.0, 181.0, 190.0]);
     }
 
+    use sixdof::lti::Complex;
     use sixdof::modes::handling::{evaluate, AircraftClass, Category, Level};
-    use sixdof::modes::{Complex, Mode, ModeKind};
-    use sixdof::response::{Departure, LinearityCheck, LinearityPoint, SweepStop};
+    use sixdof::modes::{Mode, ModeKind};
+    use sixdof::response::{AmplitudeStop, Departure, LinearityCheck, LinearityPoint};
     use sixdof::sweep::{Axis, Variable};
 
     /// A mode with the eigenvalue `re + i im` (`im >= 0`), its measures filled in.
@@ -1328,7 +1329,7 @@ mod tests {
         throttle.unit = "1".into();
         throttle.limit = 0.5;
         throttle.departure = None;
-        throttle.stopped = Some(SweepStop {
+        throttle.stopped = Some(AmplitudeStop {
             amplitude: 0.3,
             time: 4.2,
             reason: "reached the ground".into(),

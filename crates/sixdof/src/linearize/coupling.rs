@@ -4,8 +4,7 @@
 use nalgebra::DMatrix;
 
 use super::small_disturbance::SmallDisturbanceModels;
-use super::LinearModel;
-use crate::modes::{eigenvalues, Complex};
+use crate::lti::{eigenvalues, Complex, LinearModel};
 use crate::trim::{Condition, TrimPoint};
 
 /// The longitudinal states of the full model, in the seed's order.

@@ -27,6 +27,7 @@ use crate::frames::{
     body_to_stability, dcm_to_euler, euler_to_dcm, matmul, stability_to_body,
     stability_to_body_dcm, transpose,
 };
+use crate::lti::LinearModel;
 use crate::scalar::Scalar;
 use crate::state::{
     Controls, State, CONTROLS, CONTROL_NAMES, CONTROL_UNITS, MAX_STATES, STATE_NAMES, STATE_UNITS,
@@ -54,75 +55,6 @@ impl Axes {
         match self {
             Axes::Stability => "stability",
             Axes::Body => "body",
-        }
-    }
-}
-
-/// A linear state-space model `x' = A x + B u` in perturbations from a trim point.
-#[derive(Debug, Clone, PartialEq)]
-pub struct LinearModel {
-    /// The model's name, as the JSON output names it: `longitudinal`, `full`, ...
-    pub name: String,
-    /// State names, in order.
-    pub states: Vec<String>,
-    /// SI unit of each state.
-    pub state_units: Vec<String>,
-    /// Input names, in order.
-    pub inputs: Vec<String>,
-    /// SI unit of each input.
-    pub input_units: Vec<String>,
-    /// The state matrix.
-    pub a: DMatrix<f64>,
-    /// The input matrix.
-    pub b: DMatrix<f64>,
-}
-
-impl LinearModel {
-    /// Index of a state by name.
-    pub fn state_index(&self, name: &str) -> Option<usize> {
-        self.states.iter().position(|s| s == name)
-    }
-
-    /// The model on a subset of its states and inputs (rows and columns picked by name).
-    /// `None` if a name is not one of the model's.
-    pub fn select(&self, name: &str, states: &[&str], inputs: &[&str]) -> Option<LinearModel> {
-        let si: Vec<usize> = states
-            .iter()
-            .map(|s| self.state_index(s))
-            .collect::<Option<_>>()?;
-        let ui: Vec<usize> = inputs
-            .iter()
-            .map(|u| self.inputs.iter().position(|x| x == u))
-            .collect::<Option<_>>()?;
-        Some(LinearModel {
-            name: name.to_string(),
-            states: states.iter().map(|s| s.to_string()).collect(),
-            state_units: si.iter().map(|&i| self.state_units[i].clone()).collect(),
-            inputs: inputs.iter().map(|s| s.to_string()).collect(),
-            input_units: ui.iter().map(|&i| self.input_units[i].clone()).collect(),
-            a: DMatrix::from_fn(si.len(), si.len(), |r, c| self.a[(si[r], si[c])]),
-            b: DMatrix::from_fn(si.len(), ui.len(), |r, c| self.b[(si[r], ui[c])]),
-        })
-    }
-
-    /// The same model in scaled states `x' = T x` with `T = diag(scale)`:
-    /// `A' = T A T^-1`, `B' = T B` (for `alpha = w / u0`, `beta = v / u0`).
-    pub fn scaled(
-        &self,
-        name: &str,
-        scale: &[f64],
-        states: &[&str],
-        units: &[&str],
-    ) -> LinearModel {
-        let n = self.states.len();
-        LinearModel {
-            name: name.to_string(),
-            states: states.iter().map(|s| s.to_string()).collect(),
-            state_units: units.iter().map(|s| s.to_string()).collect(),
-            inputs: self.inputs.clone(),
-            input_units: self.input_units.clone(),
-            a: DMatrix::from_fn(n, n, |r, c| scale[r] * self.a[(r, c)] / scale[c]),
-            b: DMatrix::from_fn(n, self.inputs.len(), |r, c| scale[r] * self.b[(r, c)]),
         }
     }
 }

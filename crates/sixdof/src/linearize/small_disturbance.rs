@@ -5,7 +5,7 @@
 use nalgebra::DMatrix;
 
 use super::ledger::DimensionalDerivatives;
-use super::LinearModel;
+use crate::lti::LinearModel;
 use crate::trim::{Condition, TrimPoint};
 
 /// The four models of theory.md.

@@ -35,8 +35,9 @@
 //! with `M_u = 0` and `u0 |M_alpha| >> |Z_alpha M_q|` (the damping keeps the `X_alpha`
 //! term).
 
-use super::{eigenvalues, Complex, Mode, ModeKind};
+use super::{Mode, ModeKind};
 use crate::linearize::{DimensionalDerivatives, SmallDisturbanceModels};
+use crate::lti::{eigenvalues, Complex};
 
 /// One root of an approximation beside the exact root it approximates.
 #[derive(Debug, Clone, PartialEq)]

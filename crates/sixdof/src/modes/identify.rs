@@ -53,7 +53,8 @@
 
 use nalgebra::DMatrix;
 
-use super::{Complex, ModeKind};
+use super::ModeKind;
+use crate::lti::Complex;
 
 /// The states of the rigid-body models and their alternatives (`alpha`, `beta`):
 /// anything else is an internal state.

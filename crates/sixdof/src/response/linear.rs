@@ -18,7 +18,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::{check_model, input_index, ResponseError, ResponseOptions, TimeSeries};
-use crate::linearize::LinearModel;
+use crate::lti::LinearModel;
 use crate::simulate::Input;
 use crate::state::CONTROL_NAMES;
 

@@ -7,23 +7,25 @@
 //!   exponential (zero-order hold), responses to any input shape of the simulate command
 //!   ([`crate::simulate::Shape`]) and to a unit impulse.
 //! - [`compare`]: the nonlinear simulation of the same input from the same trim point,
-//!   in the linear model's states, the largest difference, and the linearity check: the
-//!   input amplitude at which the linear prediction departs from the nonlinear one.
+//!   in the linear model's states, and the largest difference.
+//! - [`linearity`]: the linearity check: the input amplitude at which the linear
+//!   prediction departs from the nonlinear one.
 //!
 //! Every response is a perturbation from the trim point, in SI units and radians.
 
 pub mod compare;
 pub mod linear;
+pub mod linearity;
 pub mod transfer;
 
-use crate::linearize::LinearModel;
+use crate::lti::LinearModel;
 use crate::simulate::SimulationError;
 
-pub use compare::{
-    compare_responses, linearity_check, nonlinear_response, Departure, LinearityCheck,
-    LinearityPoint, ResponseComparison, StateDifference, Sweep, SweepStop,
-};
+pub use compare::{compare_responses, nonlinear_response, ResponseComparison, StateDifference};
 pub use linear::{discretize, impulse_response, linear_response, Discretization};
+pub use linearity::{
+    linearity_check, AmplitudeSteps, AmplitudeStop, Departure, LinearityCheck, LinearityPoint,
+};
 pub use transfer::{transfer_function, transfer_functions, TransferFunction};
 
 /// How long and how finely to compute a response.
@@ -154,7 +156,7 @@ pub enum ResponseError {
         /// Largest estimated relative error of a coefficient.
         error: f64,
     },
-    /// Duration, step or sweep options out of range.
+    /// Duration, step or amplitude-step options out of range.
     #[error("{0}")]
     Options(String),
     /// The linear response overflowed: an unstable mode grew beyond the range of `f64`.

@@ -34,14 +34,13 @@
 //! at 0 and a structural zero of a numerator an exact zero coefficient.
 //!
 //! Poles and zeros are the roots of the denominator and numerator, the eigenvalues of
-//! their companion matrices ([`crate::modes::eigenvalues`]), roots at 0 counted exactly
+//! their companion matrices ([`crate::lti::eigenvalues`]), roots at 0 counted exactly
 //! from trailing zero coefficients.
 
 use nalgebra::DMatrix;
 
 use super::ResponseError;
-use crate::linearize::LinearModel;
-use crate::modes::{eigenvalues, Complex};
+use crate::lti::{eigenvalues, Complex, LinearModel};
 
 /// A polynomial coefficient below this fraction of the magnitude of the terms it is the
 /// sum of is rounding error, taken as exactly zero (module docs).

@@ -9,7 +9,7 @@ use num_dual::DualSVec64;
 
 use crate::aircraft::Aircraft;
 use crate::eom::state_derivative;
-use crate::modes::{eigenvalues, Complex};
+use crate::lti::{eigenvalues, Complex};
 use crate::state::{Controls, State, MAX_STATES};
 
 /// The largest `|lambda| dt` of the aircraft's fastest mode that an RK4 simulation

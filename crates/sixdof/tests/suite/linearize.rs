@@ -7,7 +7,7 @@ use sixdof::eom::state_derivative;
 use sixdof::linearize::{
     file, full_model, linearize, stability_state_derivative, to_stability_axes, Axes,
 };
-use sixdof::modes::eigenvalues;
+use sixdof::lti::eigenvalues;
 use sixdof::trim::{trim, Condition, PullUpBy, Sideslip, TrimPoint, TrimSpec, TurnBy};
 use sixdof::units::DEGREE;
 use sixdof::{Aircraft, Controls, State};
@@ -537,7 +537,7 @@ fn a_derivatives_file_of_the_747_gives_etkin_and_reids_a_matrices() {
     }
     // The published roots: short period -0.3719 +- 0.8875i, phugoid -0.003289 +- 0.06723i;
     // roll -0.5633, Dutch roll -0.03313 +- 0.9470i (to the figures printed).
-    let near = |roots: &[sixdof::modes::Complex], re: f64, im: f64| {
+    let near = |roots: &[sixdof::lti::Complex], re: f64, im: f64| {
         roots.iter().any(|e| {
             (e.re - re).abs() <= 5e-3 * re.abs() && (e.im.abs() - im).abs() <= 5e-3 * im.max(1e-3)
         })

@@ -6,10 +6,11 @@ use std::f64::consts::{LN_2, PI};
 
 use nalgebra::DMatrix;
 use sixdof::aircraft::builtin;
-use sixdof::linearize::{file, linearize, Axes, LinearModel};
+use sixdof::linearize::{file, linearize, Axes};
+use sixdof::lti::{Complex, LinearModel};
 use sixdof::modes::approximations::approximations;
 use sixdof::modes::handling::{evaluate, n_per_alpha, AircraftClass, Category, Level};
-use sixdof::modes::{analyze, analyze_derivatives, analyze_model, Complex, Mode, ModeKind};
+use sixdof::modes::{analyze, analyze_derivatives, analyze_model, Mode, ModeKind};
 use sixdof::trim::{trim, Condition, TrimSpec};
 use sixdof::units::DEGREE;
 

@@ -6,11 +6,11 @@
 
 use nalgebra::{Complex, DMatrix};
 use sixdof::aircraft::builtin;
-use sixdof::linearize::{full_model, linearize, Axes, LinearModel, Linearization};
-use sixdof::modes::eigenvalues;
+use sixdof::linearize::{full_model, linearize, Axes, Linearization};
+use sixdof::lti::{eigenvalues, LinearModel};
 use sixdof::response::{
     compare_responses, impulse_response, linear_response, linearity_check, transfer_function,
-    transfer_functions, ResponseError, ResponseOptions, Sweep,
+    transfer_functions, AmplitudeSteps, ResponseError, ResponseOptions,
 };
 use sixdof::simulate::integrators::rk4_step;
 use sixdof::simulate::{Control, Input, Shape};
@@ -454,7 +454,7 @@ fn a_large_doublet_departs_from_the_linear_prediction() {
         Axes::Stability,
         &input,
         &options,
-        &Sweep::default(),
+        &AmplitudeSteps::default(),
     )
     .unwrap();
     eprintln!(

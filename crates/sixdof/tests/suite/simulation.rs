@@ -284,7 +284,7 @@ fn leaving_the_aerodynamic_data_is_reported_with_its_time() {
 
 use sixdof::aircraft::builtin;
 use sixdof::linearize::{full_model, Axes};
-use sixdof::modes::eigenvalues;
+use sixdof::lti::eigenvalues;
 use sixdof::simulate::stiffness::{fastest_rate, jacobian, unstable_roots};
 use sixdof::simulate::{clipped_controls, simulate_with_ground, Input, Shape};
 use sixdof::trim::{trim, Condition, TrimSpec, TurnBy};
