@@ -3,7 +3,7 @@
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use sixdof::aircraft::builtin::{self, F16Options};
+use sixdof::aircraft::{builtin, ControlUnit};
 use sixdof::atmosphere::Atmosphere;
 use sixdof::trim::{Condition, PullUpBy, Sideslip, TrimSpec, TurnBy};
 use sixdof::units::{parse, Kind};
@@ -68,10 +68,11 @@ Example: elevator:doublet:2deg:1s:1s";
 
 /// The options of [`AircraftArgs`] and [`ConditionArgs`], which a derivatives file
 /// (`--derivatives`) replaces: given with it, they are refused, never ignored.
-pub const AIRCRAFT_AND_CONDITION: [&str; 14] = [
+pub const AIRCRAFT_AND_CONDITION: [&str; 15] = [
     "aircraft",
     "xcg",
     "atmosphere",
+    "set",
     "altitude",
     "speed",
     "mach",
@@ -85,19 +86,27 @@ pub const AIRCRAFT_AND_CONDITION: [&str; 14] = [
     "roll_rate",
 ];
 
-/// `--aircraft NAME|FILE`, and the options of the table-driven F-16.
+/// `--aircraft NAME|FILE`, the atmosphere, and the settings of the aircraft's
+/// parameters and held controls.
 #[derive(Args, Debug, Clone)]
 pub struct AircraftArgs {
     /// A built-in aircraft (see `sixdof aircraft list`) or the path of an aircraft file.
     #[arg(long, short, default_value = builtin::DEFAULT)]
     pub aircraft: String,
-    /// F-16 only: CG position as a fraction of the mean chord (default 0.35, the data's);
+    /// CG position as a fraction of the mean chord, for an aircraft whose model has the
+    /// parameter `xcg` (the f16: default 0.35, the data's); the same as `--set xcg=X`.
     /// `sixdof sweep` also takes a range START..END:COUNT.
     #[arg(long, allow_hyphen_values = true)]
     pub xcg: Option<String>,
-    /// F-16 only: the atmosphere, `us1976` (default) or `stevens-lewis` (the book's own).
+    /// The atmosphere, `us1976` (default) or `stevens-lewis` (the exponential fit
+    /// Stevens & Lewis publish with their F-16).
     #[arg(long, value_enum)]
     pub atmosphere: Option<AtmosphereArg>,
+    /// NAME=VALUE: a parameter of the aircraft's model (`xcg=0.3`), or where trim holds a
+    /// control without a role (`flaps=20deg`: angles with a unit or in degrees, fractions
+    /// as numbers); may be given more than once. `sixdof aircraft show` lists both.
+    #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
+    pub set: Vec<String>,
 }
 
 #[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -127,30 +136,47 @@ impl AircraftArgs {
         self.load_base()
     }
 
-    /// The aircraft, a range of `--xcg` left for the caller (a sweep) to apply.
+    /// The aircraft with the atmosphere and settings applied, a range of `--xcg` left for
+    /// the caller (a sweep) to apply.
     pub fn load_base(&self) -> Result<Aircraft> {
-        if self.aircraft == "f16" {
-            let mut options = F16Options::default();
-            if let Some(xcg) = self.xcg_value()? {
-                if !(0.0..1.0).contains(&xcg) {
-                    bail!("--xcg is a fraction of the mean chord, between 0 and 1; got {xcg}");
-                }
-                options.xcg = xcg;
-            }
-            if let Some(AtmosphereArg::StevensLewis) = self.atmosphere {
-                options.atmosphere = Atmosphere::StevensLewis;
-            }
-            return Ok(builtin::f16(&options));
+        let mut aircraft = builtin::load(&self.aircraft)?;
+        if let Some(atmosphere) = self.atmosphere {
+            aircraft.environment.atmosphere = match atmosphere {
+                AtmosphereArg::Us1976 => Atmosphere::Us1976,
+                AtmosphereArg::StevensLewis => Atmosphere::StevensLewis,
+            };
         }
-        if self.xcg.is_some() || self.atmosphere.is_some() {
-            bail!(
-                "--xcg and --atmosphere apply to the table-driven f16 only: the derivatives of '{}' \
-                 belong to one CG position and are used with US 1976",
-                self.aircraft
-            );
+        if let Some(xcg) = self.xcg_value()? {
+            aircraft.set("xcg", xcg).context("--xcg")?;
         }
-        Ok(builtin::load(&self.aircraft)?)
+        for text in &self.set {
+            let (name, value) = setting(&aircraft, text)?;
+            aircraft
+                .set(&name, value)
+                .with_context(|| format!("--set {text}"))?;
+        }
+        Ok(aircraft)
     }
+}
+
+/// `NAME=VALUE` read for the aircraft: a control's position in its unit (an angle with
+/// any angle unit, bare degrees; a fraction as a number), a parameter as a number.
+fn setting(aircraft: &Aircraft, text: &str) -> Result<(String, f64)> {
+    let Some((name, value)) = text.split_once('=') else {
+        bail!("--set {text}: give NAME=VALUE, such as flaps=20deg or xcg=0.3");
+    };
+    let (name, value) = (name.trim(), value.trim());
+    if let Some(error) = aircraft.unknown_setting(name) {
+        bail!("--set {text}: {error}");
+    }
+    let parsed = match aircraft.controls.get(name) {
+        Ok(def) if def.unit == ControlUnit::Angle => angle(value),
+        _ => number(value),
+    };
+    let value = parsed
+        .map_err(anyhow::Error::msg)
+        .with_context(|| format!("--set {text}"))?;
+    Ok((name.to_string(), value))
 }
 
 /// The flight condition: where, how fast, and which steady condition.

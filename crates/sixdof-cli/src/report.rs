@@ -1,6 +1,7 @@
 //! Formatting of library results: JSON documents (SI, radians) and tables for people.
 
 use serde_json::{json, Map, Value};
+use sixdof::aircraft::ControlUnit;
 use sixdof::state::{CONTROL_NAMES, STATE_NAMES};
 use sixdof::trim::{Condition, PullUpBy, Sideslip, TrimPoint, TurnBy};
 use sixdof::Aircraft;
@@ -18,6 +19,9 @@ pub fn trim_json(aircraft: &Aircraft, point: &TrimPoint) -> Value {
     let mut controls = Map::new();
     for (name, value) in CONTROL_NAMES.iter().zip(point.controls.to_array()) {
         controls.insert(name.to_string(), json!(value));
+    }
+    for d in aircraft.controls.defs().iter().filter(|d| d.role.is_none()) {
+        controls.insert(d.name.clone(), json!(point.controls.slot(d.slot())));
     }
     let o = &point.outputs;
     json!({
@@ -219,6 +223,13 @@ pub fn trim_table(aircraft: &Aircraft, point: &TrimPoint) -> String {
         deg(c.rudder),
         c.throttle
     ));
+    for d in aircraft.controls.defs().iter().filter(|d| d.role.is_none()) {
+        let value = tidy(point.controls.slot(d.slot()));
+        line(match d.unit {
+            ControlUnit::Angle => format!("    {} {:.4} deg (held)", d.name, value.to_degrees()),
+            ControlUnit::Fraction => format!("    {} {value:.4} (held)", d.name),
+        });
+    }
     line(String::new());
     line(format!(
         "  largest acceleration left {:.1e} (m/s^2, rad/s^2) after {}",

@@ -7,10 +7,12 @@ use std::path::PathBuf;
 use anyhow::{bail, Result};
 use clap::Args;
 use serde_json::json;
-use sixdof::linearize::{linearize, Axes, LinearModel, Linearization};
-use sixdof::response::{compare_responses, linearity_check, ResponseOptions, Sweep, TimeSeries};
+use sixdof::linearize::{linearize, Axes, Linearization};
+use sixdof::lti::LinearModel;
+use sixdof::response::{
+    compare_responses, linearity_check, AmplitudeSteps, ResponseOptions, TimeSeries,
+};
 use sixdof::simulate::{Control, Input};
-use sixdof::state::CONTROL_NAMES;
 
 use super::simulate::InputArg;
 use crate::args::{time, AircraftArgs, ConditionArgs};
@@ -76,14 +78,19 @@ pub fn run(args: ResponseArgs) -> Result<()> {
     let spec = args.condition.spec(&aircraft)?;
     let point = sixdof::trim::trim(&aircraft, &spec)?;
     let lin = linearize(&aircraft, &point, Axes::Stability);
-    let inputs: Vec<Input> = args.inputs.iter().map(|i| i.input.clone()).collect();
-    let lateral = |c: Control| matches!(c, Control::Aileron | Control::Rudder);
-    let mixed =
-        inputs.iter().any(|i| lateral(i.control)) && inputs.iter().any(|i| !lateral(i.control));
+    let inputs: Vec<Input> = super::simulate::resolve_inputs(&args.inputs, &aircraft)?;
+    let lateral = |c: &Control| matches!(c, Control::Aileron | Control::Rudder);
+    // The seed's models have the four controls with a role; any other is in the full one.
+    let further = inputs
+        .iter()
+        .any(|i| matches!(i.control, Control::Other { .. }));
+    let mixed = further
+        || inputs.iter().any(|i| lateral(&i.control))
+            && inputs.iter().any(|i| !lateral(&i.control));
     let name = args.model.clone().unwrap_or_else(|| {
         if mixed {
             "full"
-        } else if lateral(inputs[0].control) {
+        } else if lateral(&inputs[0].control) {
             "lateral_beta"
         } else {
             "longitudinal_alpha"
@@ -91,21 +98,23 @@ pub fn run(args: ResponseArgs) -> Result<()> {
         .to_string()
     });
     if mixed && args.model.is_none() {
-        eprintln!(
-            "note: the inputs move both longitudinal and lateral controls: the full model is used"
-        );
+        if further {
+            eprintln!("note: an input moves a control the seed's models do not have: the full model is used");
+        } else {
+            eprintln!(
+                "note: the inputs move both longitudinal and lateral controls: the full model is used"
+            );
+        }
     }
     let model = model(&lin, &name)?;
-    if let Some(input) = inputs.iter().find(|i| {
-        !model
-            .inputs
-            .iter()
-            .any(|u| u == CONTROL_NAMES[i.control.index()])
-    }) {
+    if let Some(input) = inputs
+        .iter()
+        .find(|i| !model.inputs.iter().any(|u| u == i.control.name()))
+    {
         bail!(
             "the {name} model has no {} input: give --model full for inputs on both the \
              longitudinal and the lateral controls",
-            CONTROL_NAMES[input.control.index()]
+            input.control.name()
         );
     }
     super::simulate::warn_unstable(&aircraft, &point, args.duration);
@@ -123,7 +132,7 @@ pub fn run(args: ResponseArgs) -> Result<()> {
             Axes::Stability,
             &inputs[0],
             &options,
-            &Sweep::default(),
+            &AmplitudeSteps::default(),
         )?)
     } else {
         None

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use serde_json::json;
+use sixdof::aircraft::ControlUnit;
 use sixdof::simulate::inputs::{table_unit, InputError, UnitSource};
 use sixdof::simulate::stiffness::{fastest_rate, rk4_step_refusal, unstable_roots};
 use sixdof::simulate::{
@@ -84,24 +85,48 @@ pub struct SimulateArgs {
     pub json: bool,
 }
 
-/// An `--input` as given and as read.
+/// An `--input` as given and as read: on one of the four controls with a role at
+/// once, on another control once the aircraft is known ([`InputArg::resolve`]).
 #[derive(Debug, Clone)]
 pub struct InputArg {
     /// The text on the command line.
     pub text: String,
-    /// The input it describes.
-    pub input: Input,
+    /// The input it describes, where its control has a role.
+    input: Option<Input>,
 }
 
 impl std::str::FromStr for InputArg {
     type Err = InputError;
 
     fn from_str(text: &str) -> Result<Self, Self::Err> {
+        let control = text.split(':').next().unwrap_or("").trim();
+        let standard = [
+            "elevator", "aileron", "rudder", "throttle", "de", "da", "dr", "dt",
+        ];
         Ok(Self {
             text: text.to_string(),
-            input: text.parse()?,
+            input: match standard.contains(&control) {
+                true => Some(text.parse()?),
+                false => None,
+            },
         })
     }
+}
+
+impl InputArg {
+    /// The input on the aircraft's controls.
+    pub fn resolve(&self, aircraft: &Aircraft) -> Result<Input> {
+        match &self.input {
+            Some(input) => Ok(input.clone()),
+            None => Ok(Input::parse_for(&self.text, &aircraft.controls)
+                .with_context(|| format!("--input for {}", aircraft.name))?),
+        }
+    }
+}
+
+/// Every `--input` on the aircraft's controls.
+pub fn resolve_inputs(args: &[InputArg], aircraft: &Aircraft) -> Result<Vec<Input>> {
+    args.iter().map(|a| a.resolve(aircraft)).collect()
 }
 
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -114,6 +139,7 @@ pub enum MethodArg {
 
 pub fn run(args: SimulateArgs) -> Result<()> {
     let aircraft = args.aircraft.load()?;
+    let inputs = resolve_inputs(&args.inputs, &aircraft)?;
     let Start {
         state: initial,
         controls,
@@ -147,7 +173,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         duration: args.duration,
         dt: args.dt,
         method,
-        inputs: args.inputs.iter().map(|i| i.input.clone()).collect(),
+        inputs: inputs.clone(),
     };
     let history = simulate_with_ground(&aircraft, &initial, &controls, &options, ground)?;
     if let Some(path) = &args.csv {
@@ -157,7 +183,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         let title = format!("{}: {}", aircraft.name, start);
         plot::time_history(path, &title, &history)?;
     }
-    let tables = table_units(&args.inputs)?;
+    let tables = table_units(&args.inputs, &inputs)?;
     if args.json {
         crate::emit_json(&summary_json(
             &aircraft, &history, &args, &start, ground, &tables,
@@ -187,15 +213,23 @@ pub fn warn_unstable(aircraft: &Aircraft, point: &TrimPoint, duration: f64) {
 }
 
 /// The unit each table input's values are read in, as a sentence.
-fn table_units(inputs: &[InputArg]) -> Result<Vec<String>> {
+fn table_units(args: &[InputArg], inputs: &[Input]) -> Result<Vec<String>> {
     let mut out = Vec::new();
-    for arg in inputs {
+    for (arg, input) in args.iter().zip(inputs) {
         let parts: Vec<&str> = arg.text.split(':').map(str::trim).collect();
-        if parts.get(1) != Some(&"table") || arg.input.control == Control::Throttle {
+        let fraction = matches!(
+            input.control,
+            Control::Throttle
+                | Control::Other {
+                    unit: ControlUnit::Fraction,
+                    ..
+                }
+        );
+        if parts.get(1) != Some(&"table") || fraction {
             continue;
         }
         let (scale, source) = table_unit(
-            arg.input.control,
+            &input.control,
             std::path::Path::new(parts[2]),
             parts.get(3).copied(),
         )
@@ -300,6 +334,7 @@ fn csv_header(aircraft: &Aircraft) -> Vec<String> {
             .map(|(n, _)| n.to_string()),
     );
     names.extend(CONTROL_NAMES.iter().map(|s| s.to_string()));
+    names.extend(further_controls(aircraft).map(|d| d.name.clone()));
     names.extend(
         [
             "alpha",
@@ -315,12 +350,18 @@ fn csv_header(aircraft: &Aircraft) -> Vec<String> {
     names
 }
 
+/// The controls without a role, which follow the four with one in the time history.
+fn further_controls(aircraft: &Aircraft) -> impl Iterator<Item = &sixdof::aircraft::ControlDef> {
+    aircraft.controls.defs().iter().filter(|d| d.role.is_none())
+}
+
 fn csv_row(aircraft: &Aircraft, s: &Sample) -> Vec<f64> {
     let mut row = vec![s.time];
     let x = s.state.to_array();
     row.extend_from_slice(&x[..STATE_NAMES.len()]);
     row.extend_from_slice(&s.state.internal[..aircraft.internal_states().len()]);
     row.extend_from_slice(&s.controls.to_array());
+    row.extend(further_controls(aircraft).map(|d| s.controls.slot(d.slot())));
     let o = &s.outputs;
     row.extend_from_slice(&[
         o.alpha,

@@ -107,6 +107,14 @@ pub enum ControlError {
     /// Two controls with one role.
     #[error("two controls have the role {0}")]
     DuplicateRole(ControlRole),
+    /// A control with a role is named by it, as the seed's models name their inputs.
+    #[error("the control with the role {role} is named '{role}', not '{name}'")]
+    RoleName {
+        /// The role.
+        role: ControlRole,
+        /// The name given.
+        name: String,
+    },
     /// No room for another control without a role.
     #[error("at most {MAX_OTHER_CONTROLS} controls besides elevator, aileron, rudder and throttle; '{0}' is one more")]
     TooMany(String),
@@ -134,19 +142,27 @@ pub enum ControlError {
     #[error("the {0} is solved for by trim; only controls without a role are held at a setting")]
     Solved(ControlRole),
     /// A setting outside the control's limits.
-    #[error("{name} = {value} {unit} is outside its limits [{lo}, {hi}] {unit}")]
+    #[error("{name} = {} is outside its limits {} to {}", show(*.unit, *.value), show(*.unit, *.lo), show(*.unit, *.hi))]
     OutsideLimits {
         /// The control.
         name: String,
-        /// The setting asked for.
+        /// The setting asked for, in `unit`.
         value: f64,
         /// Unit.
-        unit: &'static str,
+        unit: ControlUnit,
         /// Lower limit.
         lo: f64,
         /// Upper limit.
         hi: f64,
     },
+}
+
+/// A control position for people: degrees for an angle.
+fn show(unit: ControlUnit, x: f64) -> String {
+    match unit {
+        ControlUnit::Angle => format!("{:.2} deg", x.to_degrees()),
+        ControlUnit::Fraction => format!("{x:.3}"),
+    }
 }
 
 /// The controls of an aircraft, in declared order.
@@ -199,6 +215,12 @@ impl ControlSet {
         }
         let slot = match role {
             Some(role) => {
+                if name != role.name() {
+                    return Err(ControlError::RoleName {
+                        role,
+                        name: name.into(),
+                    });
+                }
                 if self.role(role).is_some() {
                     return Err(ControlError::DuplicateRole(role));
                 }
@@ -265,7 +287,7 @@ impl ControlSet {
             return Err(ControlError::OutsideLimits {
                 name: name.into(),
                 value,
-                unit: def.unit.symbol(),
+                unit: def.unit,
                 lo,
                 hi,
             });

@@ -756,45 +756,53 @@ impl Aircraft {
         }
     }
 
+    /// Why `name` is neither a control nor a parameter of this aircraft, if it is not.
+    pub fn unknown_setting(&self, name: &str) -> Option<SetError> {
+        if self.controls.get(name).is_ok() || self.parameters().iter().any(|p| p.name == name) {
+            return None;
+        }
+        let parameters: Vec<String> = self.parameters().into_iter().map(|p| p.name).collect();
+        let p: Vec<&str> = parameters.iter().map(String::as_str).collect();
+        let others: Vec<&str> = self
+            .controls
+            .defs()
+            .iter()
+            .filter(|d| d.role.is_none())
+            .map(|d| d.name.as_str())
+            .collect();
+        let list = |v: &[&str]| {
+            if v.is_empty() {
+                "none".to_string()
+            } else {
+                v.join(", ")
+            }
+        };
+        let why = match (&self.aerodynamics, name) {
+            (Aerodynamics::Derivatives(_), "xcg") => {
+                ": its derivatives belong to one CG position".to_string()
+            }
+            _ => String::new(),
+        };
+        Some(SetError::Unknown {
+            aircraft: self.name.clone(),
+            name: name.into(),
+            why,
+            known: format!(
+                "its parameters are {}, its controls held in trim {}",
+                list(&p),
+                list(&others)
+            ),
+        })
+    }
+
     /// Sets a control's trim setting (in its unit: rad or 0..1) or a vehicle parameter,
     /// by name.
     pub fn set(&mut self, name: &str, value: f64) -> Result<(), SetError> {
+        if let Some(error) = self.unknown_setting(name) {
+            return Err(error);
+        }
         if self.controls.get(name).is_ok() {
             return Ok(self.controls.set(name, value)?);
-        }
-        if !self.parameters().iter().any(|p| p.name == name) {
-            let parameters: Vec<String> = self.parameters().into_iter().map(|p| p.name).collect();
-            let others: Vec<&str> = self
-                .controls
-                .defs()
-                .iter()
-                .filter(|d| d.role.is_none())
-                .map(|d| d.name.as_str())
-                .collect();
-            let list = |v: &[&str]| {
-                if v.is_empty() {
-                    "none".to_string()
-                } else {
-                    v.join(", ")
-                }
-            };
-            let p: Vec<&str> = parameters.iter().map(String::as_str).collect();
-            let why = match (&self.aerodynamics, name) {
-                (Aerodynamics::Derivatives(_), "xcg") => {
-                    ": its derivatives belong to one CG position".to_string()
-                }
-                _ => String::new(),
-            };
-            return Err(SetError::Unknown {
-                aircraft: self.name.clone(),
-                name: name.into(),
-                why,
-                known: format!(
-                    "its parameters are {}, its controls held in trim {}",
-                    list(&p),
-                    list(&others)
-                ),
-            });
         }
         let reason = match &mut self.aerodynamics {
             Aerodynamics::F16(a) => a.set_xcg(value).err(),

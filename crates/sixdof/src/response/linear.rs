@@ -18,9 +18,8 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::{check_model, input_index, ResponseError, ResponseOptions, TimeSeries};
-use crate::linearize::LinearModel;
+use crate::lti::LinearModel;
 use crate::simulate::Input;
-use crate::state::CONTROL_NAMES;
 
 /// A linear model discretized with a zero-order hold.
 #[derive(Debug, Clone, PartialEq)]
@@ -126,7 +125,7 @@ pub(super) fn input_channels(
 ) -> Result<Vec<usize>, ResponseError> {
     inputs
         .iter()
-        .map(|input| input_index(model, CONTROL_NAMES[input.control.index()]))
+        .map(|input| input_index(model, input.control.name()))
         .collect()
 }
 

@@ -25,11 +25,11 @@
 use std::fmt;
 use std::path::Path;
 
-use crate::aircraft::{ControlSet, ControlUnit};
+use crate::aircraft::{ControlRole, ControlSet, ControlUnit};
 use crate::units::{parse, Kind};
 
 /// A control the input acts on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Control {
     /// Elevator, rad.
     Elevator,
@@ -41,6 +41,8 @@ pub enum Control {
     Throttle,
     /// A control without a role, by its slot in [`crate::state::Controls`].
     Other {
+        /// Its name.
+        name: std::sync::Arc<str>,
         /// Slot in [`crate::state::Controls::to_slots`].
         slot: usize,
         /// Unit of its position.
@@ -51,13 +53,24 @@ pub enum Control {
 impl Control {
     /// Slot in [`crate::state::Controls::to_slots`] (`elevator aileron rudder throttle`
     /// first).
-    pub fn index(self) -> usize {
+    pub fn index(&self) -> usize {
         match self {
             Control::Elevator => 0,
             Control::Aileron => 1,
             Control::Rudder => 2,
             Control::Throttle => 3,
-            Control::Other { slot, .. } => slot,
+            Control::Other { slot, .. } => *slot,
+        }
+    }
+
+    /// The control's name (`elevator`, `flaps`).
+    pub fn name(&self) -> &str {
+        match self {
+            Control::Elevator => "elevator",
+            Control::Aileron => "aileron",
+            Control::Rudder => "rudder",
+            Control::Throttle => "throttle",
+            Control::Other { name, .. } => name,
         }
     }
 
@@ -71,13 +84,12 @@ impl Control {
             _ => {
                 let def = controls?.get(name).ok()?;
                 Some(match def.role {
-                    Some(role) => [
-                        Control::Elevator,
-                        Control::Aileron,
-                        Control::Rudder,
-                        Control::Throttle,
-                    ][role.slot()],
+                    Some(ControlRole::Elevator) => Control::Elevator,
+                    Some(ControlRole::Aileron) => Control::Aileron,
+                    Some(ControlRole::Rudder) => Control::Rudder,
+                    Some(ControlRole::Throttle) => Control::Throttle,
                     None => Control::Other {
+                        name: def.name.as_str().into(),
                         slot: def.slot(),
                         unit: def.unit,
                     },
@@ -86,7 +98,7 @@ impl Control {
         }
     }
 
-    fn amplitude_kind(self) -> Option<Kind> {
+    fn amplitude_kind(&self) -> Option<Kind> {
         match self {
             Control::Throttle
             | Control::Other {
@@ -354,7 +366,7 @@ impl Input {
                     return Err(fail("table takes FILE or FILE:UNIT (deg or rad)".into()));
                 }
                 let path = Path::new(args[0]);
-                let (scale, _) = table_unit(control, path, args.get(1).copied()).map_err(fail)?;
+                let (scale, _) = table_unit(&control, path, args.get(1).copied()).map_err(fail)?;
                 let points = read_table(path).map_err(fail)?;
                 Shape::Table(points.into_iter().map(|(t, v)| (t, v * scale)).collect())
             }
@@ -382,7 +394,7 @@ pub enum UnitSource {
 /// The factor to SI (rad, or throttle units) and the unit's name of the values of the
 /// table `path` on `control`, with the unit `given` in the input text (module docs).
 pub fn table_unit(
-    control: Control,
+    control: &Control,
     path: &Path,
     given: Option<&str>,
 ) -> Result<(f64, UnitSource), String> {

@@ -6,11 +6,11 @@
 
 use nalgebra::{Complex, DMatrix};
 use sixdof::aircraft::builtin;
-use sixdof::linearize::{full_model, linearize, Axes, LinearModel, Linearization};
-use sixdof::modes::eigenvalues;
+use sixdof::linearize::{full_model, linearize, Axes, Linearization};
+use sixdof::lti::{eigenvalues, LinearModel};
 use sixdof::response::{
     compare_responses, impulse_response, linear_response, linearity_check, transfer_function,
-    transfer_functions, ResponseError, ResponseOptions, Sweep,
+    transfer_functions, AmplitudeSteps, ResponseError, ResponseOptions,
 };
 use sixdof::simulate::integrators::rk4_step;
 use sixdof::simulate::{Control, Input, Shape};
@@ -299,7 +299,7 @@ fn the_exact_discretization_matches_a_fine_step_rk4() {
             (&lin.models.lateral_beta, Control::Rudder),
         ] {
             let input = Input {
-                control,
+                control: control.clone(),
                 shape: Shape::Doublet {
                     amplitude: DEGREE,
                     start: 0.5,
@@ -380,13 +380,13 @@ fn linear_and_nonlinear_responses_to_a_small_doublet_agree() {
             0.0
         };
         let (aircraft, point, lin) = linearized(name, climb);
-        let compare = |model: &LinearModel, control| {
+        let compare = |model: &LinearModel, control: Control| {
             let c = compare_responses(
                 &aircraft,
                 &point,
                 model,
                 Axes::Stability,
-                &[doublet(control)],
+                &[doublet(control.clone())],
                 &options,
             )
             .unwrap_or_else(|e| panic!("{name}: {e}"));
@@ -396,7 +396,7 @@ fn linear_and_nonlinear_responses_to_a_small_doublet_agree() {
         };
         // Lateral: the seed's model, beta, p, r and phi within 1 percent.
         for control in [Control::Aileron, Control::Rudder] {
-            let relative = compare(&lin.models.lateral_beta, control);
+            let relative = compare(&lin.models.lateral_beta, control.clone());
             for state in ["beta", "p", "r", "phi"] {
                 assert!(relative(state) < 0.01, "{name} {control:?} {state}");
             }
@@ -454,7 +454,7 @@ fn a_large_doublet_departs_from_the_linear_prediction() {
         Axes::Stability,
         &input,
         &options,
-        &Sweep::default(),
+        &AmplitudeSteps::default(),
     )
     .unwrap();
     eprintln!(
