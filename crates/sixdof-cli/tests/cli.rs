@@ -514,3 +514,94 @@ fn response_and_tf_compare_and_factor_the_models() {
     assert!(tfs.iter().any(|t| t["name"] == "r/rudder"));
     assert_eq!(tfs[0]["poles"].as_array().unwrap().len(), 4);
 }
+
+/// The aircraft files' example with flaps, from the test's own checkout.
+const FLAPS: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../aircraft/examples/navion-flaps.toml"
+);
+
+#[test]
+fn a_declared_control_is_linearized_moved_and_held() {
+    // linearize --json: flaps among the full model's inputs, with its B column
+    // (w row -qbar S C_L_df / m in the stability axes of the trim).
+    let lin = json_of(&["linearize", "--aircraft", FLAPS, "--json"]);
+    let full = &lin["models"]["full"];
+    let inputs: Vec<&str> = full["inputs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap())
+        .collect();
+    assert_eq!(
+        inputs,
+        ["elevator", "aileron", "rudder", "throttle", "flaps"]
+    );
+    let w = full["states"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|s| s == "w")
+        .unwrap();
+    let b_w_flaps = full["b"][w][4].as_f64().unwrap();
+    let qbar = lin["trim"]["dynamic_pressure"].as_f64().unwrap();
+    let expected = -qbar * 17.0942 * 0.9 / 1247.379;
+    assert!(
+        (b_w_flaps - expected).abs() < 1e-9 * expected.abs(),
+        "{b_w_flaps}"
+    );
+    // simulate --input flaps:step:10deg:1s moves them.
+    let csv = temp("flaps.csv");
+    sixdof()
+        .args([
+            "simulate",
+            "--aircraft",
+            FLAPS,
+            "--input",
+            "flaps:step:10deg:1s",
+        ])
+        .args(["--duration", "2s", "--csv", csv.to_str().unwrap()])
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let column = header.iter().position(|c| *c == "flaps").unwrap();
+    let last: Vec<f64> = text
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert!((last[column] - 10f64.to_radians()).abs() < 1e-12);
+    // trim --set flaps=20deg trims with them held.
+    let t = json_of(&[
+        "trim",
+        "--aircraft",
+        FLAPS,
+        "--set",
+        "flaps=20deg",
+        "--json",
+    ]);
+    assert!((t["controls"]["flaps"].as_f64().unwrap() - 20f64.to_radians()).abs() < 1e-15);
+    let clean = json_of(&["trim", "--aircraft", FLAPS, "--json"]);
+    assert!(t["alpha"].as_f64().unwrap() < clean["alpha"].as_f64().unwrap() - 0.06);
+    // What cannot be set is refused by name.
+    sixdof()
+        .args(["trim", "--aircraft", "navion", "--set", "flaps=20deg"])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains(
+            "navion has no control or parameter 'flaps'",
+        ));
+    sixdof()
+        .args(["trim", "--aircraft", FLAPS, "--set", "flaps=50deg"])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("outside its limits"));
+    // --xcg is --set xcg.
+    assert_eq!(
+        json_of(&["trim", "--aircraft", "f16", "--set", "xcg=0.3", "--json"]),
+        json_of(&["trim", "--aircraft", "f16", "--xcg", "0.3", "--json"])
+    );
+}

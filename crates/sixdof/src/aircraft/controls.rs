@@ -104,9 +104,6 @@ pub enum ControlError {
     /// Two controls with one name.
     #[error("the control '{0}' is declared twice")]
     Duplicate(String),
-    /// Two controls with one role.
-    #[error("two controls have the role {0}")]
-    DuplicateRole(ControlRole),
     /// A control with a role is named by it, as the seed's models name their inputs.
     #[error("the control with the role {role} is named '{role}', not '{name}'")]
     RoleName {
@@ -220,9 +217,6 @@ impl ControlSet {
                         role,
                         name: name.into(),
                     });
-                }
-                if self.role(role).is_some() {
-                    return Err(ControlError::DuplicateRole(role));
                 }
                 role.slot()
             }
@@ -371,7 +365,16 @@ mod tests {
                 [0.0, 0.1],
                 Some(ControlRole::Elevator)
             ),
-            Err(ControlError::DuplicateRole(_))
+            Err(ControlError::RoleName { .. })
+        ));
+        assert!(matches!(
+            set.declare(
+                "elevator",
+                ControlUnit::Angle,
+                [0.0, 0.1],
+                Some(ControlRole::Elevator)
+            ),
+            Err(ControlError::Duplicate(_))
         ));
         assert!(matches!(
             set.declare("flaps", ControlUnit::Angle, [0.5, 0.1], None),

@@ -12,4 +12,5 @@ mod response;
 mod simulation;
 mod sweep;
 mod trim;
+mod vehicle;
 mod wind;
