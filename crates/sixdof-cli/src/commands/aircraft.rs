@@ -73,10 +73,6 @@ fn show_json(a: &sixdof::Aircraft) -> Value {
     let m = &a.mass;
     let range = a.aerodynamics.data_range();
     let aerodynamics = match &a.aerodynamics {
-        Aerodynamics::F16(f) => json!({
-            "kind": "f16_tables",
-            "xcg": f.xcg,
-        }),
         Aerodynamics::Graph(g) => json!({
             "kind": "function_graph",
             "outputs": g.outputs().names(),
@@ -85,7 +81,6 @@ fn show_json(a: &sixdof::Aircraft) -> Value {
                 .map(|(name, value)| (name.to_string(), json!(value)))
                 .collect::<serde_json::Map<String, Value>>(),
         }),
-        Aerodynamics::Custom(_) => json!({ "kind": "custom" }),
         Aerodynamics::Derivatives(d) => {
             // The further controls' derivatives join each coefficient under their names.
             let with_controls = |mut v: Value, terms: &[(usize, f64)]| {
@@ -120,11 +115,15 @@ fn show_json(a: &sixdof::Aircraft) -> Value {
                 "yaw": lateral(&d.yaw),
             })
         }
+        _ => {
+            let mut kind = json!({ "kind": a.aerodynamics.kind() });
+            for p in a.parameters() {
+                kind[p.name.as_str()] = json!(p.value);
+            }
+            kind
+        }
     };
     let propulsion = match &a.propulsion {
-        Propulsion::None => json!({ "kind": "none" }),
-        Propulsion::F16Engine(_) => json!({ "kind": "f16_engine" }),
-        Propulsion::Custom(_) => json!({ "kind": "custom" }),
         Propulsion::Thrust(t) => json!({
             "kind": "thrust",
             "max_thrust": t.max_thrust,
@@ -134,6 +133,7 @@ fn show_json(a: &sixdof::Aircraft) -> Value {
             "position": t.position,
             "direction": t.direction,
         }),
+        _ => json!({ "kind": a.propulsion.kind() }),
     };
     let limits: serde_json::Map<String, Value> = a
         .controls
@@ -228,93 +228,20 @@ fn show(a: &sixdof::Aircraft) -> String {
     if let Some(class) = &a.class {
         line(format!("class           {class} (MIL-F-8785C)"));
     }
+    line(format!(
+        "atmosphere      {}",
+        atmosphere_names(a.environment.atmosphere).0
+    ));
     line(String::new());
-    let range = a.aerodynamics.data_range();
-    match &a.aerodynamics {
-        Aerodynamics::Custom(_) => line("aerodynamics: a user-written model".into()),
-        Aerodynamics::F16(f) => {
-            line(format!(
-                "aerodynamics: F-16 lookup tables (Stevens & Lewis App. A), body axes, CG at {} cbar",
-                f.xcg
-            ));
-            line(format!(
-                "  data: alpha {:.0} to {:.0} deg, beta {:.0} to {:.0} deg, Mach {} to {}",
-                range.alpha[0] / DEGREE,
-                range.alpha[1] / DEGREE,
-                range.beta[0] / DEGREE,
-                range.beta[1] / DEGREE,
-                range.mach[0],
-                range.mach[1]
-            ));
-            line(format!(
-                "  atmosphere: {}",
-                atmosphere_names(a.environment.atmosphere).0
-            ));
-        }
-        Aerodynamics::Graph(g) => {
-            line(format!(
-                "aerodynamics: function graph, outputs {}",
-                g.outputs().names().join(" ")
-            ));
-            for (name, value) in g.parameters() {
-                line(format!("  parameter {name} = {value}"));
-            }
-        }
-        Aerodynamics::Derivatives(d) => {
-            line(format!(
-                "aerodynamics: nondimensional derivatives per rad, lateral moments in {} axes",
-                d.lateral_axes
-            ));
-            line(format!("  reference speed {:.3} m/s", d.reference_speed));
-            line(format!(
-                "  alpha range     {:.1} to {:.1} deg",
-                d.alpha_range[0] / DEGREE,
-                d.alpha_range[1] / DEGREE
-            ));
-            let l = &d.lift;
-            line(format!(
-                "  C_L  zero {:+.4}  alpha {:+.4}  alpha_dot {:+.4}  q {:+.4}  elevator {:+.4}  u {:+.4}",
-                l.zero, l.alpha, l.alpha_dot, l.q, l.elevator, l.u
-            ));
-            let c = &d.drag;
-            line(format!(
-                "  C_D  zero {:+.4}  alpha {:+.4}  k {:+.4}  u {:+.4}",
-                c.zero, c.alpha, c.k, c.u
-            ));
-            let p = &d.pitch;
-            line(format!(
-                "  C_m  zero {:+.4}  alpha {:+.4}  alpha_dot {:+.4}  q {:+.4}  elevator {:+.4}  u {:+.4}",
-                p.zero, p.alpha, p.alpha_dot, p.q, p.elevator, p.u
-            ));
-            for (label, c) in [("C_Y", &d.side), ("C_l", &d.roll), ("C_n", &d.yaw)] {
-                line(format!(
-                    "  {label}  beta {:+.4}  p {:+.4}  r {:+.4}  aileron {:+.4}  rudder {:+.4}",
-                    c.beta, c.p, c.r, c.aileron, c.rudder
-                ));
-            }
-        }
+    for text in a.aerodynamics.describe(&a.controls) {
+        line(text);
     }
-    match &a.propulsion {
-        Propulsion::None => line("propulsion: none".to_string()),
-        Propulsion::Custom(_) => line("propulsion: a user-written model".into()),
-        Propulsion::F16Engine(_) => {
-            line(
-                "propulsion: F-16 engine, thrust tables (idle, military, maximum) in Mach and"
-                    .into(),
-            );
-            line("  altitude; first-order power lag, internal state 'power' (percent)".into());
-        }
-        Propulsion::Thrust(t) => {
-            line(format!(
-                "propulsion: max thrust {:.1} N x (rho/rho0)^{} x (V/{:.2} m/s)^{}",
-                t.max_thrust, t.density_exponent, t.reference_speed, t.speed_exponent
-            ));
-            line(format!(
-                "  at {} m from the CG, along {} (body axes)",
-                vector(&t.position),
-                vector(&t.direction)
-            ));
-        }
+    line(format!(
+        "  atmosphere: {}",
+        atmosphere_names(a.environment.atmosphere).0
+    ));
+    for text in a.propulsion.describe() {
+        line(text);
     }
     line("controls:".to_string());
     for d in a.controls.defs() {
@@ -338,8 +265,8 @@ fn show(a: &sixdof::Aircraft) -> String {
     }
     for p in a.parameters() {
         line(format!(
-            "parameter {} = {} ({})",
-            p.name, p.value, p.description
+            "parameter {} = {}: {}; set with --set {}=VALUE",
+            p.name, p.value, p.description, p.name
         ));
     }
     out

@@ -15,8 +15,8 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::{json, Map, Value};
-use sixdof::aircraft::Aerodynamics;
 use sixdof::analysis::{analyze_envelope_point, EnvelopePoint};
+use sixdof::atmosphere::Atmosphere;
 use sixdof::modes::handling::Level;
 use sixdof::sweep::{
     build_aircraft, held_points, sweep_each, Axis, SweepPoint, SweepSpec, Variable,
@@ -815,14 +815,14 @@ fn summary(
         .iter()
         .map(|(v, g)| format!("{} {}", v.name(), g.text()))
         .collect();
-    if let Aerodynamics::F16(_) = header.aircraft.aerodynamics {
+    // The vehicle's parameters and the atmosphere, where the aircraft has parameters or
+    // flies in another atmosphere than US 1976.
+    let atmosphere = header.aircraft.environment.atmosphere;
+    if !header.aircraft.parameters().is_empty() || atmosphere != Atmosphere::Us1976 {
         if let Some(xcg) = header.xcg() {
             fixed.push(format!("xcg {xcg}"));
         }
-        fixed.push(format!(
-            "atmosphere {}",
-            atmosphere_names(header.aircraft.environment.atmosphere).0
-        ));
+        fixed.push(format!("atmosphere {}", atmosphere_names(atmosphere).0));
     }
     let fixed = if fixed.is_empty() {
         String::new()

@@ -19,7 +19,7 @@
 //! lift, and leaving it out keeps the loads affine in `alpha'` so that the equations of
 //! motion solve for `alpha'` exactly.
 
-use super::{FlightState, ForceModel, Geometry, Loads};
+use super::{ControlSet, FlightState, ForceModel, Geometry, Loads};
 use crate::frames::stability_to_body_sin_cos;
 use crate::scalar::Scalar;
 use crate::state::Controls;
@@ -126,6 +126,69 @@ impl DerivativeAerodynamics {
     /// terms, so past Mach 0.95 it is fiction for any airframe.
     pub fn mach_limit(&self) -> f64 {
         0.95
+    }
+}
+
+impl DerivativeAerodynamics {
+    /// The model in a few lines for people (angles in degrees, derivatives per rad).
+    pub fn describe(&self, controls: &ControlSet) -> Vec<String> {
+        let mut lines = vec![
+            format!(
+                "aerodynamics: nondimensional derivatives per rad, lateral moments in {} axes",
+                self.lateral_axes
+            ),
+            format!("  reference speed {:.3} m/s", self.reference_speed),
+            format!(
+                "  alpha range     {:.1} to {:.1} deg",
+                self.alpha_range[0].to_degrees(),
+                self.alpha_range[1].to_degrees()
+            ),
+        ];
+        let l = &self.lift;
+        lines.push(format!(
+            "  C_L  zero {:+.4}  alpha {:+.4}  alpha_dot {:+.4}  q {:+.4}  elevator {:+.4}  u {:+.4}",
+            l.zero, l.alpha, l.alpha_dot, l.q, l.elevator, l.u
+        ));
+        let c = &self.drag;
+        lines.push(format!(
+            "  C_D  zero {:+.4}  alpha {:+.4}  k {:+.4}  u {:+.4}",
+            c.zero, c.alpha, c.k, c.u
+        ));
+        let p = &self.pitch;
+        lines.push(format!(
+            "  C_m  zero {:+.4}  alpha {:+.4}  alpha_dot {:+.4}  q {:+.4}  elevator {:+.4}  u {:+.4}",
+            p.zero, p.alpha, p.alpha_dot, p.q, p.elevator, p.u
+        ));
+        for (label, c) in [("C_Y", &self.side), ("C_l", &self.roll), ("C_n", &self.yaw)] {
+            lines.push(format!(
+                "  {label}  beta {:+.4}  p {:+.4}  r {:+.4}  aileron {:+.4}  rudder {:+.4}",
+                c.beta, c.p, c.r, c.aileron, c.rudder
+            ));
+        }
+        let further: Vec<String> = [
+            ("C_L", &self.lift.controls),
+            ("C_D", &self.drag.controls),
+            ("C_m", &self.pitch.controls),
+            ("C_Y", &self.side.controls),
+            ("C_l", &self.roll.controls),
+            ("C_n", &self.yaw.controls),
+        ]
+        .iter()
+        .flat_map(|(label, terms)| {
+            terms.iter().map(move |(slot, value)| {
+                let name = controls
+                    .defs()
+                    .iter()
+                    .find(|d| d.slot() == *slot)
+                    .map_or("?", |d| d.name.as_str());
+                format!("{label} {name} {value:+.4}")
+            })
+        })
+        .collect();
+        if !further.is_empty() {
+            lines.push(format!("  further controls: {}", further.join(", ")));
+        }
+        lines
     }
 }
 

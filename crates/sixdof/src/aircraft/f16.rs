@@ -228,7 +228,7 @@ impl F16Aerodynamics {
             name: "xcg".into(),
             unit: "1",
             description: format!(
-                "CG position, fraction of the mean chord aft of its leading edge (data at {XCG_REF})"
+                "CG position aft of the leading edge, fraction of the mean chord (the data's: {XCG_REF})"
             ),
             value: self.xcg,
         }
@@ -243,6 +243,26 @@ impl F16Aerodynamics {
         }
         self.xcg = xcg;
         Ok(())
+    }
+
+    /// The model in a few lines for people.
+    pub fn describe(&self) -> Vec<String> {
+        let range = self.data_range();
+        vec![
+            format!(
+                "aerodynamics: F-16 lookup tables (Stevens & Lewis App. A), body axes, CG at {} cbar",
+                self.xcg
+            ),
+            format!(
+                "  data: alpha {:.0} to {:.0} deg, beta {:.0} to {:.0} deg, Mach {} to {}",
+                range.alpha[0] / DEGREE,
+                range.alpha[1] / DEGREE,
+                range.beta[0] / DEGREE,
+                range.beta[1] / DEGREE,
+                range.mach[0],
+                range.mach[1]
+            ),
+        ]
     }
 
     /// The ranges of the tables: alpha -10..45 deg, beta -30..30 deg, and
@@ -502,6 +522,16 @@ fn inverse_time_constant<T: Scalar>(gap: T) -> T {
         T::cst(0.1)
     } else {
         T::cst(1.9) - gap * 0.036
+    }
+}
+
+impl F16Engine {
+    /// The model in a few lines for people.
+    pub fn describe(&self) -> Vec<String> {
+        vec![
+            "propulsion: F-16 engine, thrust tables (idle, military, maximum) in Mach and".into(),
+            "  altitude; first-order power lag, internal state 'power' (percent)".into(),
+        ]
     }
 }
 

@@ -238,6 +238,19 @@ impl GraphAerodynamics {
         self.data_range
     }
 
+    /// The model in a few lines for people.
+    pub fn describe(&self) -> Vec<String> {
+        let mut lines = vec![format!(
+            "aerodynamics: function graph, outputs {}",
+            self.outputs().names().join(" ")
+        )];
+        lines.extend(
+            self.parameters()
+                .map(|(name, value)| format!("  parameter {name} = {value}")),
+        );
+        lines
+    }
+
     /// The parameters and their values, in input order.
     pub fn parameters(&self) -> impl Iterator<Item = (&str, f64)> {
         self.graph

@@ -415,6 +415,29 @@ impl Aerodynamics {
     }
 }
 
+impl Aerodynamics {
+    /// The model's kind as `aircraft show --json` names it.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Aerodynamics::Derivatives(_) => "derivatives",
+            Aerodynamics::F16(_) => "f16_tables",
+            Aerodynamics::Graph(_) => "function_graph",
+            Aerodynamics::Custom(_) => "custom",
+        }
+    }
+
+    /// The model in a few lines for people (`aircraft show`), its further controls by
+    /// their names in `controls`.
+    pub fn describe(&self, controls: &ControlSet) -> Vec<String> {
+        match self {
+            Aerodynamics::Derivatives(d) => d.describe(controls),
+            Aerodynamics::F16(f) => f.describe(),
+            Aerodynamics::Graph(g) => g.describe(),
+            Aerodynamics::Custom(_) => vec!["aerodynamics: a user-written model".into()],
+        }
+    }
+}
+
 impl ForceModel for Aerodynamics {
     fn internal_states(&self) -> &[InternalState] {
         match self {
@@ -476,6 +499,28 @@ pub enum Propulsion {
     F16Engine(F16Engine),
     /// A model written by the user.
     Custom(CustomModel),
+}
+
+impl Propulsion {
+    /// The model's kind as `aircraft show --json` names it.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Propulsion::None => "none",
+            Propulsion::Thrust(_) => "thrust",
+            Propulsion::F16Engine(_) => "f16_engine",
+            Propulsion::Custom(_) => "custom",
+        }
+    }
+
+    /// The model in a few lines for people (`aircraft show`).
+    pub fn describe(&self) -> Vec<String> {
+        match self {
+            Propulsion::None => vec!["propulsion: none".into()],
+            Propulsion::Thrust(t) => t.describe(),
+            Propulsion::F16Engine(e) => e.describe(),
+            Propulsion::Custom(_) => vec!["propulsion: a user-written model".into()],
+        }
+    }
 }
 
 impl ForceModel for Propulsion {

@@ -32,6 +32,24 @@ pub struct Thrust {
     pub direction: Vec3<f64>,
 }
 
+impl Thrust {
+    /// The model in a few lines for people.
+    pub fn describe(&self) -> Vec<String> {
+        let vector = |v: &Vec3<f64>| format!("[{}, {}, {}]", v[0], v[1], v[2]);
+        vec![
+            format!(
+                "propulsion: max thrust {:.1} N x (rho/rho0)^{} x (V/{:.2} m/s)^{}",
+                self.max_thrust, self.density_exponent, self.reference_speed, self.speed_exponent
+            ),
+            format!(
+                "  at {} m from the CG, along {} (body axes)",
+                vector(&self.position),
+                vector(&self.direction)
+            ),
+        ]
+    }
+}
+
 impl ForceModel for Thrust {
     fn loads<T: Scalar>(
         &self,
