@@ -52,9 +52,10 @@ pub fn atmosphere_names(atmosphere: Atmosphere) -> (&'static str, &'static str) 
 /// `sixdof::simulate::inputs` reads them.
 pub const INPUT_HELP: &str = "\
 A control input added to the initial controls, CONTROL:SHAPE:ARGS; may be given more than \
-once. CONTROL is elevator, aileron, rudder or throttle (de, da, dr, dt). Amplitudes are \
-angles (bare numbers are degrees) or, for the throttle, a fraction; times take a unit \
-(bare numbers are seconds).
+once. CONTROL is elevator, aileron, rudder or throttle (de, da, dr, dt), or a further \
+control the aircraft declares (flaps). Amplitudes are angles (bare numbers are degrees) \
+or, for the throttle and other fractions, a fraction; times take a unit (bare numbers \
+are seconds).
   step:AMPLITUDE:START            AMPLITUDE from START on
   pulse:AMPLITUDE:START:WIDTH     AMPLITUDE for WIDTH
   doublet:AMPLITUDE:START:WIDTH   +AMPLITUDE for WIDTH, then -AMPLITUDE for WIDTH

@@ -20,7 +20,7 @@ use crate::linearize::{state_in_stability_axes, Axes};
 use crate::lti::LinearModel;
 use crate::simulate::stiffness::fastest_rate;
 use crate::simulate::{clipped_controls, simulate_with_ground, Input, Method, Options, Sample};
-use crate::state::{Controls, CONTROL_NAMES};
+use crate::state::Controls;
 use crate::trim::TrimPoint;
 
 pub use crate::simulate::stiffness::RK4_STABILITY_LIMIT;
@@ -231,19 +231,19 @@ impl<'a> Setup<'a> {
                 })
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let controls = model
-            .inputs
-            .iter()
-            .map(|u| {
-                CONTROL_NAMES
-                    .iter()
-                    .position(|c| c == u)
-                    .ok_or_else(|| ResponseError::BadModel {
-                        model: model.name.clone(),
-                        reason: format!("input '{u}' is not a control of the aircraft"),
+        let controls =
+            model
+                .inputs
+                .iter()
+                .map(|u| {
+                    aircraft.controls.get(u).map(|d| d.slot()).map_err(|_| {
+                        ResponseError::BadModel {
+                            model: model.name.clone(),
+                            reason: format!("input '{u}' is not a control of the aircraft"),
+                        }
                     })
-            })
-            .collect::<Result<Vec<_>, _>>()?;
+                })
+                .collect::<Result<Vec<_>, _>>()?;
         let fastest = fastest_rate(aircraft, &point.state, &point.controls);
         if !fastest.is_finite() {
             return Err(ResponseError::NonFinite {
@@ -345,7 +345,7 @@ impl<'a> Setup<'a> {
             Err(stop) => return Ok(Err(stop)),
         };
         let n = self.model.states.len();
-        let trim = self.point.controls.to_array();
+        let trim = self.point.controls.to_slots();
         let mut series = vec![Vec::with_capacity(values.len()); n];
         for (sample, reference) in values.iter().zip(&self.reference) {
             for (i, q) in self.quantities.iter().enumerate() {
@@ -356,7 +356,7 @@ impl<'a> Setup<'a> {
         let input_values = self
             .controls
             .iter()
-            .map(|&c| controls.iter().map(|u| u.to_array()[c] - trim[c]).collect())
+            .map(|&c| controls.iter().map(|u| u.slot(c) - trim[c]).collect())
             .collect();
         Ok(Ok((
             TimeSeries {
