@@ -36,7 +36,7 @@
 use super::graph::{GraphAerodynamics, GraphOutputs};
 use super::tables::{Columns, Table1, Table2, TableError};
 use super::{DataRange, FlightState, ForceModel, Geometry, Loads};
-use crate::graph::table::BreakpointPool;
+use crate::graph::table::{BreakpointPool, Located};
 use crate::graph::{Expr, GraphBuilder};
 use crate::scalar::Scalar;
 use crate::state::Controls;
@@ -321,12 +321,28 @@ impl F16Aerodynamics {
     }
 }
 
-/// `f(alpha, |beta|) sign(beta)`, differentiable through `beta = 0` where `f` is zero.
-fn odd_in_beta<T: Scalar>(table: &Table2, alpha: T, beta: T) -> T {
+/// `|beta|`, branching on the value part (so a dual number's slope flips sign with it).
+fn abs_beta<T: Scalar>(beta: T) -> T {
     if beta.value() >= 0.0 {
-        table.eval(alpha, beta)
+        beta
     } else {
-        -table.eval(alpha, -beta)
+        -beta
+    }
+}
+
+/// `f(alpha, |beta|) sign(beta)` at `alpha` and `|beta|` placed among the table's
+/// breakpoints, differentiable through `beta = 0` where `f` is zero.
+fn odd_in_beta<T: Scalar>(
+    table: &Table2,
+    alpha: &Located<'_, T>,
+    abs_beta: &Located<'_, T>,
+    beta: T,
+) -> T {
+    let f = table.eval_located(alpha, abs_beta);
+    if beta.value() >= 0.0 {
+        f
+    } else {
+        -f
     }
 }
 
@@ -358,6 +374,7 @@ impl ForceModel for F16Aerodynamics {
         let at_alpha = self.cx.locate_row(alpha);
         let at_beta = self.dlda.locate_column(beta);
         let at_de = self.cx.locate_column(de);
+        let at_abs_beta = self.cl.locate_column(abs_beta(beta));
 
         let cx = self.cx.eval_located(&at_alpha, &at_de) + cq * d.cxq.eval_located(&at_alpha);
         let cy = beta * -0.02
@@ -368,14 +385,14 @@ impl ForceModel for F16Aerodynamics {
         let cz = self.cz.eval_located(&at_alpha) * (T::one() - beta_57 * beta_57)
             - de / 25.0 * 0.19
             + cq * d.czq.eval_located(&at_alpha);
-        let cl = odd_in_beta(&self.cl, alpha, beta)
+        let cl = odd_in_beta(&self.cl, &at_alpha, &at_abs_beta, beta)
             + self.dlda.eval_located(&at_alpha, &at_beta) * da20
             + self.dldr.eval_located(&at_alpha, &at_beta) * dr30
             + b2v * (d.clr.eval_located(&at_alpha) * r + d.clp.eval_located(&at_alpha) * p);
         let cm = self.cm.eval_located(&at_alpha, &at_de)
             + cq * d.cmq.eval_located(&at_alpha)
             + cz * (XCG_REF - self.xcg);
-        let cn = odd_in_beta(&self.cn, alpha, beta)
+        let cn = odd_in_beta(&self.cn, &at_alpha, &at_abs_beta, beta)
             + self.dnda.eval_located(&at_alpha, &at_beta) * da20
             + self.dndr.eval_located(&at_alpha, &at_beta) * dr30
             + b2v * (d.cnr.eval_located(&at_alpha) * r + d.cnp.eval_located(&at_alpha) * p)
@@ -552,17 +569,22 @@ mod tests {
         assert_eq!(r.mach, [0.0, 1.0]);
     }
 
+    /// [`odd_in_beta`] at arguments not yet placed among the breakpoints.
+    fn odd<T: Scalar>(table: &Table2, alpha: T, beta: T) -> T {
+        let at_alpha = table.locate_row(alpha);
+        let at_abs_beta = table.locate_column(abs_beta(beta));
+        odd_in_beta(table, &at_alpha, &at_abs_beta, beta)
+    }
+
     #[test]
     fn rolling_and_yawing_tables_are_odd_in_sideslip_and_smooth_through_zero() {
         let a = F16Aerodynamics::new(XCG_REF);
         for beta in [2.0, 7.5, 33.0] {
-            assert_eq!(
-                odd_in_beta(&a.cl, 12.0, -beta),
-                -odd_in_beta(&a.cl, 12.0, beta)
-            );
+            assert_eq!(odd(&a.cl, 12.0, -beta), -odd(&a.cl, 12.0, beta));
+            assert_eq!(odd(&a.cl, 12.0, beta), a.cl.eval(12.0, beta));
         }
         // At beta = 0 the slope is the first cell's from either side.
-        let slope = |b: f64| odd_in_beta(&a.cn, Dual64::from(5.0), Dual64::new(b, 1.0)).eps;
+        let slope = |b: f64| odd(&a.cn, Dual64::from(5.0), Dual64::new(b, 1.0)).eps;
         assert!((slope(0.0) - 0.019 / 5.0).abs() < 1e-15);
         assert!((slope(-1e-9) - slope(0.0)).abs() < 1e-15);
     }

@@ -136,11 +136,13 @@ impl Breakpoints {
     }
 
     /// The breakpoints, increasing.
+    #[inline]
     pub fn values(&self) -> &[f64] {
         &self.0.values
     }
 
     /// Whether `other` is this very set (not merely equal to it).
+    #[inline]
     pub fn is(&self, other: &Breakpoints) -> bool {
         Arc::ptr_eq(&self.0, &other.0)
     }
@@ -148,11 +150,12 @@ impl Breakpoints {
     /// The cell `[b_i, b_i+1]` of `x` (chosen from its value part; module docs) and the
     /// fraction `t = (x - b_i) / (b_i+1 - b_i)`: outside `0..=1` when extrapolating, the
     /// constant 0 or 1 where `extrapolation` clamps.
+    #[inline]
     pub fn locate<T: Scalar>(&self, extrapolation: Extrapolation, x: T) -> (usize, T) {
         let b = self.values();
         let last_cell = b.len() - 2;
         let xv = x.value();
-        let i = b[1..=last_cell].partition_point(|&p| p <= xv);
+        let i = cell_index(&b[1..=last_cell], xv);
         if xv < b[0] && !extrapolation.below() {
             (0, T::zero())
         } else if xv > b[last_cell + 1] && !extrapolation.above() {
@@ -161,6 +164,19 @@ impl Breakpoints {
             let (lo, hi) = (b[i], b[i + 1]);
             (i, (x - lo) / (hi - lo))
         }
+    }
+}
+
+/// How many of the `interior` breakpoints (increasing) are at or below `x`: the index
+/// of the cell of `x`. Counted for the short sets of aerodynamic tables (independent
+/// comparisons, no chain of dependent loads), searched by bisection for long ones; a NaN
+/// `x` counts none, so it falls in the first cell either way.
+#[inline]
+fn cell_index(interior: &[f64], x: f64) -> usize {
+    if interior.len() <= 16 {
+        interior.iter().map(|&p| usize::from(p <= x)).sum()
+    } else {
+        interior.partition_point(|&p| p <= x)
     }
 }
 
@@ -192,6 +208,7 @@ pub struct Dimension {
 
 impl Dimension {
     /// `x` placed in this dimension.
+    #[inline]
     pub fn locate<T: Scalar>(&self, x: T) -> Located<'_, T> {
         let (cell, fraction) = self.breakpoints.locate(self.extrapolation, x);
         Located {
@@ -217,6 +234,7 @@ pub struct Located<'a, T> {
 
 impl<T: Scalar> Located<'_, T> {
     /// The cell and fraction in `dimension`.
+    #[inline]
     pub fn on(&self, dimension: &Dimension) -> (usize, T) {
         if dimension.breakpoints.is(&self.dimension.breakpoints)
             && dimension.extrapolation == self.dimension.extrapolation
@@ -245,6 +263,7 @@ struct TableData {
 }
 
 /// `(1 - t) a + t b`: exactly `a` at `t = 0` and exactly `b` at `t = 1`.
+#[inline]
 fn lerp<T: Scalar>(a: T, b: T, t: T) -> T {
     (T::one() - t) * a + t * b
 }
@@ -331,11 +350,13 @@ impl Table {
     }
 
     /// The dimensions, in argument order.
+    #[inline]
     pub fn dimensions(&self) -> &[Dimension] {
         &self.0.dimensions
     }
 
     /// The values, the last dimension varying fastest.
+    #[inline]
     pub fn values(&self) -> &[f64] {
         &self.0.values
     }
@@ -367,6 +388,7 @@ impl Table {
 
     /// The value from each dimension's cell and fraction, `cell(k)` for dimension `k`:
     /// the nested linear interpolation, first dimension outermost.
+    #[inline]
     pub fn interpolate<T: Scalar>(&self, cell: impl Fn(usize) -> (usize, T)) -> T {
         let v = |offset: usize| T::cst(self.0.values[offset]);
         // One and two dimensions written out (the same operations as the recursion),
@@ -454,6 +476,28 @@ mod tests {
             assert_eq!(d(5.0), if e.above() { 0.5 } else { 0.0 }, "{e:?}");
             // At the end breakpoints, the slope of the cell inside, whatever the rule.
             assert_eq!((d(0.0), d(3.0)), (2.0, 0.5), "{e:?}");
+        }
+    }
+
+    #[test]
+    fn the_cell_is_the_count_of_breakpoints_at_or_below_for_short_and_long_sets() {
+        // Short sets are counted, long ones bisected: both must give the definition, on,
+        // just below, between and beyond the breakpoints, and a NaN in the first cell.
+        for n in [1, 2, 5, 16, 17, 40] {
+            let interior: Vec<f64> = (0..n).map(|k| 0.5 * (k * k) as f64 - 3.0).collect();
+            let mut xs: Vec<f64> = interior
+                .iter()
+                .flat_map(|&p| [p, p - 1e-9, p + 0.25])
+                .collect();
+            xs.extend([-1e9, 1e9, f64::NAN]);
+            for x in xs {
+                let at_or_below = interior.iter().filter(|&&p| p <= x).count();
+                assert_eq!(
+                    cell_index(&interior, x),
+                    at_or_below,
+                    "{n} breakpoints, {x}"
+                );
+            }
         }
     }
 
