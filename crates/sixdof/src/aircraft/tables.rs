@@ -214,8 +214,7 @@ impl Table1 {
     /// [`Table1::eval`] at an argument already placed among breakpoints.
     #[inline]
     pub fn eval_located<T: Scalar>(&self, x: &Located<'_, T>) -> T {
-        let at = x.on(&self.0.dimensions()[0]);
-        self.0.interpolate(|_| at)
+        self.0.eval_1d(x)
     }
 
     /// The same table on the pool's breakpoint sets.
@@ -360,9 +359,7 @@ impl Table2 {
     /// [`Table2::eval`] at arguments already placed among breakpoints.
     #[inline]
     pub fn eval_located<T: Scalar>(&self, row: &Located<'_, T>, column: &Located<'_, T>) -> T {
-        let d = self.0.dimensions();
-        let at = [row.on(&d[0]), column.on(&d[1])];
-        self.0.interpolate(|k| at[k])
+        self.0.eval_2d(row, column)
     }
 
     /// The same table on the pool's breakpoint sets.

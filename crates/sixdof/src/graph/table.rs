@@ -17,6 +17,7 @@
 //! [`BreakpointPool`] makes equal breakpoint sets one while a model is built.
 
 use std::collections::HashMap;
+use std::marker::PhantomData;
 use std::sync::Arc;
 
 use crate::scalar::Scalar;
@@ -212,12 +213,30 @@ impl Dimension {
     pub fn locate<T: Scalar>(&self, x: T) -> Located<'_, T> {
         let (cell, fraction) = self.breakpoints.locate(self.extrapolation, x);
         Located {
-            dimension: self,
+            placement: self.placement(),
+            dimension: PhantomData,
             x,
             cell,
             fraction,
         }
     }
+
+    #[inline]
+    fn placement(&self) -> Placement {
+        Placement {
+            set: Arc::as_ptr(&self.breakpoints.0) as usize,
+            extrapolation: self.extrapolation,
+        }
+    }
+}
+
+/// A breakpoint set by identity (its address, alive as long as a table or a [`Located`]
+/// borrows it) and an extrapolation rule: an argument placed with one placement serves
+/// every dimension that has the same.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Placement {
+    set: usize,
+    extrapolation: Extrapolation,
 }
 
 /// An argument placed in a table dimension: its cell and fraction, kept so that every
@@ -226,7 +245,9 @@ impl Dimension {
 /// never depends on which table's dimension the argument was placed in.
 #[derive(Debug, Clone, Copy)]
 pub struct Located<'a, T> {
-    dimension: &'a Dimension,
+    placement: Placement,
+    /// The dimension placed in is borrowed, so its breakpoint set outlives the placement.
+    dimension: PhantomData<&'a Dimension>,
     x: T,
     cell: usize,
     fraction: T,
@@ -236,11 +257,21 @@ impl<T: Scalar> Located<'_, T> {
     /// The cell and fraction in `dimension`.
     #[inline]
     pub fn on(&self, dimension: &Dimension) -> (usize, T) {
-        if dimension.breakpoints.is(&self.dimension.breakpoints)
-            && dimension.extrapolation == self.dimension.extrapolation
-        {
+        self.at(dimension.placement(), || dimension)
+    }
+
+    /// The cell and fraction in the dimension of `placement`, which `dimension` gives
+    /// should the argument have to be placed again.
+    #[inline]
+    fn at<'d>(
+        &self,
+        placement: Placement,
+        dimension: impl FnOnce() -> &'d Dimension,
+    ) -> (usize, T) {
+        if placement == self.placement {
             (self.cell, self.fraction)
         } else {
+            let dimension = dimension();
             dimension
                 .breakpoints
                 .locate(dimension.extrapolation, self.x)
@@ -252,7 +283,7 @@ impl<T: Scalar> Located<'_, T> {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table(Arc<TableData>);
 
-#[derive(Debug, PartialEq)]
+#[derive(Debug)]
 struct TableData {
     name: String,
     dimensions: Vec<Dimension>,
@@ -260,6 +291,39 @@ struct TableData {
     values: Vec<f64>,
     /// `strides[k]`: distance in `values` between neighbours along dimension `k`.
     strides: Vec<usize>,
+    /// The placements of the first two dimensions (the first twice in a one-dimensional
+    /// table) and `strides[0]`, held here for [`Table::eval_1d`] and [`Table::eval_2d`],
+    /// which then read nothing but this and the values.
+    head: [Placement; 2],
+    row_stride: usize,
+}
+
+impl PartialEq for TableData {
+    /// Equal names, breakpoints (by value), rules and values.
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name
+            && self.dimensions == other.dimensions
+            && self.values == other.values
+    }
+}
+
+impl TableData {
+    /// The table's data, its strides and placements computed.
+    fn new(name: String, dimensions: Vec<Dimension>, values: Vec<f64>) -> Self {
+        let mut strides = vec![1; dimensions.len()];
+        for k in (0..dimensions.len() - 1).rev() {
+            strides[k] = strides[k + 1] * dimensions[k + 1].breakpoints.values().len();
+        }
+        let head = [0, 1].map(|k| dimensions[k.min(dimensions.len() - 1)].placement());
+        Self {
+            name,
+            row_stride: strides[0],
+            dimensions,
+            values,
+            strides,
+            head,
+        }
+    }
 }
 
 /// `(1 - t) a + t b`: exactly `a` at `t = 0` and exactly `b` at `t = 1`.
@@ -299,16 +363,11 @@ impl Table {
                 value,
             });
         }
-        let mut strides = vec![1; dimensions.len()];
-        for k in (0..dimensions.len() - 1).rev() {
-            strides[k] = strides[k + 1] * dimensions[k + 1].breakpoints.values().len();
-        }
-        Ok(Self(Arc::new(TableData {
-            name: name.to_string(),
+        Ok(Self(Arc::new(TableData::new(
+            name.to_string(),
             dimensions,
             values,
-            strides,
-        })))
+        ))))
     }
 
     /// The same table on the pool's breakpoint sets (see [`BreakpointPool`]).
@@ -322,12 +381,11 @@ impl Table {
                 extrapolation: d.extrapolation,
             })
             .collect();
-        Self(Arc::new(TableData {
-            name: self.0.name.clone(),
+        Self(Arc::new(TableData::new(
+            self.0.name.clone(),
             dimensions,
-            values: self.0.values.clone(),
-            strides: self.0.strides.clone(),
-        }))
+            self.0.values.clone(),
+        )))
     }
 
     /// A 2-D table with its two dimensions exchanged.
@@ -336,12 +394,11 @@ impl Table {
         let values = (0..columns)
             .flat_map(|j| (0..rows).map(move |i| self.0.values[i * columns + j]))
             .collect();
-        Self(Arc::new(TableData {
-            name: self.0.name.clone(),
-            dimensions: vec![self.0.dimensions[1].clone(), self.0.dimensions[0].clone()],
+        Self(Arc::new(TableData::new(
+            self.0.name.clone(),
+            vec![self.0.dimensions[1].clone(), self.0.dimensions[0].clone()],
             values,
-            strides: vec![rows, 1],
-        }))
+        )))
     }
 
     /// The table's name.
@@ -407,6 +464,38 @@ impl Table {
             }
             _ => self.corner(&cell, 0, 0),
         }
+    }
+
+    /// A one-dimensional table's value at an argument placed in any dimension: the
+    /// interpolation of [`Table::interpolate`], placing `x` again only if it was placed
+    /// on another breakpoint set or rule. For the tables of aerodynamic models, whose
+    /// look-ups are many and small.
+    ///
+    /// # Panics
+    /// In debug builds, if the table has more than one dimension.
+    #[inline]
+    pub fn eval_1d<T: Scalar>(&self, x: &Located<'_, T>) -> T {
+        let d = &*self.0;
+        debug_assert_eq!(d.dimensions.len(), 1, "{}: dimensions", d.name);
+        let (i, t) = x.at(d.head[0], || &d.dimensions[0]);
+        lerp(T::cst(d.values[i]), T::cst(d.values[i + 1]), t)
+    }
+
+    /// [`Table::eval_1d`] for a two-dimensional table: the row argument, then the column.
+    ///
+    /// # Panics
+    /// In debug builds, if the table does not have two dimensions.
+    #[inline]
+    pub fn eval_2d<T: Scalar>(&self, row: &Located<'_, T>, column: &Located<'_, T>) -> T {
+        let d = &*self.0;
+        debug_assert_eq!(d.dimensions.len(), 2, "{}: dimensions", d.name);
+        let (i, tr) = row.at(d.head[0], || &d.dimensions[0]);
+        let (j, tc) = column.at(d.head[1], || &d.dimensions[1]);
+        let v = |offset: usize| T::cst(d.values[offset]);
+        let n = d.row_stride;
+        let low = lerp(v(i * n + j), v(i * n + j + 1), tc);
+        let high = lerp(v((i + 1) * n + j), v((i + 1) * n + j + 1), tc);
+        lerp(low, high, tr)
     }
 
     fn corner<T: Scalar>(&self, cell: &impl Fn(usize) -> (usize, T), k: usize, offset: usize) -> T {
@@ -576,6 +665,49 @@ mod tests {
             };
             assert_eq!(two.interpolate(at), two.corner(&at, 0, 0));
         }
+    }
+
+    #[test]
+    fn the_one_and_two_dimensional_look_ups_are_eval_wherever_the_argument_was_placed() {
+        let one = table1(Extrapolation::Min);
+        let e = Extrapolation::Both;
+        let two = Table::new(
+            "t2",
+            vec![
+                dim(&axis("r", &[0.0, 1.0, 2.0]), e),
+                dim(&axis("c", &[0.0, 2.0]), e),
+            ],
+            vec![0.0, 2.0, 10.0, 14.0, 20.0, 26.0],
+        )
+        .unwrap();
+        // Equal breakpoints in another set, or the same set with another rule: placed again.
+        let elsewhere = dim(&axis("x", &[0.0, 1.0, 3.0]), Extrapolation::Min);
+        let other_rule = dim(&one.dimensions()[0].breakpoints, Extrapolation::Both);
+        for x in [-0.5, 0.3, 1.0, 2.2, 4.0] {
+            let here = one.dimensions()[0].locate(x);
+            for at in [here, elsewhere.locate(x), other_rule.locate(x)] {
+                assert_eq!(one.eval_1d(&at), one.eval(&[x]), "at {x}");
+            }
+            let (r, c) = (x, 0.7 * x);
+            let d = two.dimensions();
+            assert_eq!(
+                two.eval_2d(&d[0].locate(r), &d[1].locate(c)),
+                two.eval(&[r, c])
+            );
+            // Each argument placed in the other's dimension.
+            assert_eq!(
+                two.eval_2d(&d[1].locate(r), &d[0].locate(c)),
+                two.eval(&[r, c])
+            );
+        }
+        // The derivative is the same one as well.
+        let d = two.dimensions();
+        let (r, c) = (Dual64::new(1.25, 1.0), Dual64::from(0.5));
+        let fast = two.eval_2d(&d[0].locate(r), &d[1].locate(c));
+        assert_eq!((fast.re, fast.eps), {
+            let y = two.eval(&[r, c]);
+            (y.re, y.eps)
+        });
     }
 
     #[test]
