@@ -200,19 +200,16 @@ impl Table1 {
     /// The value at `x`: linear inside a cell, linear extrapolation from the end cells.
     /// The derivative carried by a dual `x` is one-sided at breakpoints
     /// ([`crate::graph::table`]).
-    #[inline]
     pub fn eval<T: Scalar>(&self, x: T) -> T {
         self.eval_located(&self.locate(x))
     }
 
     /// `x` placed among the breakpoints, for this and other tables on them.
-    #[inline]
     pub fn locate<T: Scalar>(&self, x: T) -> Located<'_, T> {
         self.0.dimensions()[0].locate(x)
     }
 
     /// [`Table1::eval`] at an argument already placed among breakpoints.
-    #[inline]
     pub fn eval_located<T: Scalar>(&self, x: &Located<'_, T>) -> T {
         self.0.eval_1d(x)
     }
@@ -337,27 +334,23 @@ impl Table2 {
     /// The value at `(row, column)`: bilinear inside a cell, linear extrapolation from
     /// the end cells along each axis. Derivatives are one-sided at breakpoints
     /// ([`crate::graph::table`]).
-    #[inline]
     pub fn eval<T: Scalar>(&self, row: T, column: T) -> T {
         self.eval_located(&self.locate_row(row), &self.locate_column(column))
     }
 
     /// A row argument placed among the row breakpoints, for this and other tables on
     /// them.
-    #[inline]
     pub fn locate_row<T: Scalar>(&self, row: T) -> Located<'_, T> {
         self.0.dimensions()[0].locate(row)
     }
 
     /// A column argument placed among the column breakpoints, for this and other tables
     /// on them.
-    #[inline]
     pub fn locate_column<T: Scalar>(&self, column: T) -> Located<'_, T> {
         self.0.dimensions()[1].locate(column)
     }
 
     /// [`Table2::eval`] at arguments already placed among breakpoints.
-    #[inline]
     pub fn eval_located<T: Scalar>(&self, row: &Located<'_, T>, column: &Located<'_, T>) -> T {
         self.0.eval_2d(row, column)
     }

@@ -151,7 +151,6 @@ impl Breakpoints {
     /// The cell `[b_i, b_i+1]` of `x` (chosen from its value part; module docs) and the
     /// fraction `t = (x - b_i) / (b_i+1 - b_i)`: outside `0..=1` when extrapolating, the
     /// constant 0 or 1 where `extrapolation` clamps.
-    #[inline]
     pub fn locate<T: Scalar>(&self, extrapolation: Extrapolation, x: T) -> (usize, T) {
         let b = self.values();
         let last_cell = b.len() - 2;
@@ -445,7 +444,6 @@ impl Table {
 
     /// The value from each dimension's cell and fraction, `cell(k)` for dimension `k`:
     /// the nested linear interpolation, first dimension outermost.
-    #[inline]
     pub fn interpolate<T: Scalar>(&self, cell: impl Fn(usize) -> (usize, T)) -> T {
         let v = |offset: usize| T::cst(self.0.values[offset]);
         // One and two dimensions written out (the same operations as the recursion),
@@ -473,7 +471,6 @@ impl Table {
     ///
     /// # Panics
     /// In debug builds, if the table has more than one dimension.
-    #[inline]
     pub fn eval_1d<T: Scalar>(&self, x: &Located<'_, T>) -> T {
         let d = &*self.0;
         debug_assert_eq!(d.dimensions.len(), 1, "{}: dimensions", d.name);
@@ -485,7 +482,6 @@ impl Table {
     ///
     /// # Panics
     /// In debug builds, if the table does not have two dimensions.
-    #[inline]
     pub fn eval_2d<T: Scalar>(&self, row: &Located<'_, T>, column: &Located<'_, T>) -> T {
         let d = &*self.0;
         debug_assert_eq!(d.dimensions.len(), 2, "{}: dimensions", d.name);
