@@ -8,10 +8,13 @@
 //!
 //! - [`Aircraft`]: mass properties, geometry and force models, loaded from a TOML file
 //!   ([`aircraft::file`]) or built in ([`aircraft::builtin`]); every file is read
-//!   through [`io::read_capped`], with a size cap.
+//!   through [`io::read_capped`], with a size cap. It declares its controls
+//!   ([`aircraft::ControlSet`]: name, unit, limits, role) and its models their internal
+//!   states ([`aircraft::InternalState`]); a force model of one's own implements
+//!   [`aircraft::ForceModel`] and flies as an [`aircraft::CustomModel`].
 //! - [`State`] and [`Controls`]: the 12 rigid-body states `u v w p q r phi theta psi
 //!   north east altitude` (plus any internal states of the force models) and the
-//!   controls `elevator aileron rudder throttle`.
+//!   controls `elevator aileron rudder throttle` with a role, then the further ones.
 //! - [`eom::rhs`]: `x' = f(t, x, u, world)`, written once for any [`Scalar`] so that
 //!   dual numbers give exact Jacobians from the same code; [`eom::state_derivative`] is
 //!   it in still air.
@@ -20,8 +23,9 @@
 //!   relative to the air mass, which the force models see, computed in one place.
 //! - [`simulate`]: time simulation (RK4 or Dormand-Prince 5(4)) with quaternion attitude
 //!   and control inputs (step, doublet, pulse, ramp, sine, table).
-//! - [`trim`]: every steady condition (wings level, turn, pull-up, roll) solved at once;
-//!   a trim that cannot be met names the limit.
+//! - [`trim`]: every steady condition (wings level, turn, pull-up, roll) solved at once,
+//!   each internal state its own unknown, further controls held at their settings; a
+//!   trim that cannot be met names the limit ([`trim::limits`]).
 //! - [`lti`]: the linear state-space model [`lti::LinearModel`] and the eigen-solver
 //!   ([`lti::eigen()`], [`lti::eigenvalues`]) that the modules below share; it depends on
 //!   none of them.

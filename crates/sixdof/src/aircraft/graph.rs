@@ -14,12 +14,13 @@
 //! throttle                 0..1         wing_area m^2, span m, chord m (geometry)
 //! ```
 //!
-//! and any other input is a parameter given a value by name. `alpha_dot` must enter
+//! and any other input is a parameter given a value by name, or a further control of the
+//! aircraft ([`GraphAerodynamics::with_controls`]). `alpha_dot` must enter
 //! every output affinely (checked symbolically when the model is made): the loads are
 //! then `F = F(alpha' = 0) + (F(alpha' = 1) - F(alpha' = 0)) alpha'`, which the equations
 //! of motion solve for `alpha'` exactly.
 
-use super::{DataRange, FlightState, ForceModel, Geometry, Loads};
+use super::{ControlSet, DataRange, FlightState, ForceModel, Geometry, Loads};
 use crate::graph::{Graph, GraphError};
 use crate::scalar::Scalar;
 use crate::state::Controls;
@@ -102,6 +103,8 @@ const FLIGHT_INPUTS: [(&str, Flight); 22] = [
 enum Source {
     Flight(Flight),
     Parameter(f64),
+    /// A control without a role, by its slot in [`Controls`].
+    Control(usize),
 }
 
 /// Why a graph cannot be a force model.
@@ -159,6 +162,18 @@ impl GraphAerodynamics {
         parameters: &[(&str, f64)],
         data_range: DataRange,
     ) -> Result<Self, GraphAerodynamicsError> {
+        Self::with_controls(graph, outputs, parameters, data_range, None)
+    }
+
+    /// [`GraphAerodynamics::new`] for an aircraft with further controls: an input named
+    /// after one of the controls without a role in `controls` (flaps) reads its position.
+    pub fn with_controls(
+        graph: Graph,
+        outputs: GraphOutputs,
+        parameters: &[(&str, f64)],
+        data_range: DataRange,
+        controls: Option<&ControlSet>,
+    ) -> Result<Self, GraphAerodynamicsError> {
         let parameter_error = |name: &str, reason: String| GraphAerodynamicsError::Parameter {
             name: name.to_string(),
             reason,
@@ -191,6 +206,11 @@ impl GraphAerodynamics {
                     Ok(Source::Flight(*f))
                 } else if let Some((_, v)) = parameters.iter().find(|(n, _)| n == name) {
                     Ok(Source::Parameter(*v))
+                } else if let Some(def) = controls
+                    .and_then(|c| c.get(name).ok())
+                    .filter(|d| d.role.is_none())
+                {
+                    Ok(Source::Control(def.slot()))
                 } else {
                     Err(GraphAerodynamicsError::UnknownInput { name: name.clone() })
                 }
@@ -259,7 +279,7 @@ impl GraphAerodynamics {
             .zip(&self.sources)
             .filter_map(|(name, s)| match s {
                 Source::Parameter(v) => Some((name.as_str(), *v)),
-                Source::Flight(_) => None,
+                Source::Flight(_) | Source::Control(_) => None,
             })
     }
 
@@ -299,6 +319,7 @@ impl GraphAerodynamics {
         for (value, source) in values.iter_mut().zip(&self.sources) {
             *value = match source {
                 Source::Parameter(v) => T::cst(*v),
+                Source::Control(slot) => controls.slot(*slot),
                 Source::Flight(f) => match f {
                     Flight::Alpha => flight.alpha,
                     Flight::Beta => flight.beta,

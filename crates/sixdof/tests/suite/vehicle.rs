@@ -259,3 +259,46 @@ fn a_user_model_linearizes_exactly_through_the_object_safe_path() {
     assert!((full.a[(spool, spool)] + 1.0 / TAU_SPOOL).abs() < 1e-12);
     assert!((full.a[(filtered, filtered)] + 1.0 / TAU_FILTER).abs() < 1e-12);
 }
+
+#[test]
+fn a_function_graph_reads_a_further_control_by_name() {
+    use sixdof::aircraft::graph::{GraphAerodynamics, GraphOutputs};
+    use sixdof::aircraft::{Aerodynamics, DataRange};
+    use sixdof::graph::{Expr, GraphBuilder};
+    let v = Expr::var;
+    let mut g = GraphBuilder::new();
+    g.input("alpha")
+        .input("flaps")
+        .define("CX", 0.0.into())
+        .define("CY", 0.0.into())
+        .define("CZ", -(v("alpha") * 4.44.into() + v("flaps") * 0.9.into()))
+        .define("Cl", 0.0.into())
+        .define("Cm", v("flaps") * (-0.15).into())
+        .define("Cn", 0.0.into());
+    let range = DataRange {
+        alpha: [-0.2, 0.3],
+        beta: [-0.3, 0.3],
+        mach: [0.0, 0.9],
+        alpha_extrapolation: 0.0,
+    };
+    let navion = navion_with_flaps();
+    let graph = || g.compile().unwrap();
+    // Without the aircraft's controls, `flaps` is no input the model knows.
+    assert!(GraphAerodynamics::new(graph(), GraphOutputs::BodyCoefficients, &[], range).is_err());
+    let model = GraphAerodynamics::with_controls(
+        graph(),
+        GraphOutputs::BodyCoefficients,
+        &[],
+        range,
+        Some(&navion.controls),
+    )
+    .unwrap();
+    let flight = sixdof::eom::flight_state(&navion, &[50.0, 0.0, 0.0], &[0.0; 3], 0.0);
+    let mut controls = Controls::new(0.0, 0.0, 0.0, 0.5);
+    controls.other[0] = 0.2;
+    let loads = Aerodynamics::Graph(model).loads(&navion.geometry, &flight, &controls, &[]);
+    let qs = flight.dynamic_pressure * navion.geometry.wing_area;
+    assert!((loads.force[2] - qs * -0.9 * 0.2).abs() < 1e-9 * qs);
+    let qsc = qs * navion.geometry.chord;
+    assert!((loads.moment[1] - qsc * -0.15 * 0.2).abs() < 1e-9 * qsc);
+}
