@@ -693,6 +693,23 @@ impl Aircraft {
         out
     }
 
+    /// How many of the internal-state slots the aerodynamics and the propulsion use: their
+    /// counts, cut to the room there is (an aircraft with more is refused by
+    /// [`Aircraft::check_shape`] before it flies).
+    fn internal_split(&self) -> (usize, usize) {
+        let n_aero = self
+            .aerodynamics
+            .internal_states()
+            .len()
+            .min(MAX_INTERNAL_STATES);
+        let n_prop = self
+            .propulsion
+            .internal_states()
+            .len()
+            .min(MAX_INTERNAL_STATES - n_aero);
+        (n_aero, n_prop)
+    }
+
     /// Why this aircraft cannot be flown, if it cannot: more internal states than a
     /// state has room for.
     pub fn check_shape(&self) -> Result<(), String> {
@@ -713,8 +730,9 @@ impl Aircraft {
         controls: &Controls<T>,
         internal: &[T; MAX_INTERNAL_STATES],
     ) -> Loads<T> {
-        let n_aero = self.aerodynamics.internal_states().len();
+        let (n_aero, n_prop) = self.internal_split();
         let (aero_internal, prop_internal) = internal.split_at(n_aero);
+        let prop_internal = &prop_internal[..n_prop];
         self.aerodynamics
             .loads(&self.geometry, flight, controls, aero_internal)
             .add(
@@ -732,8 +750,7 @@ impl Aircraft {
         internal: &[T; MAX_INTERNAL_STATES],
     ) -> [T; MAX_INTERNAL_STATES] {
         let mut out = [T::zero(); MAX_INTERNAL_STATES];
-        let n_aero = self.aerodynamics.internal_states().len();
-        let n_prop = self.propulsion.internal_states().len();
+        let (n_aero, n_prop) = self.internal_split();
         let (aero_internal, prop_internal) = internal.split_at(n_aero);
         let (aero_out, prop_out) = out.split_at_mut(n_aero);
         self.aerodynamics.internal_derivatives(
@@ -764,8 +781,7 @@ impl Aircraft {
     ) -> ([T; MAX_INTERNAL_STATES], [bool; MAX_INTERNAL_STATES]) {
         let mut out = *internal;
         let mut known = [false; MAX_INTERNAL_STATES];
-        let n_aero = self.aerodynamics.internal_states().len();
-        let n_prop = self.propulsion.internal_states().len();
+        let (n_aero, n_prop) = self.internal_split();
         let (aero_out, prop_out) = out.split_at_mut(n_aero);
         if self
             .aerodynamics

@@ -414,6 +414,7 @@ pub fn simulate_in(
     options: &Options,
     ground: Option<f64>,
 ) -> Result<TimeHistory, SimulationError> {
+    aircraft.check_shape().map_err(SimulationError::Options)?;
     if !(options.dt > 0.0 && options.dt.is_finite()) {
         return Err(SimulationError::Options(format!(
             "the time step must be positive, got {} s",

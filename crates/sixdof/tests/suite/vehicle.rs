@@ -302,3 +302,50 @@ fn a_function_graph_reads_a_further_control_by_name() {
     let qsc = qs * navion.geometry.chord;
     assert!((loads.moment[1] - qsc * -0.15 * 0.2).abs() < 1e-9 * qsc);
 }
+
+/// A model declaring more internal states than a state has room for.
+#[derive(Debug)]
+struct TooManyStates;
+
+impl ForceModel for TooManyStates {
+    fn internal_states(&self) -> &[InternalState] {
+        static STATES: [InternalState; 9] = [const { InternalState::new("x", "1", 0.0) }; 9];
+        &STATES
+    }
+
+    fn loads<T: Scalar>(
+        &self,
+        _geometry: &Geometry,
+        _flight: &FlightState<T>,
+        _controls: &Controls<T>,
+        _internal: &[T],
+    ) -> Loads<T> {
+        Loads::zero()
+    }
+}
+
+#[test]
+fn more_internal_states_than_there_is_room_for_are_refused_not_a_panic() {
+    let a = Aircraft {
+        propulsion: Propulsion::Custom(CustomModel::generic(TooManyStates)),
+        ..builtin::get("navion").unwrap()
+    };
+    let message = trim(&a, &level(&a)).unwrap_err().to_string();
+    assert!(
+        message.contains("9 internal states; at most 8"),
+        "{message}"
+    );
+    let x = State {
+        u: 50.0,
+        altitude: 1000.0,
+        ..State::zero()
+    };
+    let options = Options {
+        duration: 1.0,
+        dt: 0.01,
+        method: Method::Rk4,
+        inputs: vec![],
+    };
+    let error = simulate(&a, &x, &Controls::zero(), &options).unwrap_err();
+    assert!(error.to_string().contains("at most 8"), "{error}");
+}
