@@ -8,7 +8,7 @@ use crate::linearize::{
 };
 use crate::modes::approximations::{approximations, Approximation};
 use crate::modes::handling::{evaluate, n_per_alpha, AircraftClass, Category, HandlingQualities};
-use crate::modes::{analyze, analyze_model, ModalAnalysis, Mode};
+use crate::modes::{analyze, analyze_model, ModalAnalysis, Mode, ModesError};
 use crate::trim::TrimPoint;
 
 /// How to rate the handling qualities.
@@ -29,6 +29,51 @@ impl Default for AnalysisOptions {
     }
 }
 
+/// What an analysis could not do, and why; `Display` gives it in words.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum AnalysisNote {
+    /// The modes could not be found.
+    NoModes(ModesError),
+    /// The modes of one model could not be found.
+    NoModelModes {
+        /// The model's name.
+        model: String,
+        /// Why.
+        error: ModesError,
+    },
+    /// The aircraft has no MIL-F-8785C class and none was given.
+    NoClass {
+        /// The aircraft's name.
+        aircraft: String,
+    },
+    /// No handling-quality criterion could be rated: the handling evaluation's notes.
+    NothingRated(Vec<String>),
+}
+
+impl std::fmt::Display for AnalysisNote {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            AnalysisNote::NoModes(e) => write!(f, "no modes: {e}"),
+            AnalysisNote::NoModelModes { model, error } => {
+                write!(f, "no modes of the {model} model: {error}")
+            }
+            AnalysisNote::NoClass { aircraft } => write!(
+                f,
+                "no handling-quality levels: the aircraft '{aircraft}' has no MIL-F-8785C class \
+                 (give one)"
+            ),
+            AnalysisNote::NothingRated(reasons) => write!(
+                f,
+                "no handling-quality levels: no criterion could be rated ({})",
+                reasons.join("; ")
+            ),
+        }
+    }
+}
+
+serialize_as_text!(AnalysisNote);
+
 /// A trim point, its linear models and what they say.
 #[derive(Debug, Clone)]
 pub struct PointAnalysis {
@@ -43,7 +88,7 @@ pub struct PointAnalysis {
     /// MIL-F-8785C levels, where the aircraft's class is known.
     pub handling: Option<HandlingQualities>,
     /// What could not be done, and why.
-    pub notes: Vec<String>,
+    pub notes: Vec<AnalysisNote>,
 }
 
 impl PointAnalysis {
@@ -79,7 +124,7 @@ pub fn analyze_point(
     let modes = match analyze(&linearization) {
         Ok(modes) => modes,
         Err(e) => {
-            notes.push(format!("no modes: {e}"));
+            notes.push(AnalysisNote::NoModes(e));
             Vec::new()
         }
     };
@@ -98,10 +143,9 @@ pub fn analyze_point(
             let hq = evaluate(&decoupled, n_per_alpha(d), class, options.category);
             analysis.handling = rated(hq, &mut analysis.notes);
         }
-        None => analysis.notes.push(format!(
-            "no handling-quality levels: the aircraft '{}' has no MIL-F-8785C class (give one)",
-            aircraft.name
-        )),
+        None => analysis.notes.push(AnalysisNote::NoClass {
+            aircraft: aircraft.name.clone(),
+        }),
     }
     analysis
 }
@@ -109,14 +153,11 @@ pub fn analyze_point(
 /// The handling qualities if at least one criterion was rated; otherwise `None` and a
 /// note with the reasons (no modes, values that are not finite), never a Level 1 of
 /// nothing.
-fn rated(hq: HandlingQualities, notes: &mut Vec<String>) -> Option<HandlingQualities> {
+fn rated(hq: HandlingQualities, notes: &mut Vec<AnalysisNote>) -> Option<HandlingQualities> {
     if hq.rated() {
         return Some(hq);
     }
-    notes.push(format!(
-        "no handling-quality levels: no criterion could be rated ({})",
-        hq.notes.join("; ")
-    ));
+    notes.push(AnalysisNote::NothingRated(hq.notes));
     None
 }
 
@@ -135,7 +176,7 @@ pub struct EnvelopePoint {
     /// MIL-F-8785C levels, where the aircraft's class is known.
     pub handling: Option<HandlingQualities>,
     /// What could not be done, and why.
-    pub notes: Vec<String>,
+    pub notes: Vec<AnalysisNote>,
 }
 
 impl EnvelopePoint {
@@ -163,7 +204,10 @@ pub fn analyze_envelope_point(
         .filter_map(|m| match analyze_model(m, r.u0, r.g) {
             Ok(a) => Some(a),
             Err(e) => {
-                notes.push(format!("no modes of the {} model: {e}", m.name));
+                notes.push(AnalysisNote::NoModelModes {
+                    model: m.name.clone(),
+                    error: e,
+                });
                 None
             }
         })

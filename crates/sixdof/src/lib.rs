@@ -44,6 +44,21 @@
 //! assert_eq!(xdot.altitude, 0.0);
 //! ```
 
+/// Serialises each type as its `Display` text (with the `serde` feature): notes and
+/// warnings are sentences in the JSON, the same words the program prints.
+macro_rules! serialize_as_text {
+    ($($t:ty),* $(,)?) => {
+        $(
+            #[cfg(feature = "serde")]
+            impl serde::Serialize for $t {
+                fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                    s.collect_str(self)
+                }
+            }
+        )*
+    };
+}
+
 pub mod aircraft;
 pub mod analysis;
 pub mod atmosphere;

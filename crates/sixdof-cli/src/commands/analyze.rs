@@ -7,8 +7,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use clap::Args;
 use serde_json::{json, Map, Value};
-use sixdof::analysis::{analyze_point, AnalysisOptions};
-use sixdof::linearize::{DimensionalDerivatives, SmallDisturbanceModels};
+use sixdof::analysis::{analyze_point, AnalysisNote, AnalysisOptions};
+use sixdof::linearize::{CouplingWarning, DimensionalDerivatives, SmallDisturbanceModels};
 use sixdof::lti::LinearModel;
 use sixdof::modes::approximations::{approximations, Approximation};
 use sixdof::modes::handling::{evaluate, n_per_alpha, HandlingQualities};
@@ -74,8 +74,9 @@ pub struct Report {
     /// MIL-F-8785C levels, where the class is known.
     pub handling: Option<HandlingQualities>,
     /// Where the decoupled models do not hold.
-    pub warnings: Vec<String>,
-    /// What could not be done, and why.
+    pub warnings: Vec<CouplingWarning>,
+    /// What could not be done, and why, in words (a derivatives file's notes name the
+    /// program's options).
     pub notes: Vec<String>,
 }
 
@@ -94,7 +95,7 @@ impl Report {
             approximations: analysis.approximations,
             handling: analysis.handling,
             warnings: lin.coupling.warnings,
-            notes: analysis.notes,
+            notes: analysis.notes.iter().map(ToString::to_string).collect(),
             source: Source::Aircraft(Box::new(aircraft), Box::new(point)),
         }
     }
@@ -104,7 +105,7 @@ impl Report {
         let models = SmallDisturbanceModels::assemble(&d);
         let mut notes = Vec::new();
         let modes = analyze_small_disturbance(&models, &d).unwrap_or_else(|e| {
-            notes.push(format!("no modes: {e}"));
+            notes.push(AnalysisNote::NoModes(e).to_string());
             Vec::new()
         });
         let decoupled: Vec<Mode> = modes

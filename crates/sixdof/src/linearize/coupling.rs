@@ -39,8 +39,69 @@ pub struct CouplingAudit {
     /// Lateral model eigenvalues against the full model's.
     pub lateral_shifts: Vec<EigenvalueShift>,
     /// Why decoupling does not hold here, if it does not.
-    pub warnings: Vec<String>,
+    pub warnings: Vec<CouplingWarning>,
 }
+
+/// Why the decoupled longitudinal and lateral models do not hold at a trim; `Display`
+/// gives it in words.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum CouplingWarning {
+    /// The trim is not wings-level: the steady rates and bank couple the two motions.
+    NotWingsLevel {
+        /// The condition trimmed.
+        condition: Condition,
+    },
+    /// The trim sideslips, where the decoupled models assume `beta0 = 0`.
+    Sideslip {
+        /// The trim sideslip angle, rad.
+        beta: f64,
+    },
+    /// A rotor's angular momentum couples pitch and yaw through its gyroscopic moment.
+    Gyroscopic {
+        /// The magnitude of the rotor's angular momentum, kg m^2/s.
+        momentum: f64,
+        /// The largest longitudinal-lateral cross term of the full model's `A`.
+        cross: f64,
+    },
+    /// The aircraft is not symmetric about its x-z plane at this trim.
+    Asymmetric {
+        /// The largest longitudinal-lateral cross term of the full model's `A`.
+        cross: f64,
+        /// The largest entry of the full model's `A`.
+        scale: f64,
+    },
+}
+
+impl std::fmt::Display for CouplingWarning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CouplingWarning::NotWingsLevel { condition } => write!(
+                f,
+                "the trim is a steady {}, not wings-level flight: longitudinal and lateral motion couple \
+                 through the steady rates and bank, and the decoupled models leave that out",
+                condition.kind().replace('_', "-")
+            ),
+            CouplingWarning::Sideslip { beta } => write!(
+                f,
+                "the trim sideslips ({:.2} deg): the decoupled models assume beta0 = 0",
+                beta.to_degrees()
+            ),
+            CouplingWarning::Gyroscopic { momentum, cross } => write!(
+                f,
+                "the rotor's angular momentum ({momentum:.1} kg m^2/s) couples pitch and yaw through its \
+                 gyroscopic moment: cross terms up to {cross:.3e}, which the decoupled models leave out"
+            ),
+            CouplingWarning::Asymmetric { cross, scale } => write!(
+                f,
+                "the full model's longitudinal-lateral cross terms reach {cross:.3e} (largest A entry \
+                 {scale:.3e}): the aircraft is not symmetric about its x-z plane at this trim"
+            ),
+        }
+    }
+}
+
+serialize_as_text!(CouplingWarning);
 
 fn largest(full: &LinearModel, rows: &[&str], columns: &[&str], b: bool) -> f64 {
     let mut m = 0.0f64;
@@ -133,31 +194,20 @@ impl CouplingAudit {
         let mut warnings = Vec::new();
         let condition = point.spec.condition;
         if !matches!(condition, Condition::WingsLevel { .. }) {
-            warnings.push(format!(
-                "the trim is a steady {}, not wings-level flight: longitudinal and lateral motion couple \
-                 through the steady rates and bank, and the decoupled models leave that out",
-                condition.kind().replace('_', "-")
-            ));
+            warnings.push(CouplingWarning::NotWingsLevel { condition });
         }
         if point.outputs.beta.abs() > 1e-6 {
-            warnings.push(format!(
-                "the trim sideslips ({:.2} deg): the decoupled models assume beta0 = 0",
-                point.outputs.beta.to_degrees()
-            ));
+            warnings.push(CouplingWarning::Sideslip {
+                beta: point.outputs.beta,
+            });
         }
         let scale = full.a.abs().max().max(f64::MIN_POSITIVE);
         let cross = a_lon_lat.max(a_lat_lon);
         let h = rotor_momentum.iter().map(|x| x * x).sum::<f64>().sqrt();
         if warnings.is_empty() && cross > 1e-9 * scale && h > 0.0 {
-            warnings.push(format!(
-                "the rotor's angular momentum ({h:.1} kg m^2/s) couples pitch and yaw through its \
-                 gyroscopic moment: cross terms up to {cross:.3e}, which the decoupled models leave out"
-            ));
+            warnings.push(CouplingWarning::Gyroscopic { momentum: h, cross });
         } else if warnings.is_empty() && cross > 1e-9 * scale {
-            warnings.push(format!(
-                "the full model's longitudinal-lateral cross terms reach {cross:.3e} (largest A entry \
-                 {scale:.3e}): the aircraft is not symmetric about its x-z plane at this trim"
-            ));
+            warnings.push(CouplingWarning::Asymmetric { cross, scale });
         }
         Self {
             a_longitudinal_from_lateral: a_lon_lat,

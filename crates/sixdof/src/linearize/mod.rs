@@ -32,7 +32,7 @@ use crate::scalar::Scalar;
 use crate::state::{Controls, State, RIGID_BODY_STATES, STATE_NAMES, STATE_UNITS};
 use crate::trim::TrimPoint;
 
-pub use coupling::CouplingAudit;
+pub use coupling::{CouplingAudit, CouplingWarning};
 pub use ledger::DimensionalDerivatives;
 pub use small_disturbance::{Comparison, SmallDisturbanceModels};
 

@@ -19,9 +19,11 @@ use crate::aircraft::Aircraft;
 use crate::linearize::{state_in_stability_axes, Axes};
 use crate::lti::LinearModel;
 use crate::simulate::stiffness::fastest_rate;
-use crate::simulate::{clipped_controls, simulate_with_ground, Input, Method, Options, Sample};
+use crate::simulate::{
+    clipped_controls, simulate_with_ground, Clip, Input, Method, Options, Sample, SimulationWarning,
+};
 use crate::state::{Controls, CONTROL_NAMES};
-use crate::trim::TrimPoint;
+use crate::trim::{Condition, TrimPoint};
 
 pub use crate::simulate::stiffness::RK4_STABILITY_LIMIT;
 
@@ -52,11 +54,45 @@ pub struct ResponseComparison {
     /// The difference of each state, in the model's order.
     pub differences: Vec<StateDifference>,
     /// What the user should know: a control held at its limit, an instantaneous trim.
-    pub notes: Vec<String>,
+    pub notes: Vec<ResponseNote>,
     /// Where the simulation with the input left the aerodynamic data (the first time
     /// for each of alpha, beta and Mach): from there on it is extrapolation.
-    pub warnings: Vec<String>,
+    pub warnings: Vec<SimulationWarning>,
 }
+
+/// What the user should know about a response comparison; `Display` gives it in words.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum ResponseNote {
+    /// The trim holds at one instant only (a pull-up or a steady roll): the reference run
+    /// leaves it, and the linear model holds only near that instant.
+    Instantaneous {
+        /// The condition trimmed.
+        condition: Condition,
+    },
+    /// An input drove a control past a limit: the simulation holds it there, the linear
+    /// model does not.
+    HeldAtLimit(Clip),
+}
+
+impl std::fmt::Display for ResponseNote {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ResponseNote::Instantaneous { condition } => write!(
+                f,
+                "the trim is a {} at one instant only: the reference run without the input \
+                 leaves it, and the linear model holds only near that instant",
+                condition.kind().replace('_', "-")
+            ),
+            ResponseNote::HeldAtLimit(clip) => write!(
+                f,
+                "{clip}: the simulation holds it at the limit, the linear model does not"
+            ),
+        }
+    }
+}
+
+serialize_as_text!(ResponseNote);
 
 impl ResponseComparison {
     /// The difference of one state, by name.
@@ -99,21 +135,16 @@ pub fn compare_responses(
     let differences = differences(&linear, &nonlinear);
     let mut notes = Vec::new();
     if point.spec.condition.is_instantaneous() {
-        notes.push(format!(
-            "the trim is a {} at one instant only: the reference run without the input leaves \
-             it, and the linear model holds only near that instant",
-            point.spec.condition.kind().replace('_', "-")
-        ));
+        notes.push(ResponseNote::Instantaneous {
+            condition: point.spec.condition,
+        });
     }
-    notes.extend(clamped_controls(aircraft, point, inputs, &linear.time));
-    let clips: Vec<String> = clipped_controls(aircraft, &point.controls, inputs, &linear.time)
-        .iter()
-        .map(ToString::to_string)
-        .collect();
+    let clips = clipped_controls(aircraft, &point.controls, inputs, &linear.time);
     let warnings = warnings
         .into_iter()
-        .filter(|w| !clips.contains(w))
+        .filter(|w| !matches!(w, SimulationWarning::Clipped(clip) if clips.contains(clip)))
         .collect();
+    notes.extend(clips.into_iter().map(ResponseNote::HeldAtLimit));
     Ok(ResponseComparison {
         warnings,
         linear,
@@ -193,7 +224,7 @@ impl Stop {
 
 /// A nonlinear run: the model's quantities at each sample (`[sample][state]`, absolute
 /// values), the controls applied and the simulation's warnings.
-type Run = (Vec<Vec<f64>>, Vec<Controls<f64>>, Vec<String>);
+type Run = (Vec<Vec<f64>>, Vec<Controls<f64>>, Vec<SimulationWarning>);
 
 /// Everything the nonlinear runs of one trim point and model share, and the reference
 /// run without input.
@@ -339,7 +370,7 @@ impl<'a> Setup<'a> {
     fn forced_with_warnings(
         &self,
         inputs: &[Input],
-    ) -> Result<Result<(TimeSeries, Vec<String>), Stop>, ResponseError> {
+    ) -> Result<Result<(TimeSeries, Vec<SimulationWarning>), Stop>, ResponseError> {
         let (values, controls, warnings) = match self.run(inputs, "with the input")? {
             Ok(run) => run,
             Err(stop) => return Ok(Err(stop)),
@@ -412,21 +443,6 @@ fn differences(linear: &TimeSeries, nonlinear: &TimeSeries) -> Vec<StateDifferen
                 peak,
                 relative: (peak > 0.0).then(|| largest / peak),
             }
-        })
-        .collect()
-}
-
-/// Notes on controls the simulation held at a limit (the linear model does not).
-fn clamped_controls(
-    aircraft: &Aircraft,
-    point: &TrimPoint,
-    inputs: &[Input],
-    time: &[f64],
-) -> Vec<String> {
-    clipped_controls(aircraft, &point.controls, inputs, time)
-        .iter()
-        .map(|clip| {
-            format!("{clip}: the simulation holds it at the limit, the linear model does not")
         })
         .collect()
 }

@@ -21,7 +21,9 @@ pub mod transfer;
 use crate::lti::LinearModel;
 use crate::simulate::SimulationError;
 
-pub use compare::{compare_responses, nonlinear_response, ResponseComparison, StateDifference};
+pub use compare::{
+    compare_responses, nonlinear_response, ResponseComparison, ResponseNote, StateDifference,
+};
 pub use linear::{discretize, impulse_response, linear_response, Discretization};
 pub use linearity::{
     linearity_check, AmplitudeSteps, AmplitudeStop, Departure, LinearityCheck, LinearityPoint,

@@ -166,8 +166,35 @@ pub struct TimeHistory {
     /// Where the flight left the aerodynamic model's data (the first time for each of
     /// alpha, beta and Mach): from there on the results are extrapolation. Then each
     /// control an input drove past a limit ([`Clip`]).
-    pub warnings: Vec<String>,
+    pub warnings: Vec<SimulationWarning>,
 }
+
+/// What a simulation's results rest on, beyond its model; `Display` gives it in words.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum SimulationWarning {
+    /// The flight left the aerodynamic data at `time` (s): from there on the results are
+    /// extrapolation.
+    OutsideData {
+        /// The first output time outside the data, s.
+        time: f64,
+        /// Which quantity left which range, in words.
+        what: String,
+    },
+    /// A control an input drove past one of its limits.
+    Clipped(Clip),
+}
+
+impl fmt::Display for SimulationWarning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimulationWarning::OutsideData { time, what } => write!(f, "at t = {time:.3} s {what}"),
+            SimulationWarning::Clipped(clip) => clip.fmt(f),
+        }
+    }
+}
+
+serialize_as_text!(SimulationWarning);
 
 /// A control an input drove past one of its limits, where the simulation held it.
 #[derive(Debug, Clone, PartialEq)]
@@ -525,7 +552,10 @@ pub fn simulate_in(
             if let Some(text) = violation {
                 if !reported[i] {
                     reported[i] = true;
-                    warnings.push(format!("at t = {t_next:.3} s {text}"));
+                    warnings.push(SimulationWarning::OutsideData {
+                        time: t_next,
+                        what: text,
+                    });
                 }
             }
         }
@@ -534,8 +564,8 @@ pub fn simulate_in(
     let times: Vec<f64> = samples.iter().map(|s| s.time).collect();
     warnings.extend(
         clipped_controls(aircraft, controls, &options.inputs, &times)
-            .iter()
-            .map(Clip::to_string),
+            .into_iter()
+            .map(SimulationWarning::Clipped),
     );
     Ok(TimeHistory {
         samples,

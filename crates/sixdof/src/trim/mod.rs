@@ -59,13 +59,73 @@ pub struct TrimPoint {
     pub residual: f64,
     /// Levenberg-Marquardt iterations taken.
     pub iterations: usize,
-    /// What the user should know: instantaneous conditions, data ranges.
-    pub notes: Vec<String>,
+    /// What the user should know: instantaneous conditions, a held throttle, data ranges.
+    pub notes: Vec<TrimNote>,
     /// `Some(throttle)` where the throttle was held and the flight-path angle solved
     /// (a glide or a climb at a given throttle, or an aircraft without propulsion, whose
     /// throttle is its lower limit); then `spec.condition` carries the solved gamma.
     pub fixed_throttle: Option<f64>,
 }
+
+/// Something the user should know about a trim point; `Display` gives it in words.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum TrimNote {
+    /// The condition holds at one instant only (a pull-up or a steady roll): theta or phi
+    /// changes as the aircraft rotates.
+    Instantaneous {
+        /// The condition trimmed.
+        condition: Condition,
+    },
+    /// No propulsion: the steady glide, its flight-path angle `gamma` (rad) solved.
+    Glide {
+        /// The solved flight-path angle, rad.
+        gamma: f64,
+    },
+    /// The throttle was held and the flight-path angle `gamma` (rad) solved.
+    ThrottleHeld {
+        /// The held throttle setting.
+        throttle: f64,
+        /// The solved flight-path angle, rad.
+        gamma: f64,
+    },
+    /// Alpha, beta or Mach at the trim lies outside the aerodynamic data, in words.
+    OutsideData(String),
+}
+
+impl std::fmt::Display for TrimNote {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            TrimNote::Instantaneous { condition } => {
+                let (name, angle) = match condition {
+                    Condition::Roll { .. } => ("a steady roll", "phi"),
+                    Condition::PullUp { .. } => ("a pull-up", "theta"),
+                    _ => ("this condition", "the attitude"),
+                };
+                write!(
+                    f,
+                    "{name} is an instantaneous condition: {angle} changes as the aircraft \
+                     {}, so gravity's components and the accelerations are zero at this \
+                     instant only",
+                    if angle == "phi" { "rolls" } else { "pitches" }
+                )
+            }
+            TrimNote::Glide { gamma } => write!(
+                f,
+                "no propulsion: the steady glide, its flight-path angle {:.2} deg solved",
+                gamma.to_degrees()
+            ),
+            TrimNote::ThrottleHeld { throttle, gamma } => write!(
+                f,
+                "throttle held at {throttle:.3}: the flight-path angle {:.2} deg is solved",
+                gamma.to_degrees()
+            ),
+            TrimNote::OutsideData(text) => f.write_str(text),
+        }
+    }
+}
+
+serialize_as_text!(TrimNote);
 
 /// Why a trim could not be met.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -336,35 +396,25 @@ fn trim_point(problem: &Problem, z: &Vector, r: &Vector, iterations: usize) -> T
     let outputs = crate::eom::outputs(problem.aircraft, &d);
     let (gamma, _, mu) = flight_path_angles(&state);
     let mut notes = Vec::new();
-    match problem.spec.condition {
-        Condition::PullUp { .. } => notes.push(
-            "a pull-up is an instantaneous condition: theta changes as the aircraft pitches, so \
-             gravity's components and the accelerations are zero at this instant only"
-                .to_string(),
-        ),
-        Condition::Roll { .. } => notes.push(
-            "a steady roll is an instantaneous condition: phi changes as the aircraft rolls, so \
-             gravity's components and the accelerations are zero at this instant only"
-                .to_string(),
-        ),
-        _ => {}
+    if problem.spec.condition.is_instantaneous() {
+        notes.push(TrimNote::Instantaneous {
+            condition: problem.spec.condition,
+        });
     }
     match (problem.fixed_throttle, &problem.aircraft.propulsion) {
-        (Some(_), Propulsion::None) => notes.push(format!(
-            "no propulsion: the steady glide, its flight-path angle {:.2} deg solved",
-            gamma.to_degrees()
-        )),
-        (Some(throttle), _) => notes.push(format!(
-            "throttle held at {throttle:.3}: the flight-path angle {:.2} deg is solved",
-            gamma.to_degrees()
-        )),
+        (Some(_), Propulsion::None) => notes.push(TrimNote::Glide { gamma }),
+        (Some(throttle), _) => notes.push(TrimNote::ThrottleHeld { throttle, gamma }),
         (None, _) => {}
     }
-    notes.extend(problem.aircraft.aerodynamics.data_range().violations(
-        outputs.alpha,
-        outputs.beta,
-        outputs.mach,
-    ));
+    notes.extend(
+        problem
+            .aircraft
+            .aerodynamics
+            .data_range()
+            .violations(outputs.alpha, outputs.beta, outputs.mach)
+            .into_iter()
+            .map(TrimNote::OutsideData),
+    );
     TrimPoint {
         spec: problem.spec,
         state,

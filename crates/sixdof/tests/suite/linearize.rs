@@ -6,6 +6,7 @@ use sixdof::aircraft::{builtin, Aerodynamics};
 use sixdof::eom::state_derivative;
 use sixdof::linearize::{
     file, full_model, linearize, stability_state_derivative, to_stability_axes, Axes,
+    CouplingWarning,
 };
 use sixdof::lti::eigenvalues;
 use sixdof::trim::{trim, Condition, PullUpBy, Sideslip, TrimPoint, TrimSpec, TurnBy};
@@ -151,7 +152,8 @@ fn the_seed_models_match_the_full_jacobian_in_wings_level_flight() {
                     lin.coupling
                         .warnings
                         .iter()
-                        .any(|w| w.contains("gyroscopic")),
+                        .any(|w| matches!(w, CouplingWarning::Gyroscopic { .. })
+                            && w.to_string().contains("gyroscopic")),
                     "{name}: {:?}",
                     lin.coupling.warnings
                 );
@@ -233,7 +235,14 @@ fn a_turn_is_reported_as_coupled_and_its_differences_are_named() {
     );
     let lin = linearize(&aircraft, &point, Axes::Stability);
     assert!(
-        lin.coupling.warnings.iter().any(|w| w.contains("turn")),
+        lin.coupling.warnings.iter().any(|w| matches!(
+            w,
+            CouplingWarning::NotWingsLevel {
+                condition: Condition::Turn { .. }
+            }
+        ) && w
+            .to_string()
+            .starts_with("the trim is a steady turn")),
         "{:?}",
         lin.coupling.warnings
     );

@@ -5,7 +5,7 @@ use sixdof::aircraft::MassProperties;
 use sixdof::eom::state_derivative;
 use sixdof::frames::{euler_to_dcm, mul_transpose};
 use sixdof::simulate::integrators::rk4_step;
-use sixdof::simulate::{simulate, Method, Options, StopReason, Tolerances};
+use sixdof::simulate::{simulate, Method, Options, SimulationWarning, StopReason, Tolerances};
 use sixdof::{Controls, State};
 
 use super::bodies::{inert_body, tumbling_mass};
@@ -261,8 +261,11 @@ fn leaving_the_aerodynamic_data_is_reported_with_its_time() {
     let warning = history
         .warnings
         .iter()
-        .find(|w| w.contains("alpha"))
-        .expect("alpha leaves the data");
+        .find(
+            |w| matches!(w, SimulationWarning::OutsideData { what, .. } if what.contains("alpha")),
+        )
+        .expect("alpha leaves the data")
+        .to_string();
     assert!(
         warning.starts_with("at t = ") && warning.contains("extrapolated"),
         "{warning}"
@@ -466,10 +469,10 @@ fn clipped_controls_say_which_when_and_by_how_much() {
     };
     let history = simulate(&navion, &point.state, &point.controls, &options).unwrap();
     assert!(
-        history
-            .warnings
-            .iter()
-            .any(|w| w.contains("elevator input was clipped")),
+        history.warnings.iter().any(
+            |w| matches!(w, SimulationWarning::Clipped(c) if c.control == "elevator")
+                && w.to_string().contains("elevator input was clipped")
+        ),
         "{:?}",
         history.warnings
     );

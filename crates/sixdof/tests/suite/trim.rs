@@ -4,7 +4,7 @@
 use approx::assert_relative_eq;
 use sixdof::aircraft::builtin;
 use sixdof::simulate::{simulate, Method, Options};
-use sixdof::trim::{trim, Condition, PullUpBy, Sideslip, TrimError, TrimSpec, TurnBy};
+use sixdof::trim::{trim, Condition, PullUpBy, Sideslip, TrimError, TrimNote, TrimSpec, TurnBy};
 use sixdof::units::DEGREE;
 use sixdof::Aircraft;
 
@@ -163,7 +163,21 @@ fn a_level_pull_up_has_n_equal_one_plus_v_q_over_g() {
             1.0 + point.outputs.airspeed * q / g,
             max_relative = 1e-9
         );
-        assert!(point.notes.iter().any(|n| n.contains("instantaneous")));
+        let note = point
+            .notes
+            .iter()
+            .find(|n| {
+                matches!(
+                    n,
+                    TrimNote::Instantaneous {
+                        condition: Condition::PullUp { .. }
+                    }
+                )
+            })
+            .expect("a pull-up is instantaneous");
+        assert!(note
+            .to_string()
+            .starts_with("a pull-up is an instantaneous condition: theta"));
         // By load factor: the same relation read the other way.
         let spec = reference(
             &aircraft,
@@ -192,7 +206,21 @@ fn a_steady_roll_has_its_rate_and_no_angular_acceleration() {
         assert_relative_eq!(xdot.phi, rate, max_relative = 1e-12);
         assert!(xdot.p.abs() < 1e-9 && xdot.q.abs() < 1e-9 && xdot.r.abs() < 1e-9);
         assert!(xdot.theta.abs() < 1e-12 && xdot.psi.abs() < 1e-12);
-        assert!(point.notes.iter().any(|n| n.contains("instantaneous")));
+        let note = point
+            .notes
+            .iter()
+            .find(|n| {
+                matches!(
+                    n,
+                    TrimNote::Instantaneous {
+                        condition: Condition::Roll { .. }
+                    }
+                )
+            })
+            .expect("a steady roll is instantaneous");
+        assert!(note
+            .to_string()
+            .starts_with("a steady roll is an instantaneous condition: phi"));
     }
 }
 
@@ -355,7 +383,8 @@ fn the_f16_low_speed_trim_extrapolates_past_its_tables_and_says_so() {
         point
             .notes
             .iter()
-            .any(|n| n.contains("outside the model's data") && n.contains("extrapolated")),
+            .any(|n| matches!(n, TrimNote::OutsideData(t)
+                if t.contains("outside the model's data") && t.contains("extrapolated"))),
         "{:?}",
         point.notes
     );
