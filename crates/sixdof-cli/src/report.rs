@@ -3,8 +3,14 @@
 use serde_json::{json, Map, Value};
 use sixdof::aircraft::ControlUnit;
 use sixdof::state::{CONTROL_NAMES, STATE_NAMES};
-use sixdof::trim::{Condition, PullUpBy, Sideslip, TrimPoint, TurnBy};
+use sixdof::trim::{Condition, PullUpBy, TrimPoint, TurnBy};
 use sixdof::Aircraft;
+
+/// A library result as JSON: the shape its `Serialize` gives (SI, radians).
+pub fn to_json<T: serde::Serialize>(x: &T) -> Value {
+    // As `json!` does: the results have string keys and no failing `Serialize`.
+    serde_json::to_value(x).expect("a library result serialises to JSON")
+}
 
 /// The trim document of `sixdof trim --json` (also nested in later commands' output).
 pub fn trim_json(aircraft: &Aircraft, point: &TrimPoint) -> Value {
@@ -27,7 +33,7 @@ pub fn trim_json(aircraft: &Aircraft, point: &TrimPoint) -> Value {
     json!({
         "units": "SI",
         "aircraft": aircraft.name,
-        "condition": condition_json(point),
+        "condition": to_json(&point.spec),
         "state": state,
         "alpha": o.alpha,
         "beta": o.beta,
@@ -45,52 +51,6 @@ pub fn trim_json(aircraft: &Aircraft, point: &TrimPoint) -> Value {
         "instantaneous": point.spec.condition.is_instantaneous(),
         "notes": point.notes,
     })
-}
-
-fn condition_json(point: &TrimPoint) -> Value {
-    let spec = &point.spec;
-    let mut c = Map::new();
-    c.insert("kind".into(), json!(spec.condition.kind()));
-    c.insert("altitude".into(), json!(spec.altitude));
-    c.insert("airspeed".into(), json!(spec.airspeed));
-    let mut put = |k: &str, v: Value| {
-        c.insert(k.to_string(), v);
-    };
-    match spec.condition {
-        Condition::WingsLevel { gamma } => put("gamma", json!(gamma)),
-        Condition::Turn {
-            by,
-            gamma,
-            sideslip,
-        } => {
-            put("gamma", json!(gamma));
-            match by {
-                TurnBy::Rate(w) => put("turn_rate", json!(w)),
-                TurnBy::Bank(phi) => put("bank", json!(phi)),
-                TurnBy::LoadFactor(n) => put("load_factor", json!(n)),
-            }
-            put(
-                "sideslip",
-                match sideslip {
-                    Sideslip::Zero => json!("zero"),
-                    Sideslip::ZeroLateralAcceleration => json!("zero_lateral_acceleration"),
-                    Sideslip::Given(beta) => json!(beta),
-                },
-            );
-        }
-        Condition::PullUp { by, gamma } => {
-            put("gamma", json!(gamma));
-            match by {
-                PullUpBy::Rate(q) => put("pitch_rate", json!(q)),
-                PullUpBy::LoadFactor(n) => put("load_factor", json!(n)),
-            }
-        }
-        Condition::Roll { rate, gamma } => {
-            put("gamma", json!(gamma));
-            put("roll_rate", json!(rate));
-        }
-    }
-    Value::Object(c)
 }
 
 /// A one-line description of a trim condition, for headings.

@@ -330,6 +330,7 @@ pub fn load_factor<T: Scalar>(aircraft: &Aircraft, d: &Dynamics<T>) -> T {
 }
 
 /// Derived quantities an engineer reads beside the state.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Outputs {
     /// Angle of attack, rad.

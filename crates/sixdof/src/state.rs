@@ -41,6 +41,7 @@ pub const CONTROL_UNITS: [&str; CONTROLS] = ["rad", "rad", "rad", "1"];
 
 /// The state of the aircraft (see the module documentation for frames and units).
 /// The same struct holds a state's time derivative.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct State<T> {
     /// Body-axis velocity along x, m/s.
@@ -126,6 +127,7 @@ impl<T: Scalar> State<T> {
 /// Control positions: surfaces in rad (elevator trailing edge down, right aileron
 /// trailing edge down, rudder trailing edge left positive), throttle 0..1, and the
 /// further controls in their declared units.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Controls<T> {
     /// Elevator, rad, trailing edge down positive.

@@ -204,21 +204,9 @@ fn derivatives(source: &Source) -> &DimensionalDerivatives {
     }
 }
 
-/// `{"states": [...], "inputs": [...], "a": [[...]], "b": [[...]]}`.
+/// `{"name", "states": [...], "inputs": [...], "a": [[...]], "b": [[...]]}`.
 pub fn model_json(m: &LinearModel) -> Value {
-    let rows = |x: &nalgebra::DMatrix<f64>| -> Vec<Vec<f64>> {
-        (0..x.nrows())
-            .map(|r| (0..x.ncols()).map(|c| x[(r, c)]).collect())
-            .collect()
-    };
-    json!({
-        "states": m.states,
-        "state_units": m.state_units,
-        "inputs": m.inputs,
-        "input_units": m.input_units,
-        "a": rows(&m.a),
-        "b": rows(&m.b),
-    })
+    report::to_json(m)
 }
 
 /// The ledger as `{"x_u": ..., ...}` and its units.
@@ -234,8 +222,7 @@ pub fn derivatives_json(d: &DimensionalDerivatives) -> (Value, Value) {
 
 /// The reference values of the ledger: `{"u0": ..., "theta0": ..., "g": ..., "ixx": ...}`.
 pub fn reference_json(d: &DimensionalDerivatives) -> Value {
-    let r = &d.reference;
-    json!({ "u0": r.u0, "theta0": r.theta0, "g": r.g, "ixx": r.ixx, "iyy": r.iyy, "izz": r.izz, "ixz": r.ixz })
+    report::to_json(&d.reference)
 }
 
 fn to_json(source: &Source) -> Value {
@@ -254,16 +241,8 @@ fn to_json(source: &Source) -> Value {
             "derivatives": values,
             "derivative_units": units,
             "models": models_map,
-            "comparison": lin.comparisons.iter().map(|c| json!({
-                "model": c.model,
-                "largest_difference": c.largest_difference,
-                "largest_relative_difference": c.largest_relative_difference,
-                "differences": c.differences.iter().map(|x| json!({
-                    "matrix": x.matrix, "row": x.row, "column": x.column,
-                    "seed": x.seed, "full": x.full, "reason": x.reason,
-                })).collect::<Vec<_>>(),
-            })).collect::<Vec<_>>(),
-            "coupling": coupling_json(lin),
+            "comparison": report::to_json(&lin.comparisons),
+            "coupling": report::to_json(&lin.coupling),
         }),
         Source::File(path, _, _) => json!({
             "units": "SI",
@@ -275,24 +254,6 @@ fn to_json(source: &Source) -> Value {
             "models": models_map,
         }),
     }
-}
-
-fn coupling_json(lin: &Linearization) -> Value {
-    let c = &lin.coupling;
-    let shifts = |s: &[sixdof::linearize::coupling::EigenvalueShift]| -> Vec<Value> {
-        s.iter()
-            .map(|x| json!({ "decoupled": [x.decoupled.re, x.decoupled.im], "full": [x.full.re, x.full.im], "shift": x.shift }))
-            .collect()
-    };
-    json!({
-        "a_longitudinal_from_lateral": c.a_longitudinal_from_lateral,
-        "a_lateral_from_longitudinal": c.a_lateral_from_longitudinal,
-        "b_longitudinal_from_lateral": c.b_longitudinal_from_lateral,
-        "b_lateral_from_longitudinal": c.b_lateral_from_longitudinal,
-        "longitudinal_eigenvalue_shifts": shifts(&c.longitudinal_shifts),
-        "lateral_eigenvalue_shifts": shifts(&c.lateral_shifts),
-        "warnings": c.warnings,
-    })
 }
 
 /// A matrix as text, rows and columns named. Entries below 1e-12 of the largest are

@@ -13,17 +13,27 @@ const LONGITUDINAL: [&str; 4] = ["u", "w", "q", "theta"];
 const LATERAL: [&str; 4] = ["v", "p", "r", "phi"];
 
 /// One decoupled eigenvalue and the full model's nearest.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EigenvalueShift {
     /// Eigenvalue of the decoupled model, 1/s.
+    #[cfg_attr(
+        feature = "serde",
+        serde(serialize_with = "crate::lti::serialize_complex")
+    )]
     pub decoupled: Complex,
     /// The full model's nearest eigenvalue, 1/s.
+    #[cfg_attr(
+        feature = "serde",
+        serde(serialize_with = "crate::lti::serialize_complex")
+    )]
     pub full: Complex,
     /// `|full - decoupled|`, 1/s.
     pub shift: f64,
 }
 
 /// The audit.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct CouplingAudit {
     /// Largest `|A|` entry of the longitudinal rows in the lateral columns.
@@ -35,8 +45,10 @@ pub struct CouplingAudit {
     /// Largest `|B|` entry of the lateral rows for elevator and throttle.
     pub b_lateral_from_longitudinal: f64,
     /// Longitudinal model eigenvalues against the full model's.
+    #[cfg_attr(feature = "serde", serde(rename = "longitudinal_eigenvalue_shifts"))]
     pub longitudinal_shifts: Vec<EigenvalueShift>,
     /// Lateral model eigenvalues against the full model's.
+    #[cfg_attr(feature = "serde", serde(rename = "lateral_eigenvalue_shifts"))]
     pub lateral_shifts: Vec<EigenvalueShift>,
     /// Why decoupling does not hold here, if it does not.
     pub warnings: Vec<CouplingWarning>,

@@ -24,6 +24,7 @@ use crate::state::Controls;
 use crate::trim::TrimPoint;
 
 /// The reference condition of the derivatives.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Reference {
     /// Trim airspeed along stability x, m/s.
@@ -45,6 +46,7 @@ pub struct Reference {
 
 /// Dimensional derivatives (module docs). Names follow theory.md: `z_wdot` is
 /// `Z_w'`, `de da dr dt` are elevator, aileron, rudder and throttle.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[allow(missing_docs)]
 pub struct DimensionalDerivatives {

@@ -37,7 +37,9 @@ pub use ledger::DimensionalDerivatives;
 pub use small_disturbance::{Comparison, SmallDisturbanceModels};
 
 /// The axes the velocity and angular-rate states of a linear model are components in.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum Axes {
     /// The stability axes of the trim: body axes rotated about y by the trim alpha, so
     /// that `w0 = 0` as theory.md assumes. Euler angles are those of these axes.
@@ -203,6 +205,7 @@ pub fn full_model(aircraft: &Aircraft, point: &TrimPoint, axes: Axes) -> LinearM
 }
 
 /// Everything the linearization of a trim point gives.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone)]
 pub struct Linearization {
     /// The trim point.

@@ -9,6 +9,7 @@ use crate::lti::LinearModel;
 use crate::trim::{Condition, TrimPoint};
 
 /// The four models of theory.md.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct SmallDisturbanceModels {
     /// `[u, w, q, theta]`, inputs `[elevator, throttle]`.
@@ -189,6 +190,7 @@ impl SmallDisturbanceModels {
 }
 
 /// One entry where the seed's model and the full model differ.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct Difference {
     /// `A` or `B`.
@@ -206,6 +208,7 @@ pub struct Difference {
 }
 
 /// A small-disturbance model against the full model's matching block.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct Comparison {
     /// The model's name.

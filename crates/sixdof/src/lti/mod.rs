@@ -21,6 +21,7 @@ pub use eigen::{
 };
 
 /// A linear state-space model `x' = A x + B u` in perturbations from a trim point.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearModel {
     /// The model's name, as the JSON output names it: `longitudinal`, `full`, ...
@@ -34,9 +35,29 @@ pub struct LinearModel {
     /// SI unit of each input.
     pub input_units: Vec<String>,
     /// The state matrix.
+    #[cfg_attr(feature = "serde", serde(serialize_with = "serialize_rows"))]
     pub a: DMatrix<f64>,
     /// The input matrix.
+    #[cfg_attr(feature = "serde", serde(serialize_with = "serialize_rows"))]
     pub b: DMatrix<f64>,
+}
+
+/// A matrix as its rows, `[[a11, a12, ...], ...]` (with the `serde` feature).
+#[cfg(feature = "serde")]
+pub fn serialize_rows<S: serde::Serializer>(m: &DMatrix<f64>, s: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeSeq;
+    let mut rows = s.serialize_seq(Some(m.nrows()))?;
+    for r in 0..m.nrows() {
+        let row: Vec<f64> = m.row(r).iter().copied().collect();
+        rows.serialize_element(&row)?;
+    }
+    rows.end()
+}
+
+/// A complex number as `[re, im]` (with the `serde` feature).
+#[cfg(feature = "serde")]
+pub fn serialize_complex<S: serde::Serializer>(z: &Complex, s: S) -> Result<S::Ok, S::Error> {
+    serde::Serialize::serialize(&[z.re, z.im], s)
 }
 
 impl LinearModel {

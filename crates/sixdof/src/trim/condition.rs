@@ -215,3 +215,50 @@ pub(super) fn check_spec(
         _ => Ok(()),
     }
 }
+
+/// The condition document of the JSON output: `{kind, altitude, airspeed, gamma, ...}`
+/// with the condition's own parameters (SI, radians) after them.
+#[cfg(feature = "serde")]
+impl serde::Serialize for TrimSpec {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(None)?;
+        m.serialize_entry("kind", self.condition.kind())?;
+        m.serialize_entry("altitude", &self.altitude)?;
+        m.serialize_entry("airspeed", &self.airspeed)?;
+        match self.condition {
+            Condition::WingsLevel { gamma } => m.serialize_entry("gamma", &gamma)?,
+            Condition::Turn {
+                by,
+                gamma,
+                sideslip,
+            } => {
+                m.serialize_entry("gamma", &gamma)?;
+                match by {
+                    TurnBy::Rate(w) => m.serialize_entry("turn_rate", &w)?,
+                    TurnBy::Bank(phi) => m.serialize_entry("bank", &phi)?,
+                    TurnBy::LoadFactor(n) => m.serialize_entry("load_factor", &n)?,
+                }
+                match sideslip {
+                    Sideslip::Zero => m.serialize_entry("sideslip", "zero")?,
+                    Sideslip::ZeroLateralAcceleration => {
+                        m.serialize_entry("sideslip", "zero_lateral_acceleration")?
+                    }
+                    Sideslip::Given(beta) => m.serialize_entry("sideslip", &beta)?,
+                }
+            }
+            Condition::PullUp { by, gamma } => {
+                m.serialize_entry("gamma", &gamma)?;
+                match by {
+                    PullUpBy::Rate(q) => m.serialize_entry("pitch_rate", &q)?,
+                    PullUpBy::LoadFactor(n) => m.serialize_entry("load_factor", &n)?,
+                }
+            }
+            Condition::Roll { rate, gamma } => {
+                m.serialize_entry("gamma", &gamma)?;
+                m.serialize_entry("roll_rate", &rate)?;
+            }
+        }
+        m.end()
+    }
+}

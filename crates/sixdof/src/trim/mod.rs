@@ -39,6 +39,7 @@ use crate::eom::{flight_path_angles, state_derivative_and_dynamics, Outputs};
 use crate::state::{Controls, State};
 
 /// A trimmed flight condition.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct TrimPoint {
     /// What was trimmed.
