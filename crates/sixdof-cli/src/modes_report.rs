@@ -1,7 +1,7 @@
 //! Formatting of modes, approximations and handling qualities: JSON (SI, radians) and
 //! tables.
 
-use serde_json::{json, Map, Value};
+use serde_json::{json, Value};
 use sixdof::modes::approximations::Approximation;
 use sixdof::modes::handling::HandlingQualities;
 use sixdof::modes::{ModalAnalysis, Mode};
@@ -10,30 +10,7 @@ use sixdof::modes::{ModalAnalysis, Mode};
 /// `im >= 0`, figures in SI (null where a figure does not apply), shape as
 /// `{state: [magnitude, phase_rad]}` normalized to `shape_reference`.
 pub fn mode_json(m: &Mode) -> Value {
-    let mut shape = Map::new();
-    for c in &m.shape {
-        shape.insert(c.state.clone(), json!([c.magnitude, c.phase]));
-    }
-    json!({
-        "name": m.name,
-        "model": m.model,
-        "kind": format!("{:?}", m.kind),
-        "eigenvalue": [m.eigenvalue.re, m.eigenvalue.im],
-        "oscillatory": m.oscillatory,
-        "split": m.split,
-        "natural_frequency": m.natural_frequency,
-        "damping_ratio": m.damping_ratio,
-        "damped_frequency": m.damped_frequency,
-        "period": m.period,
-        "time_constant": m.time_constant,
-        "time_to_half": m.time_to_half,
-        "time_to_double": m.time_to_double,
-        "cycles_to_half": m.cycles_to_half,
-        "cycles_to_double": m.cycles_to_double,
-        "near_defective": m.near_defective,
-        "shape_reference": m.shape_reference,
-        "shape": shape,
-    })
+    crate::report::to_json(m)
 }
 
 pub fn modes_json(analyses: &[ModalAnalysis]) -> Value {
@@ -44,24 +21,7 @@ pub fn modes_json(analyses: &[ModalAnalysis]) -> Value {
 }
 
 pub fn approximations_json(approximations: &[Approximation]) -> Value {
-    json!(approximations
-        .iter()
-        .map(|a| json!({
-            "name": a.name,
-            "model": a.model,
-            "formula": a.formula,
-            "source": a.source,
-            "natural_frequency": a.natural_frequency,
-            "damping_ratio": a.damping_ratio,
-            "unavailable": a.unavailable,
-            "roots": a.roots.iter().map(|r| json!({
-                "eigenvalue": [r.eigenvalue.re, r.eigenvalue.im],
-                "exact": r.exact.map(|e| [e.re, e.im]),
-                "exact_mode": r.exact_mode,
-                "relative_error": r.relative_error,
-            })).collect::<Vec<_>>(),
-        }))
-        .collect::<Vec<_>>())
+    crate::report::to_json(&approximations)
 }
 
 pub fn handling_json(hq: &HandlingQualities) -> Value {

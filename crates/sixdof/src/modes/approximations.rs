@@ -40,11 +40,17 @@ use crate::linearize::{DimensionalDerivatives, SmallDisturbanceModels};
 use crate::lti::{eigenvalues, Complex};
 
 /// One root of an approximation beside the exact root it approximates.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct ApproximateRoot {
     /// The approximation's root, 1/s (`im >= 0`).
+    #[cfg_attr(
+        feature = "serde",
+        serde(serialize_with = "crate::lti::serialize_complex")
+    )]
     pub eigenvalue: Complex,
     /// The nearest exact root of the same mode, 1/s, where the exact modes were given.
+    #[cfg_attr(feature = "serde", serde(serialize_with = "serialize_exact"))]
     pub exact: Option<Complex>,
     /// The name of that exact mode.
     pub exact_mode: Option<String>,
@@ -52,7 +58,14 @@ pub struct ApproximateRoot {
     pub relative_error: Option<f64>,
 }
 
+/// An exact root as `[re, im]`, or null (with the `serde` feature).
+#[cfg(feature = "serde")]
+fn serialize_exact<S: serde::Serializer>(z: &Option<Complex>, s: S) -> Result<S::Ok, S::Error> {
+    serde::Serialize::serialize(&z.map(|z| [z.re, z.im]), s)
+}
+
 /// One literal approximation.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct Approximation {
     /// `short_period`, `phugoid_lanchester`, `phugoid_m_u`, `roll`, `spiral`,
@@ -66,9 +79,6 @@ pub struct Approximation {
     pub formula: &'static str,
     /// Where it is from.
     pub source: &'static str,
-    /// Its roots: one for an oscillatory pair or a first-order mode, two for a quadratic
-    /// with real roots.
-    pub roots: Vec<ApproximateRoot>,
     /// `sqrt` of the quadratic's constant term, rad/s, where its roots are a pair.
     pub natural_frequency: Option<f64>,
     /// The quadratic's damping ratio, where its roots are a pair.
@@ -76,6 +86,9 @@ pub struct Approximation {
     /// Why the approximation has no roots, where it has none: the derivatives it needs
     /// are zero (a missing `pitch` or `yaw` table), or its formula divides by zero.
     pub unavailable: Option<String>,
+    /// Its roots: one for an oscillatory pair or a first-order mode, two for a quadratic
+    /// with real roots.
+    pub roots: Vec<ApproximateRoot>,
 }
 
 /// Roots of `s^2 + b s + c = 0`: one (im > 0) for a pair, two real ones ascending

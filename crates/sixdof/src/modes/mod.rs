@@ -78,6 +78,7 @@ pub enum ModesError {
 }
 
 /// What a mode is (the rule is in [`identify`]).
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum ModeKind {
     /// Short period: fast pitching at nearly constant speed (energy in `w`/`alpha`, `q`).
@@ -146,6 +147,7 @@ impl ModeKind {
 }
 
 /// One state's part in a mode shape.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct ShapeComponent {
     /// State name.
@@ -163,16 +165,21 @@ pub struct ShapeComponent {
 }
 
 /// A mode of motion.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mode {
     /// The name: `short_period`, `phugoid`, `roll`, ..., with `_real_1`, `_real_2` for
     /// the two real roots of a split oscillatory mode ([`identify`]).
     pub name: String,
-    /// What the mode is.
-    pub kind: ModeKind,
     /// The model it is a mode of (`longitudinal`, `lateral_beta`, `full`, ...).
     pub model: String,
+    /// What the mode is.
+    pub kind: ModeKind,
     /// The eigenvalue, 1/s; `im >= 0` (a conjugate pair is one mode).
+    #[cfg_attr(
+        feature = "serde",
+        serde(serialize_with = "crate::lti::serialize_complex")
+    )]
     pub eigenvalue: Complex,
     /// True for a conjugate pair.
     pub oscillatory: bool,
@@ -197,19 +204,36 @@ pub struct Mode {
     pub cycles_to_half: Option<f64>,
     /// Time to double over the period (growing oscillatory modes).
     pub cycles_to_double: Option<f64>,
-    /// The mode shape, every state of the model in order.
-    pub shape: Vec<ShapeComponent>,
-    /// The state the shape is normalized to: `theta` for longitudinal modes, `phi` for
-    /// lateral ones, the mode's own state for height, heading, position and engine modes,
-    /// and the largest (scaled) component where that one is zero.
-    pub shape_reference: String,
     /// The eigenvector is within [`crate::lti::NEAR_DEFECTIVE_ANGLE`] of another mode's: the
     /// eigenvalue is (nearly) repeated without a full set of eigenvectors, and the shape
     /// is sensitive ([`crate::lti::eigen()`]).
     pub near_defective: bool,
+    /// The state the shape is normalized to: `theta` for longitudinal modes, `phi` for
+    /// lateral ones, the mode's own state for height, heading, position and engine modes,
+    /// and the largest (scaled) component where that one is zero.
+    pub shape_reference: String,
+    /// The mode shape, every state of the model in order (serialised as
+    /// `{state: [magnitude, phase]}`).
+    #[cfg_attr(feature = "serde", serde(serialize_with = "serialize_shape"))]
+    pub shape: Vec<ShapeComponent>,
+}
+
+/// A mode shape as `{state: [magnitude, phase]}` (with the `serde` feature).
+#[cfg(feature = "serde")]
+fn serialize_shape<S: serde::Serializer>(
+    shape: &[ShapeComponent],
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeMap;
+    let mut m = s.serialize_map(Some(shape.len()))?;
+    for c in shape {
+        m.serialize_entry(&c.state, &[c.magnitude, c.phase])?;
+    }
+    m.end()
 }
 
 /// The modes of one model.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModalAnalysis {
     /// The model's name.
