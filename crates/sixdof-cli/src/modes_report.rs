@@ -25,27 +25,7 @@ pub fn approximations_json(approximations: &[Approximation]) -> Value {
 }
 
 pub fn handling_json(hq: &HandlingQualities) -> Value {
-    json!({
-        "standard": "MIL-F-8785C",
-        "class": hq.class.name(),
-        "category": hq.category.name(),
-        "level": hq.level().number(),
-        "n_alpha": hq.n_alpha,
-        "control_anticipation_parameter": hq.cap,
-        "criteria": hq.criteria.iter().map(|c| json!({
-            "name": c.name,
-            "mode": c.mode,
-            "paragraph": c.paragraph,
-            "unit": c.unit,
-            "value": c.value,
-            "level": c.level.number(),
-            "boundary": c.boundary,
-            "boundary_level": c.boundary_level.and_then(|l| l.number()),
-            "margin": c.margin,
-            "note": c.note,
-        })).collect::<Vec<_>>(),
-        "notes": hq.notes,
-    })
+    crate::report::to_json(hq)
 }
 
 fn opt(x: Option<f64>, width: usize, decimals: usize) -> String {

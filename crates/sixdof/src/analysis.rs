@@ -75,6 +75,7 @@ impl std::fmt::Display for AnalysisNote {
 serialize_as_text!(AnalysisNote);
 
 /// A trim point, its linear models and what they say.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone)]
 pub struct PointAnalysis {
     /// The derivative ledger, the small-disturbance and full models, their comparison
@@ -165,6 +166,7 @@ fn rated(hq: HandlingQualities, notes: &mut Vec<AnalysisNote>) -> Option<Handlin
 /// modes of the seed's decoupled longitudinal and lateral models and the handling
 /// qualities. Lighter than [`PointAnalysis`]: no full-model Jacobian, comparison or
 /// coupling audit, no full-model modes.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone)]
 pub struct EnvelopePoint {
     /// The trim point.

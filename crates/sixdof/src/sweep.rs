@@ -19,7 +19,9 @@ use crate::aircraft::Aircraft;
 use crate::trim::{trim_from, Condition, TrimError, TrimPoint, TrimSpec, TurnBy};
 
 /// A variable a sweep can vary.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum Variable {
     /// Altitude, m.
     Altitude,
@@ -72,6 +74,7 @@ impl Variable {
 }
 
 /// One axis of the grid: a variable and its values (SI).
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct Axis {
     /// What varies.
@@ -92,6 +95,7 @@ pub fn linspace(start: f64, end: f64, count: usize) -> Vec<f64> {
 }
 
 /// What to sweep.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepSpec {
     /// The condition at every point, before the axes' values are put in.
@@ -109,17 +113,38 @@ pub enum SweepError {
 }
 
 /// One grid point.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde", serde(bound = "A: serde::Serialize"))]
 pub struct SweepPoint<A> {
     /// Index along each axis.
     pub index: Vec<usize>,
     /// The axes' values here (SI).
     pub values: Vec<f64>,
-    /// The analysis of the trim, or why the trim could not be met.
+    /// The analysis of the trim, or why the trim could not be met (serialised as
+    /// `{"analysis": ...}` or `{"error": "..."}`).
+    #[cfg_attr(feature = "serde", serde(serialize_with = "serialize_outcome"))]
     pub outcome: Result<A, TrimError>,
 }
 
+/// A point's outcome as `{"analysis": ...}` or `{"error": "..."}` (with the `serde`
+/// feature).
+#[cfg(feature = "serde")]
+fn serialize_outcome<A: serde::Serialize, S: serde::Serializer>(
+    outcome: &Result<A, TrimError>,
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeMap;
+    let mut m = s.serialize_map(Some(1))?;
+    match outcome {
+        Ok(a) => m.serialize_entry("analysis", a)?,
+        Err(e) => m.serialize_entry("error", &e.to_string())?,
+    }
+    m.end()
+}
+
 /// A swept grid, points in row-major order of the axes (the last axis fastest).
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone)]
 pub struct SweepResult<A> {
     /// The axes.

@@ -177,6 +177,7 @@ impl Level {
 }
 
 /// One criterion's result.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct Criterion {
     /// `short_period_damping`, `short_period_cap`, `short_period_frequency`,
@@ -794,5 +795,47 @@ mod tests {
         assert!((b.margin(0.5).unwrap().1 - 0.15).abs() < 1e-15);
         assert!((b.margin(1.5).unwrap().1 + 0.2).abs() < 1e-12);
         assert_eq!(b.margin(1.5).map(|m| m.0), Some(1.30));
+    }
+}
+
+#[cfg(feature = "serde")]
+mod serialize {
+    //! The handling-quality document of the JSON output: class and category by their
+    //! names, levels by their numbers (null for worse than Level 3).
+    use serde::ser::{Serialize, SerializeMap, Serializer};
+
+    use super::{AircraftClass, Category, HandlingQualities, Level};
+
+    impl Serialize for AircraftClass {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            s.serialize_str(self.name())
+        }
+    }
+
+    impl Serialize for Category {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            s.serialize_str(self.name())
+        }
+    }
+
+    impl Serialize for Level {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            self.number().serialize(s)
+        }
+    }
+
+    impl Serialize for HandlingQualities {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            let mut m = s.serialize_map(None)?;
+            m.serialize_entry("standard", "MIL-F-8785C")?;
+            m.serialize_entry("class", &self.class)?;
+            m.serialize_entry("category", &self.category)?;
+            m.serialize_entry("level", &self.level())?;
+            m.serialize_entry("n_alpha", &self.n_alpha)?;
+            m.serialize_entry("control_anticipation_parameter", &self.cap)?;
+            m.serialize_entry("criteria", &self.criteria)?;
+            m.serialize_entry("notes", &self.notes)?;
+            m.end()
+        }
     }
 }

@@ -73,6 +73,7 @@ pub struct Options {
 }
 
 /// One output sample.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {
     /// Time, s.
@@ -86,6 +87,7 @@ pub struct Sample {
 }
 
 /// Why a simulation ended before its duration.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub enum StopReason {
     /// Altitude reached the ground elevation (less [`GROUND_TOLERANCE`]).
@@ -110,6 +112,7 @@ pub enum StopReason {
 }
 
 /// The end of a simulation that stopped early.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct Stop {
     /// Time of the last good sample, s.
@@ -157,6 +160,7 @@ impl fmt::Display for Stop {
 }
 
 /// A simulated time history.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone)]
 pub struct TimeHistory {
     /// Samples at the output step, the initial state first.
@@ -197,6 +201,7 @@ impl fmt::Display for SimulationWarning {
 serialize_as_text!(SimulationWarning);
 
 /// A control an input drove past one of its limits, where the simulation held it.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct Clip {
     /// The control's name.
