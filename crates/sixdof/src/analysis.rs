@@ -77,6 +77,7 @@ serialize_as_text!(AnalysisNote);
 /// A trim point, its linear models and what they say.
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct PointAnalysis {
     /// The derivative ledger, the small-disturbance and full models, their comparison
     /// and the coupling audit (stability axes), with the trim point itself.
@@ -168,6 +169,7 @@ fn rated(hq: HandlingQualities, notes: &mut Vec<AnalysisNote>) -> Option<Handlin
 /// coupling audit, no full-model modes.
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct EnvelopePoint {
     /// The trim point.
     pub trim: TrimPoint,

@@ -106,6 +106,7 @@ pub struct SweepSpec {
 
 /// Why a sweep could not start.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum SweepError {
     /// The grid is not one to three axes of at least one value.
     #[error("{0}")]
@@ -146,6 +147,7 @@ fn serialize_outcome<A: serde::Serialize, S: serde::Serializer>(
 /// A swept grid, points in row-major order of the axes (the last axis fastest).
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct SweepResult<A> {
     /// The axes.
     pub axes: Vec<Axis>,

@@ -760,7 +760,8 @@ fn draw_maps(aircraft: &Aircraft, axes: &[Axis], cells: &[Cell], dir: &Path) -> 
     Ok(())
 }
 
-/// `ok`, `limit`, `no_convergence` or `invalid`, and the reason.
+/// `ok`, `limit`, `no_convergence` or `invalid`, and the reason; `failed` for any other
+/// reason the library gives.
 fn status(outcome: &Result<Analysed, TrimError>) -> (&'static str, String) {
     match outcome {
         Ok(_) => ("ok", String::new()),
@@ -772,6 +773,7 @@ fn status(outcome: &Result<Analysed, TrimError>) -> (&'static str, String) {
         ),
         Err(e @ TrimError::NoConvergence { .. }) => ("no_convergence", e.to_string()),
         Err(e @ TrimError::Condition(_)) => ("invalid", e.to_string()),
+        Err(e) => ("failed", e.to_string()),
     }
 }
 

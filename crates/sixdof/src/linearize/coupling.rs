@@ -35,6 +35,7 @@ pub struct EigenvalueShift {
 /// The audit.
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct CouplingAudit {
     /// Largest `|A|` entry of the longitudinal rows in the lateral columns.
     pub a_longitudinal_from_lateral: f64,

@@ -207,6 +207,7 @@ pub fn full_model(aircraft: &Aircraft, point: &TrimPoint, axes: Axes) -> LinearM
 /// Everything the linearization of a trim point gives.
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone)]
+#[non_exhaustive]
 pub struct Linearization {
     /// The trim point.
     pub trim: TrimPoint,

@@ -210,6 +210,7 @@ pub struct Difference {
 /// A small-disturbance model against the full model's matching block.
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Comparison {
     /// The model's name.
     pub model: String,

@@ -55,6 +55,7 @@ const PSEUDO_INVERSE_CUTOFF: f64 = 1e-8;
 
 /// Why an eigen-decomposition could not be made.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum EigenError {
     /// An entry of the matrix is NaN or infinite.
     #[error("entry ({row}, {column}) = {value} is not a finite number")]

@@ -67,6 +67,7 @@ fn serialize_exact<S: serde::Serializer>(z: &Option<Complex>, s: S) -> Result<S:
 /// One literal approximation.
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Approximation {
     /// `short_period`, `phugoid_lanchester`, `phugoid_m_u`, `roll`, `spiral`,
     /// `dutch_roll_2dof`, `dutch_roll_3dof`.

@@ -179,6 +179,7 @@ impl Level {
 /// One criterion's result.
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Criterion {
     /// `short_period_damping`, `short_period_cap`, `short_period_frequency`,
     /// `phugoid_damping`, `phugoid_time_to_double`, `dutch_roll_damping`,
@@ -210,6 +211,7 @@ pub struct Criterion {
 
 /// The handling qualities of a set of modes.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct HandlingQualities {
     /// The airplane class used.
     pub class: AircraftClass,

@@ -40,6 +40,7 @@ const NEUTRAL: f64 = 1e-12;
 
 /// Why a model's modes could not be found.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum ModesError {
     /// The eigen-decomposition failed.
     #[error("model {model}: {source}")]
@@ -235,6 +236,7 @@ fn serialize_shape<S: serde::Serializer>(
 /// The modes of one model.
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct ModalAnalysis {
     /// The model's name.
     pub model: String,

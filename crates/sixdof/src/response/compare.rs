@@ -46,6 +46,7 @@ pub struct StateDifference {
 
 /// A linear response and the nonlinear simulation of the same input beside it.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct ResponseComparison {
     /// The linear response.
     pub linear: TimeSeries,

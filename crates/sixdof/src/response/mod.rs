@@ -111,6 +111,7 @@ impl TimeSeries {
 
 /// Why a transfer function or response could not be computed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum ResponseError {
     /// The model's matrices do not fit its names, or are not square.
     #[error("model '{model}': {reason}")]

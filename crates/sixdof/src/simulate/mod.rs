@@ -289,6 +289,7 @@ pub fn clipped_controls(
 
 /// Why a simulation could not start.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum SimulationError {
     /// An option is out of range.
     #[error("{0}")]

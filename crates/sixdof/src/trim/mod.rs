@@ -41,6 +41,7 @@ use crate::state::{Controls, State};
 /// A trimmed flight condition.
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct TrimPoint {
     /// What was trimmed.
     pub spec: TrimSpec,
@@ -130,6 +131,7 @@ serialize_as_text!(TrimNote);
 
 /// Why a trim could not be met.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum TrimError {
     /// The condition itself is not valid.
     #[error("{0}")]
