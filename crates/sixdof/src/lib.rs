@@ -38,7 +38,7 @@
 //! use sixdof::{aircraft::builtin, eom, State, Controls};
 //! let navion = builtin::get("navion").unwrap();
 //! let x = State { u: 53.6, altitude: 1000.0, ..State::zero() };
-//! let xdot = eom::state_derivative(&navion, &x, &Controls { elevator: 0.0, aileron: 0.0, rudder: 0.0, throttle: 0.5 });
+//! let xdot = eom::state_derivative(&navion, &x, &Controls::new(0.0, 0.0, 0.0, 0.5));
 //! // Wings level at zero attitude, the aircraft moves north at u.
 //! assert_eq!(xdot.north, 53.6);
 //! assert_eq!(xdot.altitude, 0.0);
