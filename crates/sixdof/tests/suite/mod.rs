@@ -9,6 +9,8 @@ mod linearize;
 mod modes;
 mod mutation;
 mod response;
+#[cfg(feature = "serde")]
+mod serialize;
 mod simulation;
 mod sweep;
 mod trim;
