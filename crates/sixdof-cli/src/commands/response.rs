@@ -161,22 +161,8 @@ pub fn run(args: ResponseArgs) -> Result<()> {
             "trim": report::trim_json(&aircraft, &point),
             "model": name,
             "inputs": args.inputs.iter().map(|i| i.text.clone()).collect::<Vec<_>>(),
-            "differences": comparison.differences.iter().map(|d| json!({
-                "state": d.state, "unit": d.unit, "largest": d.largest, "time": d.time,
-                "peak": d.peak, "relative": d.relative,
-            })).collect::<Vec<_>>(),
-            "linearity": linearity.as_ref().map(|c| json!({
-                "control": c.control,
-                "unit": c.unit,
-                "states": c.states,
-                "threshold": c.threshold,
-                "limit": c.limit,
-                "departure": c.departure.as_ref().map(|d| json!({
-                    "amplitude": d.amplitude, "last_within": d.last_within, "state": d.state, "error": d.error,
-                })),
-                "stopped": c.stopped.as_ref().map(|s| json!({ "amplitude": s.amplitude, "time": s.time, "reason": s.reason })),
-                "curve": c.curve.iter().map(|p| json!({ "amplitude": p.amplitude, "errors": p.errors, "largest": p.largest, "state": p.state })).collect::<Vec<_>>(),
-            })),
+            "differences": report::to_json(&comparison.differences),
+            "linearity": report::to_json(&linearity),
             "notes": comparison.notes,
             "warnings": comparison.warnings,
         }));

@@ -94,15 +94,7 @@ pub fn run(args: TfArgs) -> Result<()> {
         return crate::emit_json(&json!({
             "units": "SI",
             "model": model.name,
-            "transfer_functions": tfs.iter().map(|t| json!({
-                "name": t.name,
-                "output": t.output, "output_unit": t.output_unit,
-                "input": t.input, "input_unit": t.input_unit,
-                "numerator": t.numerator, "denominator": t.denominator,
-                "poles": t.poles.iter().map(|z| [z.re, z.im]).collect::<Vec<_>>(),
-                "zeros": t.zeros.iter().map(|z| [z.re, z.im]).collect::<Vec<_>>(),
-                "static_gain": t.static_gain,
-            })).collect::<Vec<_>>(),
+            "transfer_functions": crate::report::to_json(&tfs),
         }));
     }
     let mut s = format!("transfer functions of the {} model of {title}\n(coefficients of s, highest power first; SI units, radians)\n", model.name);

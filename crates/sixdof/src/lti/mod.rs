@@ -54,6 +54,15 @@ pub fn serialize_rows<S: serde::Serializer>(m: &DMatrix<f64>, s: S) -> Result<S:
     rows.end()
 }
 
+/// Complex numbers as `[[re, im], ...]` (with the `serde` feature).
+#[cfg(feature = "serde")]
+pub fn serialize_complex_list<S: serde::Serializer>(
+    zs: &[Complex],
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    s.collect_seq(zs.iter().map(|z| [z.re, z.im]))
+}
+
 /// A complex number as `[re, im]` (with the `serde` feature).
 #[cfg(feature = "serde")]
 pub fn serialize_complex<S: serde::Serializer>(z: &Complex, s: S) -> Result<S::Ok, S::Error> {

@@ -28,6 +28,7 @@ use crate::trim::{Condition, TrimPoint};
 pub use crate::simulate::stiffness::RK4_STABILITY_LIMIT;
 
 /// The largest difference between the linear and the nonlinear response of one state.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateDifference {
     /// The state.

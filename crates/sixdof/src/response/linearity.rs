@@ -49,6 +49,7 @@ impl Default for AmplitudeSteps {
 }
 
 /// One amplitude of the linearity check.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearityPoint {
     /// Input amplitude, rad or throttle units.
@@ -63,6 +64,7 @@ pub struct LinearityPoint {
 }
 
 /// Where the linear prediction departs from the nonlinear one.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct Departure {
     /// The smallest amplitude found whose error exceeds the threshold, rad or throttle
@@ -79,6 +81,7 @@ pub struct Departure {
 }
 
 /// A nonlinear simulation at one of the amplitudes that ended before the duration.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct AmplitudeStop {
     /// The amplitude, rad or throttle units.
@@ -90,6 +93,7 @@ pub struct AmplitudeStop {
 }
 
 /// The linearity check of one input shape.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearityCheck {
     /// The linear model's name.
@@ -105,15 +109,15 @@ pub struct LinearityCheck {
     /// The largest amplitude the control's limits allow from its trim value with this
     /// shape, rad or throttle units.
     pub limit: f64,
-    /// The error against amplitude, amplitudes increasing: the amplitude steps and the
-    /// bisection's points.
-    pub curve: Vec<LinearityPoint>,
     /// The first departure, or `None` if the linear prediction stays within the
     /// threshold up to the largest amplitude tried.
     pub departure: Option<Departure>,
     /// A simulation that stopped early (the aircraft reached the ground, say); the
     /// amplitude steps end there.
     pub stopped: Option<AmplitudeStop>,
+    /// The error against amplitude, amplitudes increasing: the amplitude steps and the
+    /// bisection's points.
+    pub curve: Vec<LinearityPoint>,
 }
 
 /// The linearity check: the input's shape at increasing amplitudes (its amplitude

@@ -55,6 +55,7 @@ pub const ACCURACY: f64 = 1e-8;
 ///
 /// Polynomials are coefficient vectors with the highest power of `s` first:
 /// `[a_0, a_1, ..., a_m]` is `a_0 s^m + a_1 s^(m-1) + ... + a_m`.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct TransferFunction {
     /// `output/input`, e.g. `q/elevator`.
@@ -76,9 +77,17 @@ pub struct TransferFunction {
     pub denominator: Vec<f64>,
     /// Roots of the denominator, 1/s, sorted by real part then imaginary part. They are
     /// the eigenvalues of `A`, every one, including those a numerator cancels.
+    #[cfg_attr(
+        feature = "serde",
+        serde(serialize_with = "crate::lti::serialize_complex_list")
+    )]
     pub poles: Vec<Complex>,
     /// Roots of the numerator, 1/s, sorted like the poles; empty for a constant or zero
     /// numerator.
+    #[cfg_attr(
+        feature = "serde",
+        serde(serialize_with = "crate::lti::serialize_complex_list")
+    )]
     pub zeros: Vec<Complex>,
     /// Static (DC) gain `lim s->0 num(s)/den(s)`, output unit per input unit: with `A`
     /// invertible it is `num(0)/den(0)`, the entry of `-A^-1 B`. A pole at 0 (a free
