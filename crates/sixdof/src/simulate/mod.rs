@@ -73,6 +73,7 @@ pub struct Options {
 }
 
 /// One output sample.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {
     /// Time, s.
@@ -86,6 +87,7 @@ pub struct Sample {
 }
 
 /// Why a simulation ended before its duration.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub enum StopReason {
     /// Altitude reached the ground elevation (less [`GROUND_TOLERANCE`]).
@@ -110,6 +112,7 @@ pub enum StopReason {
 }
 
 /// The end of a simulation that stopped early.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct Stop {
     /// Time of the last good sample, s.
@@ -157,6 +160,7 @@ impl fmt::Display for Stop {
 }
 
 /// A simulated time history.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone)]
 pub struct TimeHistory {
     /// Samples at the output step, the initial state first.
@@ -166,10 +170,38 @@ pub struct TimeHistory {
     /// Where the flight left the aerodynamic model's data (the first time for each of
     /// alpha, beta and Mach): from there on the results are extrapolation. Then each
     /// control an input drove past a limit ([`Clip`]).
-    pub warnings: Vec<String>,
+    pub warnings: Vec<SimulationWarning>,
 }
 
+/// What a simulation's results rest on, beyond its model; `Display` gives it in words.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum SimulationWarning {
+    /// The flight left the aerodynamic data at `time` (s): from there on the results are
+    /// extrapolation.
+    OutsideData {
+        /// The first output time outside the data, s.
+        time: f64,
+        /// Which quantity left which range, in words.
+        what: String,
+    },
+    /// A control an input drove past one of its limits.
+    Clipped(Clip),
+}
+
+impl fmt::Display for SimulationWarning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimulationWarning::OutsideData { time, what } => write!(f, "at t = {time:.3} s {what}"),
+            SimulationWarning::Clipped(clip) => clip.fmt(f),
+        }
+    }
+}
+
+serialize_as_text!(SimulationWarning);
+
 /// A control an input drove past one of its limits, where the simulation held it.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, PartialEq)]
 pub struct Clip {
     /// The control's name.
@@ -257,6 +289,7 @@ pub fn clipped_controls(
 
 /// Why a simulation could not start.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum SimulationError {
     /// An option is out of range.
     #[error("{0}")]
@@ -526,7 +559,10 @@ pub fn simulate_in(
             if let Some(text) = violation {
                 if !reported[i] {
                     reported[i] = true;
-                    warnings.push(format!("at t = {t_next:.3} s {text}"));
+                    warnings.push(SimulationWarning::OutsideData {
+                        time: t_next,
+                        what: text,
+                    });
                 }
             }
         }
@@ -535,8 +571,8 @@ pub fn simulate_in(
     let times: Vec<f64> = samples.iter().map(|s| s.time).collect();
     warnings.extend(
         clipped_controls(aircraft, controls, &options.inputs, &times)
-            .iter()
-            .map(Clip::to_string),
+            .into_iter()
+            .map(SimulationWarning::Clipped),
     );
     Ok(TimeHistory {
         samples,
