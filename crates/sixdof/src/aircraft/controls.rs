@@ -100,6 +100,7 @@ impl ControlDef {
 
 /// A control that cannot be declared or set as asked.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum ControlError {
     /// Two controls with one name.
     #[error("the control '{0}' is declared twice")]

@@ -22,6 +22,7 @@ use crate::atmosphere::{MAX_ALTITUDE, MIN_ALTITUDE};
 
 /// Why a file (an aircraft file, a derivatives file) was refused.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum FileError {
     /// The file could not be read.
     #[error("cannot read {path}: {reason}")]

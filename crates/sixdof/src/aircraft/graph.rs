@@ -109,6 +109,7 @@ enum Source {
 
 /// Why a graph cannot be a force model.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum GraphAerodynamicsError {
     /// The graph itself (a missing output).
     #[error(transparent)]

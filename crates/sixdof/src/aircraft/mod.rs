@@ -333,6 +333,7 @@ pub trait ForceModel {
 
 /// The aerodynamic model of an aircraft.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum Aerodynamics {
     /// Constant nondimensional stability and control derivatives (theory.md).
     Derivatives(DerivativeAerodynamics),
@@ -490,6 +491,7 @@ impl ForceModel for Aerodynamics {
 
 /// The propulsion model of an aircraft.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum Propulsion {
     /// No engine (a glider, or a test body).
     None,
@@ -630,6 +632,7 @@ pub struct Parameter {
 
 /// A setting the aircraft cannot take.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum SetError {
     /// A control that cannot be held there.
     #[error(transparent)]

@@ -39,6 +39,7 @@ use table::{BreakpointPool, Dimension, Table};
 
 /// Why a graph was refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum GraphError {
     /// A name declared twice (as inputs, variables, or one of each).
     #[error("'{name}' is declared twice")]
