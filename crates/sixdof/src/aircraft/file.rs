@@ -570,7 +570,23 @@ fn control_set(raw: Option<&RawControls>) -> Result<ControlSet, SpanError> {
                 }
                 roles[i] = limits;
             }
-            None => further.push((key, limits, unit)),
+            None => {
+                let taken = LONGITUDINAL_KEYS
+                    .iter()
+                    .chain(&DRAG_KEYS)
+                    .chain(&LATERAL_KEYS)
+                    .any(|k| *k == name);
+                if taken {
+                    return Err((
+                        key.span(),
+                        format!(
+                            "a control cannot be named '{name}': the coefficient tables use \
+                             that key for their own derivative"
+                        ),
+                    ));
+                }
+                further.push((key, limits, unit))
+            }
         }
     }
     let [elevator, aileron, rudder, throttle] = roles;

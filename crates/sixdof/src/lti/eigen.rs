@@ -68,8 +68,8 @@ pub enum EigenError {
         value: f64,
     },
     /// faer's solver did not converge.
-    #[error("the eigensolver did not converge ({0})")]
-    NoConvergence(String),
+    #[error("the eigensolver did not converge on this matrix")]
+    NoConvergence,
 }
 
 /// One eigenvalue and its unit eigenvector.
@@ -107,9 +107,7 @@ pub fn eigen(a: &DMatrix<f64>) -> Result<Vec<EigenPair>, EigenError> {
         return Ok(Vec::new());
     }
     let m = faer::Mat::<f64>::from_fn(n, n, |i, j| a[(i, j)]);
-    let e = m
-        .eigen()
-        .map_err(|err| EigenError::NoConvergence(format!("{err:?}")))?;
+    let e = m.eigen().map_err(|_| EigenError::NoConvergence)?;
     let mut pairs: Vec<EigenPair> = (0..n)
         .map(|k| {
             let s = e.S()[k];

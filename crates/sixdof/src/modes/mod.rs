@@ -80,6 +80,7 @@ pub enum ModesError {
 
 /// What a mode is (the rule is in [`identify`]).
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum ModeKind {
     /// Short period: fast pitching at nearly constant speed (energy in `w`/`alpha`, `q`).

@@ -88,6 +88,7 @@ pub struct Sample {
 
 /// Why a simulation ended before its duration.
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 #[derive(Debug, Clone, PartialEq)]
 pub enum StopReason {
     /// Altitude reached the ground elevation (less [`GROUND_TOLERANCE`]).

@@ -349,3 +349,47 @@ fn more_internal_states_than_there_is_room_for_are_refused_not_a_panic() {
     let error = simulate(&a, &x, &Controls::zero(), &options).unwrap_err();
     assert!(error.to_string().contains("at most 8"), "{error}");
 }
+
+#[test]
+fn a_further_control_in_the_lateral_tables_rolls_the_aircraft() {
+    // The Navion with a spoiler that rolls it, C_l,spoiler = -0.05 per unit, in the
+    // stability axes of the current alpha (the file's lateral axes).
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../aircraft/navion.toml"
+    ))
+    .unwrap()
+    .replace(
+        "[controls]\n",
+        "[controls]\nspoiler = { limits = [0.0, 1.0], unit = \"1\" }\n",
+    )
+    .replace(
+        "roll  = { beta = -0.074,",
+        "roll  = { spoiler = -0.05, beta = -0.074,",
+    );
+    let a = file::parse(&text, "navion-spoiler.toml").unwrap();
+    let p = trim(&a, &level(&a)).unwrap();
+    let full = full_model(&a, &p, Axes::Body);
+    let column = full.inputs.iter().position(|i| i == "spoiler").unwrap();
+    assert_eq!(full.input_units[column], "1");
+    // Body axes, Ixz = 0: p' = L_b / Ixx, r' = N_b / Izz, with the stability-axis rolling
+    // moment L_s turned by the trim alpha: L_b = L_s cos(alpha), N_b = L_s sin(alpha).
+    let l_s = p.outputs.dynamic_pressure * a.geometry.wing_area * a.geometry.span * -0.05;
+    let alpha = p.outputs.alpha;
+    let row = |s: &str| full.state_index(s).unwrap();
+    let expected_p = l_s * alpha.cos() / a.mass.ixx;
+    let expected_r = l_s * alpha.sin() / a.mass.izz;
+    let (bp, br) = (full.b[(row("p"), column)], full.b[(row("r"), column)]);
+    assert!(
+        (bp - expected_p).abs() < 1e-12 * expected_p.abs(),
+        "{bp} vs {expected_p}"
+    );
+    assert!(
+        (br - expected_r).abs() < 1e-9 * expected_p.abs(),
+        "{br} vs {expected_r}"
+    );
+    // A further control may not take a coefficient's own key as its name.
+    let clash = text.replace("spoiler = {", "alpha = {");
+    let message = file::parse(&clash, "clash.toml").unwrap_err().to_string();
+    assert!(message.contains("cannot be named 'alpha'"), "{message}");
+}
