@@ -66,6 +66,7 @@ macro_rules! serialize_as_text {
 pub mod aircraft;
 pub mod analysis;
 pub mod atmosphere;
+pub mod daveml;
 pub mod eom;
 pub mod frames;
 pub mod graph;

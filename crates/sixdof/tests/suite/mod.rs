@@ -1,5 +1,6 @@
 mod atmosphere;
 mod bodies;
+mod daveml;
 mod eom;
 mod f16;
 mod files;
