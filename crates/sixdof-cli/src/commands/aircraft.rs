@@ -1,10 +1,11 @@
-//! `sixdof aircraft list` and `sixdof aircraft show NAME`.
+//! `sixdof aircraft list`, `sixdof aircraft show NAME` and `sixdof aircraft check FILE`.
 
 use anyhow::Result;
 use clap::Subcommand;
 use serde_json::{json, Value};
 use sixdof::aircraft::derivatives::{LateralCoefficients, LongitudinalCoefficients};
 use sixdof::aircraft::{builtin, Aerodynamics, ControlUnit, Propulsion};
+use sixdof::daveml::DaveModel;
 use sixdof::units::DEGREE;
 
 use crate::args::atmosphere_names;
@@ -25,6 +26,15 @@ pub enum AircraftCommand {
         #[arg(long, conflicts_with = "json")]
         file: bool,
         /// Print one JSON document of the parameters (SI units, radians).
+        #[arg(long)]
+        json: bool,
+    },
+    /// Evaluate a DAVE-ML file's own check data (every staticShot) and compare, output by
+    /// output; exits non-zero if any value misses its tolerance.
+    Check {
+        /// A DAVE-ML file (`.dml`).
+        file: std::path::PathBuf,
+        /// Print one JSON document of the comparisons.
         #[arg(long)]
         json: bool,
     },
@@ -65,7 +75,87 @@ pub fn run(command: AircraftCommand) -> Result<()> {
                 crate::emit(&show(&aircraft))
             }
         }
+        AircraftCommand::Check { file, json } => check(&file, json),
     }
+}
+
+/// `aircraft check`: the file's static shots, compared.
+fn check(file: &std::path::Path, json: bool) -> Result<()> {
+    let model = DaveModel::read(file)?;
+    let results = sixdof::daveml::check::check(&model)?;
+    let missed = results.iter().filter(|r| !r.pass()).count();
+    if json {
+        crate::emit_json(&json!({
+            "file": model.file,
+            "model": model.header.name,
+            "version": model.header.version,
+            "shots": results,
+            "missed": missed,
+        }))?;
+    } else {
+        let mut text = if results.is_empty() {
+            format!(
+                "{}\nno check data: the model reads and compiles ({} variables), but gives no \
+                 static shots to compare\n",
+                model.provenance(),
+                model.variables.len()
+            )
+        } else {
+            format!(
+                "{}\n{} static shots: {} pass, {} miss\n",
+                model.provenance(),
+                results.len(),
+                results.len() - missed,
+                missed
+            )
+        };
+        for (i, shot) in results.iter().enumerate() {
+            let verdict = if shot.pass() { "pass" } else { "MISS" };
+            text += &format!("\nshot {} \"{}\": {verdict}\n", i + 1, shot.name);
+            text += &format!(
+                "  {:<34} {:>18} {:>18} {:>11} {:>9}\n",
+                "output (units)", "expected", "sixdof", "difference", "tolerance"
+            );
+            for c in &shot.outputs {
+                text += &comparison_row(c);
+            }
+            let off: Vec<_> = shot.internal.iter().filter(|c| !c.pass).collect();
+            if !shot.internal.is_empty() {
+                text += &format!(
+                    "  {} intermediate values listed, {} outside tolerance\n",
+                    shot.internal.len(),
+                    off.len()
+                );
+                for c in off {
+                    text += &comparison_row(c);
+                }
+            }
+        }
+        crate::emit(&text)?;
+    }
+    if missed > 0 {
+        anyhow::bail!(
+            "{}: {missed} of {} static shots miss their check data",
+            model.file,
+            results.len()
+        );
+    }
+    Ok(())
+}
+
+fn comparison_row(c: &sixdof::daveml::check::Comparison) -> String {
+    let units = if c.units.is_empty() { "nd" } else { &c.units };
+    let mark = if c.pass { "" } else { "  <- miss" };
+    format!(
+        "  {:<34} {:>18} {:>18} {:>11.3e} {:>9.1e}{mark}\n",
+        format!("{} ({units})", c.id),
+        format!("{}", c.expected),
+        format!("{:.12}", c.actual)
+            .trim_end_matches('0')
+            .trim_end_matches('.'),
+        c.difference,
+        c.tolerance,
+    )
 }
 
 /// The parameters as one JSON document, SI units and radians.
