@@ -4,6 +4,7 @@ use anyhow::Result;
 use clap::Subcommand;
 use serde_json::{json, Value};
 use sixdof::aircraft::derivatives::{LateralCoefficients, LongitudinalCoefficients};
+use sixdof::aircraft::graph::GraphOutputs;
 use sixdof::aircraft::{builtin, Aerodynamics, ControlUnit, Propulsion};
 use sixdof::daveml::DaveModel;
 use sixdof::units::DEGREE;
@@ -330,8 +331,11 @@ fn show(a: &sixdof::Aircraft) -> String {
         "  atmosphere: {}",
         atmosphere_names(a.environment.atmosphere).0
     ));
-    for text in a.propulsion.describe() {
-        line(text);
+    match (&a.propulsion, &a.aerodynamics) {
+        (Propulsion::None, Aerodynamics::Graph(g)) if g.outputs() == GraphOutputs::BodyLoads => {
+            line("propulsion: none apart from the forces of the model above".into())
+        }
+        _ => a.propulsion.describe().into_iter().for_each(&mut line),
     }
     line("controls:".to_string());
     for d in a.controls.defs() {

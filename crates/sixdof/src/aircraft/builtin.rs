@@ -2,6 +2,7 @@
 //! (the files are in `aircraft/` at the top of the repository). The F-16 is built by
 //! code ([`f16()`]) from the tables in `aircraft/f16/`.
 
+use super::daveml;
 use super::f16::{self as f16_model, F16Aerodynamics, F16Engine};
 use super::file::{self, FileError};
 use super::{
@@ -18,6 +19,26 @@ const FILES: &[(&str, &str)] = &[
     (
         "aerosonde",
         include_str!("../../../../aircraft/aerosonde.toml"),
+    ),
+    (
+        "f16-nesc",
+        include_str!("../../../../aircraft/f16-nesc/f16-nesc.toml"),
+    ),
+];
+
+/// The DAVE-ML files the built-in aircraft files name, by directory and file name.
+const DAVEML_FILES: &[(&str, &str)] = &[
+    (
+        "f16-nesc/F16_aero.dml",
+        include_str!("../../../../aircraft/f16-nesc/F16_aero.dml"),
+    ),
+    (
+        "f16-nesc/F16_prop.dml",
+        include_str!("../../../../aircraft/f16-nesc/F16_prop.dml"),
+    ),
+    (
+        "f16-nesc/F16_inertia.dml",
+        include_str!("../../../../aircraft/f16-nesc/F16_inertia.dml"),
     ),
 ];
 
@@ -43,8 +64,20 @@ pub fn get(name: &str) -> Option<Aircraft> {
         return Some(f16(&F16Options::default()));
     }
     FILES.iter().find(|(n, _)| *n == name).map(|(n, text)| {
-        file::parse(text, &format!("aircraft/{n}.toml"))
-            .unwrap_or_else(|e| panic!("built-in aircraft file is invalid (a build defect): {e}"))
+        let parsed = if file::is_daveml_vehicle(text) {
+            let resolve = |file: &str| {
+                let key = format!("{n}/{file}");
+                DAVEML_FILES
+                    .iter()
+                    .find(|(k, _)| *k == key)
+                    .map(|(_, t)| (t.to_string(), format!("aircraft/{key}")))
+                    .ok_or_else(|| format!("{key} is not built in"))
+            };
+            daveml::parse(text, &format!("aircraft/{n}/{n}.toml"), &resolve)
+        } else {
+            file::parse(text, &format!("aircraft/{n}.toml"))
+        };
+        parsed.unwrap_or_else(|e| panic!("built-in aircraft file is invalid (a build defect): {e}"))
     })
 }
 

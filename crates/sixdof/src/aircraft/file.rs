@@ -32,6 +32,9 @@ pub enum FileError {
         /// The operating system's reason, or [`crate::io::read_capped`]'s.
         reason: std::io::Error,
     },
+    /// A DAVE-ML file the aircraft file names was refused.
+    #[error(transparent)]
+    Component(#[from] crate::daveml::DaveError),
     /// The file was read but is wrong at a place.
     #[error("{file}:{line}: {field}: {message}")]
     Invalid {
@@ -57,12 +60,31 @@ pub fn load(path: &Path) -> Result<Aircraft, FileError> {
 
 /// Parses and validates the text of an aircraft file; `file` names it in errors.
 pub fn parse(text: &str, file: &str) -> Result<Aircraft, FileError> {
+    if is_daveml_vehicle(text) {
+        let dir = Path::new(file)
+            .parent()
+            .unwrap_or(Path::new("."))
+            .to_path_buf();
+        let resolve = |name: &str| {
+            let path = dir.join(name);
+            crate::io::read_capped(&path)
+                .map(|text| (text, path.display().to_string()))
+                .map_err(|e| format!("cannot read {}: {e}", path.display()))
+        };
+        return super::daveml::parse(text, file, &resolve);
+    }
     let raw: RawAircraft = toml::from_str(text).map_err(|e| {
         let span = e.span().unwrap_or(0..0);
         invalid(text, file, span, e.message().trim())
     })?;
     raw.into_aircraft()
         .map_err(|(span, message)| invalid(text, file, span, &message))
+}
+
+/// Whether an aircraft file is made of DAVE-ML components (has a `[daveml]` table).
+pub(super) fn is_daveml_vehicle(text: &str) -> bool {
+    text.parse::<toml::Table>()
+        .is_ok_and(|t| t.contains_key("daveml"))
 }
 
 /// The error for a place in a file: its line and dotted field path from the offset.
@@ -207,7 +229,7 @@ impl<'de, const N: usize> Deserialize<'de> for Numbers<N> {
 
 /// An interval `[min, max]` with `min < max`.
 #[derive(Debug, Clone, Copy)]
-struct Interval([f64; 2]);
+pub(super) struct Interval(pub(super) [f64; 2]);
 
 impl<'de> Deserialize<'de> for Interval {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
@@ -248,7 +270,7 @@ impl<'de> Deserialize<'de> for ReferenceSpeed {
 
 /// Text printed to the terminal: one line without control characters.
 #[derive(Debug, Clone, Default)]
-struct Line(String);
+pub(super) struct Line(pub(super) String);
 
 impl<'de> Deserialize<'de> for Line {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
@@ -263,7 +285,7 @@ impl<'de> Deserialize<'de> for Line {
     }
 }
 
-type SpanError = (Range<usize>, String);
+pub(super) type SpanError = (Range<usize>, String);
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -283,9 +305,9 @@ struct RawAircraft {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawReference {
+pub(super) struct RawReference {
     altitude: Spanned<Real>,
-    speed: ReferenceSpeed,
+    pub(super) speed: ReferenceSpeed,
     alpha: Option<Real>,
     lift_coefficient: Option<Real>,
 }
@@ -304,14 +326,14 @@ struct RawMass {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawGeometry {
-    wing_area: Positive,
-    span: Positive,
-    chord: Positive,
+pub(super) struct RawGeometry {
+    pub(super) wing_area: Positive,
+    pub(super) span: Positive,
+    pub(super) chord: Positive,
 }
 
 /// A TOML table read in the file's order, its keys with their places.
-struct Ordered<V>(Vec<(Spanned<String>, V)>);
+pub(super) struct Ordered<V>(pub(super) Vec<(Spanned<String>, V)>);
 
 impl<V> Default for Ordered<V> {
     fn default() -> Self {
@@ -442,7 +464,7 @@ struct RawPropulsion {
 }
 
 /// A further control: its limits (rad), or its limits and unit.
-enum RawControl {
+pub(super) enum RawControl {
     Limits(Interval),
     Declared(RawControlTable),
 }
@@ -460,7 +482,7 @@ impl<'de> Deserialize<'de> for RawControl {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawControlTable {
+pub(super) struct RawControlTable {
     limits: Interval,
     #[serde(default)]
     unit: RawControlUnit,
@@ -475,11 +497,11 @@ enum RawControlUnit {
     Fraction,
 }
 
-type RawControls = Ordered<Spanned<RawControl>>;
+pub(super) type RawControls = Ordered<Spanned<RawControl>>;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawHandling {
+pub(super) struct RawHandling {
     class: Spanned<Line>,
 }
 
@@ -522,7 +544,7 @@ fn lateral(
 
 /// The controls of a file: elevator, aileron and rudder (default +-20 deg), throttle
 /// (default 0..1), and the further controls it declares, in its order.
-fn control_set(raw: Option<&RawControls>) -> Result<ControlSet, SpanError> {
+pub(super) fn control_set(raw: Option<&RawControls>) -> Result<ControlSet, SpanError> {
     let surface = [-DEFAULT_SURFACE_LIMIT, DEFAULT_SURFACE_LIMIT];
     let mut roles = [surface, surface, surface, [0.0, 1.0]];
     let mut further = Vec::new();
@@ -708,44 +730,8 @@ impl RawAircraft {
                 })
             }
         };
-        let reference = match &self.reference {
-            None => ReferenceCondition {
-                altitude: 0.0,
-                speed: reference_speed,
-                alpha: None,
-                lift_coefficient: None,
-            },
-            Some(r) => {
-                let altitude = r.altitude.get_ref().0;
-                if !(MIN_ALTITUDE..=MAX_ALTITUDE).contains(&altitude) {
-                    return Err((r.altitude.span(), format!(
-                        "altitude {altitude} m is outside the atmosphere model ({MIN_ALTITUDE} to {MAX_ALTITUDE} m)"
-                    )));
-                }
-                ReferenceCondition {
-                    altitude,
-                    speed: r.speed.0,
-                    alpha: r.alpha.map(|x| x.0),
-                    lift_coefficient: r.lift_coefficient.map(|x| x.0),
-                }
-            }
-        };
-        let class = match &self.handling {
-            None => None,
-            Some(h) => {
-                let class = h.class.get_ref().0.trim().to_uppercase();
-                if !["I", "II", "III", "IV"].contains(&class.as_str()) {
-                    return Err((
-                        h.class.span(),
-                        format!(
-                            "aircraft class must be one of I, II, III, IV (MIL-F-8785C), got '{}'",
-                            h.class.get_ref().0
-                        ),
-                    ));
-                }
-                Some(class)
-            }
-        };
+        let reference = reference_condition(self.reference.as_ref(), reference_speed)?;
+        let class = aircraft_class(self.handling.as_ref())?;
         Ok(Aircraft {
             name: self.name.0,
             source: self.source.0,
@@ -760,6 +746,55 @@ impl RawAircraft {
             class,
         })
     }
+}
+
+/// The reference condition of a file (sea level at `default_speed` where it gives none).
+pub(super) fn reference_condition(
+    raw: Option<&RawReference>,
+    default_speed: f64,
+) -> Result<ReferenceCondition, SpanError> {
+    Ok(match raw {
+        None => ReferenceCondition {
+            altitude: 0.0,
+            speed: default_speed,
+            alpha: None,
+            lift_coefficient: None,
+        },
+        Some(r) => {
+            let altitude = r.altitude.get_ref().0;
+            if !(MIN_ALTITUDE..=MAX_ALTITUDE).contains(&altitude) {
+                return Err((r.altitude.span(), format!(
+                    "altitude {altitude} m is outside the atmosphere model ({MIN_ALTITUDE} to {MAX_ALTITUDE} m)"
+                )));
+            }
+            ReferenceCondition {
+                altitude,
+                speed: r.speed.0,
+                alpha: r.alpha.map(|x| x.0),
+                lift_coefficient: r.lift_coefficient.map(|x| x.0),
+            }
+        }
+    })
+}
+
+/// The MIL-F-8785C class of a file's `[handling]`, checked.
+pub(super) fn aircraft_class(raw: Option<&RawHandling>) -> Result<Option<String>, SpanError> {
+    Ok(match raw {
+        None => None,
+        Some(h) => {
+            let class = h.class.get_ref().0.trim().to_uppercase();
+            if !["I", "II", "III", "IV"].contains(&class.as_str()) {
+                return Err((
+                    h.class.span(),
+                    format!(
+                        "aircraft class must be one of I, II, III, IV (MIL-F-8785C), got '{}'",
+                        h.class.get_ref().0
+                    ),
+                ));
+            }
+            Some(class)
+        }
+    })
 }
 
 impl fmt::Display for LateralAxes {

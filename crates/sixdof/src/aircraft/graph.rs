@@ -152,6 +152,10 @@ pub struct GraphAerodynamics {
     /// Input slot of `alpha_dot`, if the graph has it.
     alpha_dot: Option<usize>,
     data_range: DataRange,
+    /// Lines for people that replace the generic description, where given.
+    description: Vec<String>,
+    /// What each parameter is, in words, where given.
+    parameter_descriptions: Vec<(String, String)>,
 }
 
 impl GraphAerodynamics {
@@ -241,7 +245,25 @@ impl GraphAerodynamics {
             output_slots,
             alpha_dot,
             data_range,
+            description: Vec::new(),
+            parameter_descriptions: Vec::new(),
         })
+    }
+
+    /// The model with its own description for people (`aircraft show`) and what its
+    /// parameters are, `(name, words)`.
+    pub fn described(mut self, lines: Vec<String>, parameters: Vec<(String, String)>) -> Self {
+        self.description = lines;
+        self.parameter_descriptions = parameters;
+        self
+    }
+
+    /// What parameter `name` is, in words, where the model says.
+    pub fn parameter_description(&self, name: &str) -> Option<&str> {
+        self.parameter_descriptions
+            .iter()
+            .find(|(n, d)| n == name && !d.is_empty())
+            .map(|(_, d)| d.as_str())
     }
 
     /// The graph.
@@ -261,6 +283,9 @@ impl GraphAerodynamics {
 
     /// The model in a few lines for people.
     pub fn describe(&self) -> Vec<String> {
+        if !self.description.is_empty() {
+            return self.description.clone();
+        }
         let mut lines = vec![format!(
             "aerodynamics: function graph, outputs {}",
             self.outputs().names().join(" ")

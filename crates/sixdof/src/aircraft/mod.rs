@@ -5,6 +5,7 @@
 pub mod builtin;
 pub mod controls;
 pub mod custom;
+pub mod daveml;
 pub mod derivatives;
 pub mod f16;
 pub mod file;
@@ -812,7 +813,10 @@ impl Aircraft {
                 .map(|(name, value)| Parameter {
                     name: name.to_string(),
                     unit: "1",
-                    description: format!("parameter {name} of the aerodynamic model"),
+                    description: g.parameter_description(name).map_or_else(
+                        || format!("parameter {name} of the aerodynamic model"),
+                        str::to_string,
+                    ),
                     value,
                 })
                 .collect(),
@@ -886,6 +890,16 @@ impl Aircraft {
     /// A calm world of the aircraft's own gravity and atmosphere.
     pub fn world(&self) -> crate::world::World {
         crate::world::World::new(self.environment.gravity, self.environment.atmosphere)
+    }
+
+    /// Whether the aircraft has thrust: a propulsion model, or aerodynamics that give
+    /// forces of the throttle themselves (a DAVE-ML vehicle's engine).
+    pub fn has_thrust(&self) -> bool {
+        match (&self.propulsion, &self.aerodynamics) {
+            (Propulsion::None, Aerodynamics::Graph(g)) => g.graph().input("throttle").is_ok(),
+            (Propulsion::None, _) => false,
+            _ => true,
+        }
     }
 
     /// Weight `m g`, N.

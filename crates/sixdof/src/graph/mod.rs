@@ -291,6 +291,32 @@ impl Graph {
         }
     }
 
+    /// Whether value slot `output` depends on input slot `input` at all (symbolically:
+    /// through any operation, a comparison or a choice's condition included).
+    pub fn depends_on(&self, input: usize, output: usize) -> bool {
+        let first = self.inputs.len();
+        let mut depends = vec![false; self.value_count()];
+        depends[input] = true;
+        for (i, op) in self.ops.iter().enumerate() {
+            depends[first + i] = match op {
+                Op::Const(_) => false,
+                &Op::Unary(_, a) | &Op::PowConst(a, _) => depends[a],
+                &Op::Binary(_, a, b) => depends[a] || depends[b],
+                Op::Sum(r) | Op::Product(r) => self.operands[r.clone()].iter().any(|&a| depends[a]),
+                &Op::Choose {
+                    condition,
+                    then,
+                    otherwise,
+                } => depends[condition] || depends[then] || depends[otherwise],
+                &Op::Locate { argument, .. } => depends[argument],
+                Op::Table { located, .. } => self.located[located.clone()]
+                    .iter()
+                    .any(|&(_, f)| depends[f]),
+            };
+        }
+        depends[output]
+    }
+
     /// Whether variable slot `output` is affine in input slot `input` (symbolically:
     /// the input enters only through sums, differences, negation, products with one
     /// factor depending on it, quotients by terms free of it, and choices whose

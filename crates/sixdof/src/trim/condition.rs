@@ -1,7 +1,7 @@
 //! The steady flight conditions trim solves for, and the checks a condition must pass
 //! before it is solved.
 
-use crate::aircraft::{Aircraft, ControlRole, Propulsion};
+use crate::aircraft::{Aircraft, ControlRole};
 use crate::atmosphere::{MAX_ALTITUDE, MIN_ALTITUDE};
 
 use super::TrimError;
@@ -185,9 +185,10 @@ pub(super) fn check_spec(
         ));
     }
     if fixed_throttle.is_some() && gamma != 0.0 {
-        let why = match aircraft.propulsion {
-            Propulsion::None => format!("{} has no propulsion", aircraft.name),
-            _ => "the throttle is held".to_string(),
+        let why = if aircraft.has_thrust() {
+            "the throttle is held".to_string()
+        } else {
+            format!("{} has no propulsion", aircraft.name)
         };
         return fail(format!(
             "{why}: the flight-path angle is solved, not given (leave gamma at 0, got {:.2} deg)",

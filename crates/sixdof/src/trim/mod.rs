@@ -34,7 +34,7 @@ use limits::{alpha_data, alpha_violation, violations};
 use problem::{Problem, Vector, ALPHA};
 use solver::{max_abs, solve, CONVERGED};
 
-use crate::aircraft::{Aircraft, ControlRole, Propulsion};
+use crate::aircraft::{Aircraft, ControlRole};
 use crate::eom::{flight_path_angles, state_derivative_and_dynamics, Outputs};
 use crate::state::{Controls, State};
 
@@ -199,14 +199,9 @@ pub fn trim_from(
     spec: &TrimSpec,
     start: Option<&TrimPoint>,
 ) -> Result<TrimPoint, TrimError> {
-    let fixed = match (
-        &aircraft.propulsion,
-        aircraft.controls.role(ControlRole::Throttle),
-    ) {
-        (Propulsion::None, _) | (_, None) => {
-            Some(aircraft.controls.limits(ControlRole::Throttle)[0])
-        }
-        _ => None,
+    let fixed = match aircraft.controls.role(ControlRole::Throttle) {
+        Some(_) if aircraft.has_thrust() => None,
+        _ => Some(aircraft.controls.limits(ControlRole::Throttle)[0]),
     };
     trim_solve(aircraft, spec, start, fixed)
 }
@@ -220,7 +215,7 @@ pub fn trim_at_throttle(
     throttle: f64,
     start: Option<&TrimPoint>,
 ) -> Result<TrimPoint, TrimError> {
-    if matches!(aircraft.propulsion, Propulsion::None) {
+    if !aircraft.has_thrust() {
         return Err(TrimError::Condition(format!(
             "{} has no propulsion: it trims in its steady glide, and a throttle has no effect",
             aircraft.name
@@ -404,10 +399,10 @@ fn trim_point(problem: &Problem, z: &Vector, r: &Vector, iterations: usize) -> T
             condition: problem.spec.condition,
         });
     }
-    match (problem.fixed_throttle, &problem.aircraft.propulsion) {
-        (Some(_), Propulsion::None) => notes.push(TrimNote::Glide { gamma }),
-        (Some(throttle), _) => notes.push(TrimNote::ThrottleHeld { throttle, gamma }),
-        (None, _) => {}
+    match problem.fixed_throttle {
+        Some(_) if !problem.aircraft.has_thrust() => notes.push(TrimNote::Glide { gamma }),
+        Some(throttle) => notes.push(TrimNote::ThrottleHeld { throttle, gamma }),
+        None => {}
     }
     notes.extend(
         problem
