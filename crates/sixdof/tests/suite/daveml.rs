@@ -232,3 +232,303 @@ fn a_missed_check_value_is_reported() {
     assert!(results[0].pass() && !results[1].pass());
     assert_eq!(results[1].outputs[0].actual, 3.0);
 }
+
+mod nasa_f16 {
+    //! The DAVE-ML F-16 (`f16-nesc`) against NASA's simulations of check case 11
+    //! (NASA TM-2015-218675; the t = 0 rows of `Atmos_11_sim_0{2,4,5}.csv` of the check
+    //! cases' data) and against the built-in Stevens & Lewis F-16.
+
+    use super::*;
+    use sixdof::aircraft::builtin;
+    use sixdof::aircraft::{Aircraft, ForceModel};
+    use sixdof::trim::{trim, Condition, TrimPoint, TrimSpec};
+    use sixdof::units::{DEGREE, FOOT};
+
+    /// Pounds-force to newtons.
+    const LBF: f64 = 4.448_221_615_260_5;
+
+    fn case_11(aircraft: &Aircraft) -> TrimPoint {
+        let spec = TrimSpec {
+            altitude: 10_013.0 * FOOT,
+            airspeed: 400.0 * std::f64::consts::SQRT_2 * FOOT,
+            condition: Condition::WingsLevel { gamma: 0.0 },
+        };
+        trim(aircraft, &spec).unwrap()
+    }
+
+    #[test]
+    fn trim_gives_nasas_initial_pitch_attitude_of_case_11() {
+        let tp = case_11(&builtin::get("f16-nesc").unwrap());
+        let theta = tp.state.theta / DEGREE;
+        // sims 04 and 05 (J2 gravity, rotating WGS-84 Earth): 2.638726, 2.638926 deg;
+        // sim 02 (trimmed with a small bank): 2.643331 deg. On a flat Earth with 9.80665
+        // m/s^2 the trim sits between these and the constant-gravity Simulink trim of the
+        // F-16 package's README, 2.6538 deg.
+        for nasa in [2.638726, 2.638926, 2.643331] {
+            assert!(
+                (theta - nasa).abs() < 0.05,
+                "theta {theta} deg against NASA's {nasa}"
+            );
+        }
+        assert!(
+            (theta - 2.6538).abs() < 0.002,
+            "theta {theta} deg against the README's trim"
+        );
+        // The README's trim: elevator -3.2410 deg, power lever 13.9019 %.
+        assert!(
+            (tp.controls.elevator / DEGREE + 3.2410).abs() < 0.005,
+            "{:?}",
+            tp.controls
+        );
+        assert!(
+            (tp.controls.throttle - 0.139019).abs() < 5e-4,
+            "{:?}",
+            tp.controls
+        );
+    }
+
+    #[test]
+    fn aerodynamic_body_forces_at_trim_match_nasas_within_half_a_percent() {
+        let aircraft = builtin::get("f16-nesc").unwrap();
+        let tp = case_11(&aircraft);
+        // The aerodynamic model alone, evaluated through its own standalone graph (the
+        // file's units) at the trimmed air data: an independent path from the vehicle's.
+        let aero = nesc("F16_aero.dml");
+        let graph = check::standalone_graph(&aero).unwrap();
+        let mut work = graph.workspace::<f64>();
+        let inputs: Vec<f64> = aero
+            .variables
+            .iter()
+            .filter(|v| v.is_input)
+            .map(|v| match v.id.as_str() {
+                "vt" => tp.outputs.airspeed / FOOT,
+                "alpha" => tp.outputs.alpha / DEGREE,
+                "el" => tp.controls.elevator / DEGREE,
+                _ => 0.0,
+            })
+            .collect();
+        graph.eval(&inputs, &mut work);
+        let qs = tp.outputs.dynamic_pressure * aircraft.geometry.wing_area;
+        let x = qs * work.value(graph.index("cx").unwrap()) / LBF;
+        let z = qs * work.value(graph.index("cz").unwrap()) / LBF;
+        // aero_bodyForce_lbf_X and _Z at t = 0, sims 04 and 05.
+        for (nasa_x, nasa_z) in [
+            (-1420.44198427, -20401.3025899),
+            (-1420.32690405, -20401.3005456),
+        ] {
+            assert!(
+                (x / nasa_x - 1.0).abs() < 0.005,
+                "X {x} lbf against NASA's {nasa_x}"
+            );
+            assert!(
+                (z / nasa_z - 1.0).abs() < 0.005,
+                "Z {z} lbf against NASA's {nasa_z}"
+            );
+        }
+        // The vehicle's own loads (its units converted at the edge) agree with that
+        // path: the engine gives no Z force, so Z is the aerodynamic force alone.
+        let s = &tp.state;
+        let flight =
+            sixdof::eom::flight_state(&aircraft, &[s.u, s.v, s.w], &[s.p, s.q, s.r], s.altitude);
+        let loads = aircraft
+            .aerodynamics
+            .loads(&aircraft.geometry, &flight, &tp.controls, &[]);
+        assert!(
+            (loads.force[2] / LBF / z - 1.0).abs() < 1e-9,
+            "{} against {z}",
+            loads.force[2] / LBF
+        );
+    }
+}
+
+mod two_f16s {
+    //! The DAVE-ML F-16 and the built-in Stevens & Lewis F-16 share their data source;
+    //! here their aerodynamic coefficients, trims and linear models are compared
+    //! (`docs/daveml.md` gives the differences and their reasons).
+
+    use super::*;
+    use sixdof::aircraft::builtin::{self, F16Options};
+    use sixdof::aircraft::{Aircraft, FlightState, ForceModel};
+    use sixdof::linearize::{linearize, Axes};
+    use sixdof::modes::analyze;
+    use sixdof::state::Controls;
+    use sixdof::trim::{trim, Condition, TrimPoint, TrimSpec};
+    use sixdof::units::{DEGREE, FOOT};
+
+    /// A dozen conditions across the envelope: alpha, beta (deg), p, q, r (rad/s),
+    /// elevator, aileron, rudder (deg), at 500 ft/s.
+    const CONDITIONS: [[f64; 8]; 12] = [
+        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [5.0, 0.0, 0.0, 0.0, 0.0, -3.0, 0.0, 0.0],
+        [-7.5, 2.0, 0.1, -0.1, 0.05, 10.0, 5.0, -5.0],
+        [12.0, -4.0, -0.3, 0.2, -0.1, -12.0, -8.0, 10.0],
+        [17.5, 8.0, 0.5, 0.4, 0.3, 6.0, 12.0, 20.0],
+        [22.0, -12.0, 1.0, -0.5, -0.4, -20.0, -15.0, -25.0],
+        [27.5, 15.0, -0.8, 0.1, 0.6, 18.0, 20.0, 28.0],
+        [33.0, -20.0, 0.2, -0.2, -0.2, 0.0, -20.0, -12.0],
+        [38.0, 25.0, -1.2, 0.6, 0.8, -24.0, 10.0, 15.0],
+        [42.5, -28.0, 0.4, -0.8, -0.9, 24.0, -10.0, -30.0],
+        [2.5, 1.0, 2.0, 0.3, -1.5, 2.0, 21.0, 30.0],
+        [9.0, -1.5, -2.5, -0.9, 2.0, -9.0, -21.0, -30.0],
+    ];
+
+    fn flight(c: &[f64; 8]) -> FlightState<f64> {
+        let v = 500.0 * FOOT;
+        let density = 1.0;
+        FlightState {
+            airspeed: v,
+            alpha: c[0] * DEGREE,
+            beta: c[1] * DEGREE,
+            omega: [c[2], c[3], c[4]],
+            altitude: 0.0,
+            density,
+            speed_of_sound: 340.0,
+            dynamic_pressure: 0.5 * density * v * v,
+        }
+    }
+
+    #[test]
+    fn coefficients_agree_at_a_dozen_conditions() {
+        let sl = builtin::f16(&F16Options::default());
+        let aero = nesc("F16_aero.dml");
+        let graph = check::standalone_graph(&aero).unwrap();
+        let mut work = graph.workspace::<f64>();
+        let g = &sl.geometry;
+        let mut differing = 0;
+        for c in &CONDITIONS {
+            let f = flight(c);
+            let controls = Controls::new(c[5] * DEGREE, c[6] * DEGREE, c[7] * DEGREE, 0.0);
+            let loads = sl.aerodynamics.loads(g, &f, &controls, &[0.0]);
+            let qs = f.dynamic_pressure * g.wing_area;
+            let book = [
+                loads.force[0] / qs,
+                loads.force[1] / qs,
+                loads.force[2] / qs,
+                loads.moment[0] / (qs * g.span),
+                loads.moment[1] / (qs * g.chord),
+                loads.moment[2] / (qs * g.span),
+            ];
+            let inputs: Vec<f64> = aero
+                .variables
+                .iter()
+                .filter(|v| v.is_input)
+                .map(|v| match v.id.as_str() {
+                    "vt" => 500.0,
+                    "alpha" => c[0],
+                    "beta" => c[1],
+                    "p" => c[2],
+                    "q" => c[3],
+                    "r" => c[4],
+                    "el" => c[5],
+                    "ail" => c[6],
+                    "rdr" => c[7],
+                    other => panic!("input {other}"),
+                })
+                .collect();
+            graph.eval(&inputs, &mut work);
+            let nasa =
+                ["cx", "cy", "cz", "cl", "cm", "cn"].map(|id| work.value(graph.index(id).unwrap()));
+            let d: Vec<f64> = (0..6).map(|k| (book[k] - nasa[k]).abs()).collect();
+            // CX, CY, Cm: the same tables and build-up, to rounding.
+            for k in [0, 1, 4] {
+                assert!(
+                    d[k] < 1e-12,
+                    "{c:?}: coefficient {k}: {} against {}",
+                    book[k],
+                    nasa[k]
+                );
+            }
+            // CZ: the book's (beta/57.3)^2 against the file's (beta/(180/3.14159265))^2.
+            let beta2 = (c[1] / 57.3).powi(2) - (c[1] * 3.14159265 / 180.0).powi(2);
+            assert!(
+                d[2] < 2.5 * beta2.abs() + 1e-12,
+                "{c:?}: CZ {} against {}",
+                book[2],
+                nasa[2]
+            );
+            // Cl: the file's Cl(alpha, |beta|) is more negative at alpha 15 to 25 deg (18
+            // of 84 entries, up to 0.021) and its dCl/d(rudder) is 0 where the book's is
+            // -0.002 (beta -10, alpha 30 deg); elsewhere the same.
+            let inside = c[0] > 10.0 && c[0] < 30.0 && c[1] != 0.0;
+            assert!(
+                d[3] < if inside { 0.021 } else { 1e-12 },
+                "{c:?}: Cl {} against {}",
+                book[3],
+                nasa[3]
+            );
+            // Cn: one entry of dCn/d(aileron) differs by 0.001 (beta -20, alpha 35 deg).
+            assert!(
+                d[5] < 0.001 * c[6].abs() / 20.0 + 1e-12,
+                "{c:?}: Cn {} against {}",
+                book[5],
+                nasa[5]
+            );
+            if inside {
+                differing += 1;
+            }
+        }
+        assert_eq!(
+            differing, 4,
+            "the conditions in the changed part of the Cl table"
+        );
+    }
+
+    #[test]
+    fn trims_and_modes_agree() {
+        // Both with the CG at the moment reference, 0.35 cbar.
+        let sl = builtin::f16(&F16Options::default());
+        let mut nasa = builtin::get("f16-nesc").unwrap();
+        nasa.set("xcg", 0.35).unwrap();
+        for (altitude_ft, speed_ft_s) in [(0.0, 502.0), (10_000.0, 600.0), (25_000.0, 800.0)] {
+            let spec = TrimSpec {
+                altitude: altitude_ft * FOOT,
+                airspeed: speed_ft_s * FOOT,
+                condition: Condition::WingsLevel { gamma: 0.0 },
+            };
+            let (a, b) = (trim(&sl, &spec).unwrap(), trim(&nasa, &spec).unwrap());
+            // The weights differ by 0.03 % (20 490.4 lbf at 32.17 ft/s^2 against 20 500
+            // lbm at 9.80665 m/s^2), the rest is the same data.
+            let d_alpha = (a.outputs.alpha - b.outputs.alpha) / DEGREE;
+            let d_el = (a.controls.elevator - b.controls.elevator) / DEGREE;
+            assert!(
+                d_alpha.abs() < 0.01 && d_el.abs() < 0.01,
+                "{altitude_ft} ft: {d_alpha} {d_el}"
+            );
+            // Same thrust, through different throttle gearings (the book's 64.94 % power
+            // at 0.77 throttle; the file's power lever 100 % per unit): compare the power.
+            let book_power = sixdof::aircraft::f16::commanded_power(a.controls.throttle);
+            assert!(
+                (book_power - 100.0 * b.controls.throttle).abs() < 0.1,
+                "{altitude_ft} ft: power {book_power} against {}",
+                100.0 * b.controls.throttle
+            );
+            let modes = |tp: &TrimPoint, ac: &Aircraft| {
+                analyze(&linearize(ac, tp, Axes::Stability)).unwrap()
+            };
+            let (ma, mb) = (modes(&a, &sl), modes(&b, &nasa));
+            for model in ["longitudinal", "lateral"] {
+                let roots = |m: &[sixdof::modes::ModalAnalysis]| {
+                    let mut r: Vec<_> = m
+                        .iter()
+                        .find(|x| x.model == model)
+                        .unwrap()
+                        .modes
+                        .iter()
+                        .map(|x| x.eigenvalue)
+                        .collect();
+                    r.sort_by(|a, b| a.re.total_cmp(&b.re));
+                    r
+                };
+                let (ra, rb) = (roots(&ma), roots(&mb));
+                assert_eq!(ra.len(), rb.len());
+                for (la, lb) in ra.iter().zip(&rb) {
+                    // 1 % of the root, or 0.002 1/s for the slow ones.
+                    assert!(
+                        (la - lb).norm() < (0.01 * la.norm()).max(2e-3),
+                        "{altitude_ft} ft {model}: {la} against {lb}"
+                    );
+                }
+            }
+        }
+    }
+}
