@@ -355,6 +355,10 @@ mod two_f16s {
     use sixdof::trim::{trim, Condition, TrimPoint, TrimSpec};
     use sixdof::units::{DEGREE, FOOT};
 
+    /// The file's own pi (its `rtd = 180/3.14159265`).
+    #[allow(clippy::approx_constant)]
+    const FILE_PI: f64 = 3.14159265;
+
     /// A dozen conditions across the envelope: alpha, beta (deg), p, q, r (rad/s),
     /// elevator, aileron, rudder (deg), at 500 ft/s.
     const CONDITIONS: [[f64; 8]; 12] = [
@@ -439,7 +443,7 @@ mod two_f16s {
                 );
             }
             // CZ: the book's (beta/57.3)^2 against the file's (beta/(180/3.14159265))^2.
-            let beta2 = (c[1] / 57.3).powi(2) - (c[1] * 3.14159265 / 180.0).powi(2);
+            let beta2 = (c[1] / 57.3).powi(2) - (c[1] * FILE_PI / 180.0).powi(2);
             assert!(
                 d[2] < 2.5 * beta2.abs() + 1e-12,
                 "{c:?}: CZ {} against {}",

@@ -1,0 +1,157 @@
+//! DAVE-ML on the command line: `aircraft check` on NASA's files and on a file that misses
+//! its check data, and every command on the DAVE-ML F-16 (`f16-nesc`).
+
+mod common;
+use common::{json_of, sixdof, stderr_of_failure, stdout_of, temp};
+
+const AERO: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../aircraft/f16-nesc/F16_aero.dml"
+);
+const PROP: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../aircraft/f16-nesc/F16_prop.dml"
+);
+
+#[test]
+fn aircraft_check_passes_nasas_f16_files() {
+    let text = stdout_of(&["aircraft", "check", AERO]);
+    assert!(text.contains("16 static shots: 16 pass, 0 miss"), "{text}");
+    assert!(text.contains("Mod P, 2013-10-21"), "{text}");
+    let text = stdout_of(&["aircraft", "check", PROP]);
+    assert!(text.contains("9 static shots: 9 pass, 0 miss"), "{text}");
+    let doc = json_of(&["aircraft", "check", PROP, "--json"]);
+    assert_eq!(doc["missed"], 0);
+    let shot = &doc["shots"][7];
+    assert_eq!(shot["name"], "middle of envelope, less than mil power");
+    assert_eq!(shot["outputs"][0]["id"], "FEX");
+    assert_eq!(shot["outputs"][0]["expected"], 5319.3491);
+    assert_eq!(shot["outputs"][0]["tolerance"], 0.001);
+}
+
+#[test]
+fn aircraft_check_exits_non_zero_on_a_miss() {
+    // NASA's engine file with one expected thrust changed: 1060 lbf idle becomes 1070.
+    let text = std::fs::read_to_string(PROP).unwrap();
+    let first_shot = text.find("<staticShot").unwrap();
+    let expected = text[first_shot..]
+        .find(">1060")
+        .map(|i| first_shot + i)
+        .unwrap();
+    let changed = format!("{}>1070{}", &text[..expected], &text[expected + 5..]);
+    let path = temp("missed.dml");
+    std::fs::write(&path, &changed).unwrap();
+    let out = sixdof()
+        .args(["aircraft", "check", path.to_str().unwrap()])
+        .assert()
+        .failure();
+    let stdout = String::from_utf8_lossy(&out.get_output().stdout).to_string();
+    let stderr = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(
+        stdout.contains("MISS") && stdout.contains("<- miss"),
+        "{stdout}"
+    );
+    assert!(
+        stderr.contains("static shots miss their check data"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_malformed_dml_file_is_named_with_its_line() {
+    let path = temp("broken.dml");
+    std::fs::write(
+        &path,
+        "<DAVEfunc>\n  <variableDef name=\"a\" varID=\"a\">\n</DAVEfunc>\n",
+    )
+    .unwrap();
+    let e = stderr_of_failure(&["aircraft", "check", path.to_str().unwrap()]);
+    assert!(e.contains("broken.dml:3:"), "{e}");
+}
+
+#[test]
+fn every_command_runs_on_the_daveml_f16() {
+    let show = stdout_of(&["aircraft", "show", "f16-nesc"]);
+    for text in [
+        "F16_aero.dml",
+        "Mod P, 2013-10-21",
+        "F16_prop.dml",
+        "F16_inertia.dml",
+        "xcg = 0.25",
+    ] {
+        assert!(show.contains(text), "{text}: {show}");
+    }
+    for condition in [
+        &[][..],
+        &["--bank", "30deg"],
+        &["--pull-up-rate", "5deg/s"],
+        &["--roll-rate", "20deg/s"],
+        &["--gamma", "5deg"],
+        &["--turn-rate", "3deg/s", "--sideslip", "ball"],
+    ] {
+        let mut args = vec!["trim", "--aircraft", "f16-nesc", "--json"];
+        args.extend_from_slice(condition);
+        let doc = json_of(&args);
+        assert!(
+            doc["residual"].as_f64().unwrap() < 1e-6,
+            "{condition:?}: {doc}"
+        );
+    }
+    let doc = json_of(&["linearize", "--aircraft", "f16-nesc", "--json"]);
+    let inputs: Vec<&str> = doc["models"]["full"]["inputs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap())
+        .collect();
+    assert_eq!(inputs, ["elevator", "aileron", "rudder", "throttle"]);
+    for args in [
+        &["modes", "--aircraft", "f16-nesc", "--json"][..],
+        &["analyze", "--aircraft", "f16-nesc", "--json"],
+        &["tf", "--aircraft", "f16-nesc", "--json"],
+        &[
+            "response",
+            "--aircraft",
+            "f16-nesc",
+            "--input",
+            "elevator:step:1deg:1s",
+            "--duration",
+            "5s",
+            "--json",
+        ],
+        &[
+            "sweep",
+            "--aircraft",
+            "f16-nesc",
+            "--altitude",
+            "0..10000:3",
+            "--speed",
+            "150..250:3",
+            "--json",
+        ],
+    ] {
+        json_of(args);
+    }
+    let csv = temp("f16-nesc.csv");
+    sixdof()
+        .args([
+            "simulate",
+            "--aircraft",
+            "f16-nesc",
+            "--duration",
+            "5s",
+            "--input",
+            "aileron:doublet:2deg:1s:1s",
+            "--csv",
+            csv.to_str().unwrap(),
+        ])
+        .assert()
+        .success();
+    assert!(std::fs::read_to_string(&csv).unwrap().lines().count() > 400);
+    // The CG is the inertia model's input: --xcg reaches it.
+    let aft = json_of(&["trim", "--aircraft", "f16-nesc", "--xcg", "0.35", "--json"]);
+    let fwd = json_of(&["trim", "--aircraft", "f16-nesc", "--json"]);
+    let el = |d: &serde_json::Value| d["controls"]["elevator"].as_f64().unwrap();
+    // The CG further forward needs more trailing-edge-up (negative) elevator.
+    assert!(el(&fwd) < el(&aft), "forward {} aft {}", el(&fwd), el(&aft));
+}
