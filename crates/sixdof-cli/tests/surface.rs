@@ -360,7 +360,7 @@ fn aircraft_list_and_show_take_json() {
     let doc = json_of(&["aircraft", "list", "--json"]);
     let list = doc["aircraft"].as_array().unwrap();
     let names: Vec<&str> = list.iter().map(|a| a["name"].as_str().unwrap()).collect();
-    assert_eq!(names, ["navion", "b747", "aerosonde", "f16"]);
+    assert_eq!(names, ["navion", "b747", "aerosonde", "f16-nesc", "f16"]);
     assert!(list[0]["description"].as_str().unwrap().contains("Navion"));
     let navion = json_of(&["aircraft", "show", "navion", "--json"]);
     assert_eq!(navion["units"], "SI");

@@ -32,7 +32,8 @@ fn reference_state(aircraft: &Aircraft, controls: &Controls<f64>) -> State<f64> 
         altitude: aircraft.reference.altitude,
         ..State::zero()
     };
-    let flight = sixdof::eom::flight_state(aircraft, &[x.u, 0.0, 0.0], &[0.0; 3], x.altitude);
+    let flight =
+        sixdof::eom::flight_state(aircraft, &[x.u, 0.0, 0.0], &[0.0; 3], x.altitude, &[0.0; 3]);
     State {
         internal: aircraft
             .internal_equilibrium(&flight, controls, &x.internal)

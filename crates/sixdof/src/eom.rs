@@ -54,23 +54,32 @@ pub struct Dynamics<T> {
     pub moment: Vec3<T>,
 }
 
-/// The air data of a body-axis velocity at an altitude, in the aircraft's own atmosphere.
+/// The air data of a body-axis velocity at an altitude and attitude (Euler angles, rad),
+/// in the aircraft's own atmosphere.
 pub fn flight_state<T: Scalar>(
     aircraft: &Aircraft,
     velocity: &Vec3<T>,
     omega: &Vec3<T>,
     altitude: T,
+    attitude: &Vec3<T>,
 ) -> FlightState<T> {
-    air_data(&aircraft.environment.atmosphere, velocity, omega, altitude)
+    air_data(
+        &aircraft.environment.atmosphere,
+        velocity,
+        omega,
+        altitude,
+        attitude,
+    )
 }
 
 /// The air data of an air-relative body-axis velocity (m/s) and rates (rad/s) at an
-/// altitude (m).
+/// altitude (m), with the attitude (Euler angles, rad) the force models may read.
 pub fn air_data<T: Scalar>(
     atmosphere: &Atmosphere,
     velocity: &Vec3<T>,
     omega: &Vec3<T>,
     altitude: T,
+    attitude: &Vec3<T>,
 ) -> FlightState<T> {
     let (airspeed, alpha, beta) = air_angles(velocity[0], velocity[1], velocity[2]);
     let air = atmosphere.at(altitude);
@@ -83,6 +92,7 @@ pub fn air_data<T: Scalar>(
         density: air.density,
         speed_of_sound: air.speed_of_sound,
         dynamic_pressure: air.density * airspeed * airspeed * 0.5,
+        attitude: *attitude,
     }
 }
 
@@ -99,14 +109,23 @@ pub struct Motion<T> {
     pub gravity: Vec3<T>,
     /// Altitude, m.
     pub altitude: T,
+    /// Euler angles `[phi, theta, psi]`, rad.
+    pub attitude: Vec3<T>,
 }
 
 impl<T: Scalar> Motion<T> {
     /// The motion in still air: relative to the air as to the Earth.
-    pub fn still_air(velocity: Vec3<T>, omega: Vec3<T>, gravity: Vec3<T>, altitude: T) -> Self {
+    pub fn still_air(
+        velocity: Vec3<T>,
+        omega: Vec3<T>,
+        gravity: Vec3<T>,
+        altitude: T,
+        attitude: Vec3<T>,
+    ) -> Self {
         Self {
             velocity,
             omega,
+            attitude,
             air: AirRelative {
                 velocity,
                 omega,
@@ -142,7 +161,13 @@ pub fn dynamics<T: Scalar>(
     controls: &Controls<T>,
 ) -> Dynamics<T> {
     let air = &motion.air;
-    let flight = air_data(atmosphere, &air.velocity, &air.omega, motion.altitude);
+    let flight = air_data(
+        atmosphere,
+        &air.velocity,
+        &air.omega,
+        motion.altitude,
+        &motion.attitude,
+    );
     let loads = aircraft.loads(&flight, controls, internal);
     let internal_dot = aircraft.internal_derivatives(&flight, controls, internal);
     let inv_mass = 1.0 / aircraft.mass.mass;
@@ -284,6 +309,7 @@ pub fn rhs_and_dynamics<T: Scalar>(
         air: world.air_relative(t, &position, &position_rate, &dcm, &velocity, &omega),
         gravity: gravity_body(&dcm, world.gravity),
         altitude: x.altitude,
+        attitude: [x.phi, x.theta, x.psi],
     };
     let d = dynamics(aircraft, &world.atmosphere, &motion, &x.internal, controls);
     let [phi_dot, theta_dot, psi_dot] = euler_rates(x.phi, x.theta, &omega);

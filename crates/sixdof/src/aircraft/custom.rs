@@ -23,10 +23,11 @@ use crate::scalar::Scalar;
 use crate::state::{Controls, MAX_CONTROLS, MAX_INTERNAL_STATES};
 
 /// Number of model inputs: `airspeed alpha beta p q r altitude density speed_of_sound
-/// dynamic_pressure` (SI, body axes), the control slots, the internal states.
-pub const INPUTS: usize = 10 + MAX_CONTROLS + MAX_INTERNAL_STATES;
+/// dynamic_pressure phi theta psi` (SI, body axes, Euler angles), the control slots, the
+/// internal states.
+pub const INPUTS: usize = CONTROL_INPUTS + MAX_CONTROLS + MAX_INTERNAL_STATES;
 /// Index of the first control slot among the inputs.
-pub const CONTROL_INPUTS: usize = 10;
+pub const CONTROL_INPUTS: usize = 13;
 /// Index of the first internal state among the inputs.
 pub const INTERNAL_INPUTS: usize = CONTROL_INPUTS + MAX_CONTROLS;
 /// Number of model outputs: the loads `X Y Z L M N`, their `alpha'` parts, the internal
@@ -87,6 +88,9 @@ fn pack<T: Scalar>(flight: &FlightState<T>, controls: &Controls<T>, internal: &[
         flight.density,
         flight.speed_of_sound,
         flight.dynamic_pressure,
+        flight.attitude[0],
+        flight.attitude[1],
+        flight.attitude[2],
     ]);
     x[CONTROL_INPUTS..INTERNAL_INPUTS].copy_from_slice(&controls.to_slots());
     x[INTERNAL_INPUTS..INTERNAL_INPUTS + internal.len()].copy_from_slice(internal);
@@ -104,6 +108,7 @@ fn unpack<T: Scalar>(x: &[T; INPUTS]) -> (FlightState<T>, Controls<T>, [T; MAX_I
         density: x[7],
         speed_of_sound: x[8],
         dynamic_pressure: x[9],
+        attitude: [x[10], x[11], x[12]],
     };
     let controls = Controls::from_slots(&std::array::from_fn(|i| x[CONTROL_INPUTS + i]));
     (

@@ -83,7 +83,9 @@ struct RawComponent {
 fn flight_quantity(name: &str) -> Option<(Dimension, Expr)> {
     let input = || Expr::var(name);
     Some(match name {
-        "alpha" | "beta" | "elevator" | "aileron" | "rudder" => (units::ANGLE, input()),
+        "alpha" | "beta" | "elevator" | "aileron" | "rudder" | "phi" | "theta" | "psi" => {
+            (units::ANGLE, input())
+        }
         "p" | "q" | "r" | "alpha_dot" => (units::ANGULAR_RATE, input()),
         "airspeed" | "speed_of_sound" => (units::SPEED, input()),
         "altitude" | "span" | "chord" => (units::LENGTH, input()),

@@ -10,6 +10,7 @@
 //! qbar                     Pa           density                  kg/m^3
 //! speed_of_sound           m/s          p, q, r                  rad/s (body)
 //! p_hat = p b/2V, q_hat = q c/2V, r_hat = r b/2V                 1
+//! phi, theta, psi          rad (Euler angles of the body relative to north-east-down)
 //! alpha_dot                rad/s        elevator, aileron, rudder  rad
 //! throttle                 0..1         wing_area m^2, span m, chord m (geometry)
 //! ```
@@ -70,10 +71,13 @@ enum Flight {
     WingArea,
     Span,
     Chord,
+    Phi,
+    Theta,
+    Psi,
 }
 
 /// The standard input names (module docs).
-const FLIGHT_INPUTS: [(&str, Flight); 22] = [
+const FLIGHT_INPUTS: [(&str, Flight); 25] = [
     ("alpha", Flight::Alpha),
     ("beta", Flight::Beta),
     ("mach", Flight::Mach),
@@ -96,6 +100,9 @@ const FLIGHT_INPUTS: [(&str, Flight); 22] = [
     ("wing_area", Flight::WingArea),
     ("span", Flight::Span),
     ("chord", Flight::Chord),
+    ("phi", Flight::Phi),
+    ("theta", Flight::Theta),
+    ("psi", Flight::Psi),
 ];
 
 /// Where a graph input's value comes from.
@@ -369,6 +376,9 @@ impl GraphAerodynamics {
                     Flight::WingArea => T::cst(geometry.wing_area),
                     Flight::Span => T::cst(geometry.span),
                     Flight::Chord => T::cst(geometry.chord),
+                    Flight::Phi => flight.attitude[0],
+                    Flight::Theta => flight.attitude[1],
+                    Flight::Psi => flight.attitude[2],
                 },
             }
         }

@@ -214,6 +214,9 @@ pub struct FlightState<T> {
     pub speed_of_sound: T,
     /// Dynamic pressure `rho V^2 / 2`, Pa.
     pub dynamic_pressure: T,
+    /// Euler angles `[phi, theta, psi]` of the body axes relative to the local
+    /// north-east-down frame, rad (control laws feed them back).
+    pub attitude: Vec3<T>,
 }
 
 impl<T: Scalar> FlightState<T> {

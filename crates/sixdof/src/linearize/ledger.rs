@@ -112,7 +112,8 @@ impl DimensionalDerivatives {
         let velocity = stability_to_body(a0, &[z[0], z[1], z[2]]);
         let omega = stability_to_body(a0, &[z[3], z[4], z[5]]);
         let altitude = DualSVec64::<ND>::from(x.altitude);
-        let flight = flight_state(aircraft, &velocity, &omega, altitude);
+        let attitude = [x.phi, x.theta, x.psi].map(DualSVec64::<ND>::from);
+        let flight = flight_state(aircraft, &velocity, &omega, altitude, &attitude);
         let controls = Controls {
             other: point.controls.other.map(DualSVec64::<ND>::from),
             ..Controls::new(z[6], z[7], z[8], z[9])

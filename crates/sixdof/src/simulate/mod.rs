@@ -361,6 +361,7 @@ fn evaluate(
         air: world.air_relative(t, &position, &position_rate, dcm, &velocity, &omega),
         gravity: gravity_body(dcm, world.gravity),
         altitude: y[12],
+        attitude: crate::frames::dcm_to_euler(dcm).into(),
     };
     let mut internal = [0.0; MAX_INTERNAL_STATES];
     internal.copy_from_slice(&y[13..]);

@@ -301,7 +301,13 @@ impl<'a> Problem<'a> {
             ..Controls::new(0.0, 0.0, 0.0, self.fixed_throttle.unwrap_or(throttle))
         };
         let velocity = [v * alpha.cos(), 0.0, v * alpha.sin()];
-        let flight = flight_state(self.aircraft, &velocity, &pqr, self.spec.altitude);
+        let flight = flight_state(
+            self.aircraft,
+            &velocity,
+            &pqr,
+            self.spec.altitude,
+            &[0.0; 3],
+        );
         let (steady, _) = self.aircraft.internal_equilibrium(
             &flight,
             &controls,

@@ -328,8 +328,13 @@ mod nasa_f16 {
         // The vehicle's own loads (its units converted at the edge) agree with that
         // path: the engine gives no Z force, so Z is the aerodynamic force alone.
         let s = &tp.state;
-        let flight =
-            sixdof::eom::flight_state(&aircraft, &[s.u, s.v, s.w], &[s.p, s.q, s.r], s.altitude);
+        let flight = sixdof::eom::flight_state(
+            &aircraft,
+            &[s.u, s.v, s.w],
+            &[s.p, s.q, s.r],
+            s.altitude,
+            &[s.phi, s.theta, s.psi],
+        );
         let loads = aircraft
             .aerodynamics
             .loads(&aircraft.geometry, &flight, &tp.controls, &[]);
@@ -388,6 +393,7 @@ mod two_f16s {
             density,
             speed_of_sound: 340.0,
             dynamic_pressure: 0.5 * density * v * v,
+            attitude: [0.0; 3],
         }
     }
 

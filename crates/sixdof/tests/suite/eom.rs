@@ -80,6 +80,7 @@ fn alpha_dot_terms_are_solved_exactly_not_lagged() {
             [x.p, x.q, x.r],
             [-9.80665 * x.theta.sin(), 0.0, 9.80665 * x.theta.cos()],
             x.altitude,
+            [x.phi, x.theta, x.psi],
         ),
         &x.internal,
         &controls,

@@ -220,6 +220,17 @@ fn the_exact_jacobian_agrees_with_central_differences_inside_the_cells() {
 }
 
 #[test]
+fn the_daveml_f16s_exact_jacobian_agrees_with_central_differences_inside_the_cells() {
+    // The same state on NASA's DAVE-ML F-16, its engine below and above military power
+    // (it has no power state: the state's power is ignored).
+    let nasa = builtin::get("f16-nesc").unwrap();
+    for throttle in [0.4, 0.8] {
+        let error = jacobian_error(&nasa, inside_cells(0.0, throttle));
+        assert!(error < 1e-6, "throttle {throttle}: {error:e}");
+    }
+}
+
+#[test]
 fn at_a_breakpoint_the_exact_derivative_is_the_right_hand_one() {
     let f16 = builtin::f16(&F16Options::default());
     // Zero elevator is a breakpoint of CX(alpha, de) and Cm(alpha, de).
@@ -304,7 +315,7 @@ fn the_f16_is_a_builtin_with_the_books_constants() {
     assert_eq!(range.mach, [0.0, 1.0]);
     // In equilibrium the power is the commanded power, and does not move.
     let c = controls_from_book([0.6, 0.0, 0.0, 0.0]);
-    let flight = sixdof::eom::flight_state(&f16, &[150.0, 0.0, 0.0], &[0.0; 3], 1000.0);
+    let flight = sixdof::eom::flight_state(&f16, &[150.0, 0.0, 0.0], &[0.0; 3], 1000.0, &[0.0; 3]);
     let power = f16.internal_equilibrium(&flight, &c, &[0.0; 8]).0[0];
     assert!((power - 0.6 * 64.94).abs() < 1e-12);
     let x = State {
@@ -315,7 +326,7 @@ fn the_f16_is_a_builtin_with_the_books_constants() {
     };
     assert_eq!(state_derivative(&f16, &x, &c).internal[0], 0.0);
     // Thrust along body x only: no moment from the engine at zero rates.
-    let flight = sixdof::eom::flight_state(&f16, &[150.0, 0.0, 0.0], &[0.0; 3], 1000.0);
+    let flight = sixdof::eom::flight_state(&f16, &[150.0, 0.0, 0.0], &[0.0; 3], 1000.0, &[0.0; 3]);
     let loads = f16.propulsion.loads(&f16.geometry, &flight, &c, &[power]);
     assert!(loads.force[0] > 0.0);
     assert_eq!((loads.force[1], loads.force[2]), (0.0, 0.0));

@@ -76,10 +76,13 @@ fn central_difference(f: &Rhs, x: &State<f64>, u: &Controls<f64>, n: usize) -> V
 
 #[test]
 fn the_dual_number_jacobian_agrees_with_central_differences() {
-    // The F-16's tables have a breakpoint at beta = 0 (they are in |beta|), where every
-    // trim here sits and the exact derivative is one-sided: its check is in `suite::f16`,
-    // at states inside the tables' cells.
-    for name in builtin::names().into_iter().filter(|n| *n != "f16") {
+    // The F-16s' tables have a breakpoint at beta = 0 (they are in |beta|), where every
+    // trim here sits and the exact derivative is one-sided: their check is in
+    // `suite::f16`, at states inside the tables' cells.
+    for name in builtin::names()
+        .into_iter()
+        .filter(|n| *n != "f16" && *n != "f16-nesc")
+    {
         let owned = builtin::get(name).unwrap();
         let aircraft = &owned;
         for condition in conditions() {

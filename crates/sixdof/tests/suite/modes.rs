@@ -377,10 +377,11 @@ fn every_built_in_aircraft_keeps_its_mode_names_across_a_speed_sweep() {
                 );
             }
             let alpha = point.outputs.alpha;
-            // The F-16's tables are piecewise linear in alpha with breakpoints every 5 deg
-            // (docs/f16.md): across one the derivatives, and so the roots, jump.
+            // The F-16s' tables are piecewise linear in alpha with breakpoints every 5 deg
+            // (docs/f16.md, docs/daveml.md): across one the derivatives, and so the roots,
+            // jump.
             let crossed = |alpha0: f64| {
-                name == "f16"
+                (name == "f16" || name == "f16-nesc")
                     && (alpha0 / (5.0 * DEGREE)).floor() != (alpha / (5.0 * DEGREE)).floor()
             };
             if let Some((v0, alpha0, _)) = &previous {
@@ -409,22 +410,34 @@ fn every_built_in_aircraft_keeps_its_mode_names_across_a_speed_sweep() {
                         continue;
                     }
                     // The neutral navigation modes (all at zero) are checked by name above.
-                    for m0 in a0.modes.iter().filter(|m| m.eigenvalue.norm() > 0.0) {
-                        // The successor: the nearest root at the next speed.
-                        let m1 = a1
-                            .modes
+                    // Successors: the roots at the next speed, paired nearest first (a slow
+                    // root that moves fast may pass near another's old place).
+                    let moving = |a: &sixdof::modes::ModalAnalysis| -> Vec<(String, Complex)> {
+                        a.modes
                             .iter()
-                            .min_by(|x, y| {
-                                let dx = (x.eigenvalue - m0.eigenvalue).norm();
-                                let dy = (y.eigenvalue - m0.eigenvalue).norm();
-                                dx.total_cmp(&dy)
-                            })
-                            .unwrap();
-                        let renamed = base(&m1.name) != base(&m0.name);
+                            .filter(|m| m.eigenvalue.norm() > 0.0)
+                            .map(|m| (m.name.clone(), m.eigenvalue))
+                            .collect()
+                    };
+                    let (r0, r1) = (moving(a0), moving(a1));
+                    let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+                    for (i, (_, l0)) in r0.iter().enumerate() {
+                        for (j, (_, l1)) in r1.iter().enumerate() {
+                            pairs.push(((l0 - l1).norm(), i, j));
+                        }
+                    }
+                    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+                    let (mut used0, mut used1) = (vec![false; r0.len()], vec![false; r1.len()]);
+                    for (_, i, j) in pairs {
+                        if used0[i] || used1[j] {
+                            continue;
+                        }
+                        (used0[i], used1[j]) = (true, true);
+                        let ((n0, l0), (n1, l1)) = (&r0[i], &r1[j]);
                         assert!(
-                            !renamed,
-                            "{name} {}: {} at {v0:.1} m/s ({}) became {} at {speed:.1} m/s ({})",
-                            a0.model, m0.name, m0.eigenvalue, m1.name, m1.eigenvalue
+                            base(n1) == base(n0),
+                            "{name} {}: {n0} at {v0:.1} m/s ({l0}) became {n1} at {speed:.1} m/s ({l1})",
+                            a0.model
                         );
                     }
                 }

@@ -293,7 +293,7 @@ fn a_function_graph_reads_a_further_control_by_name() {
         Some(&navion.controls),
     )
     .unwrap();
-    let flight = sixdof::eom::flight_state(&navion, &[50.0, 0.0, 0.0], &[0.0; 3], 0.0);
+    let flight = sixdof::eom::flight_state(&navion, &[50.0, 0.0, 0.0], &[0.0; 3], 0.0, &[0.0; 3]);
     let mut controls = Controls::new(0.0, 0.0, 0.0, 0.5);
     controls.other[0] = 0.2;
     let loads = Aerodynamics::Graph(model).loads(&navion.geometry, &flight, &controls, &[]);
