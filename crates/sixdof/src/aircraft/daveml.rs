@@ -73,9 +73,30 @@ struct RawRange {
 struct RawComponent {
     file: Spanned<String>,
     #[serde(default)]
-    inputs: Ordered<Spanned<String>>,
+    inputs: Ordered<Spanned<RawInput>>,
     #[serde(default)]
     outputs: Ordered<Spanned<String>>,
+}
+
+/// Where a component input takes its value: a quantity (in the variable's declared
+/// unit), a quantity expressed in `unit` and multiplied by `scale` (a gearing or a sign
+/// between conventions: `{ quantity = "elevator", unit = "deg", scale = -0.04 }`), or a
+/// number in the variable's own units.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum RawInput {
+    Quantity(String),
+    Scaled(RawScaled),
+    /// Held at this value, in the variable's own units.
+    Constant(f64),
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawScaled {
+    quantity: String,
+    unit: String,
+    scale: f64,
 }
 
 /// The flight quantities a component input can read: name, dimension, and the graph
@@ -263,7 +284,13 @@ fn build(raw: &RawVehicle, resolve: &Resolver) -> Result<Aircraft, Failure> {
                 ));
                 return None;
             };
-            match source_expr(source.get_ref(), v, &components, &controls, &parameters) {
+            let found = match source.get_ref() {
+                RawInput::Quantity(q) => source_expr(q, v, &components, &controls, &parameters),
+                RawInput::Scaled(s) => scaled_expr(s, &controls, &parameters),
+                RawInput::Constant(x) if x.is_finite() => Ok((Expr::Const(*x), Vec::new())),
+                RawInput::Constant(x) => Err(format!("{x} is not a finite number")),
+            };
+            match found {
                 Ok((expr, reads)) => {
                     for r in reads {
                         use_input(&r, &mut graph_inputs);
@@ -500,6 +527,56 @@ fn build(raw: &RawVehicle, resolve: &Resolver) -> Result<Aircraft, Failure> {
     })
 }
 
+/// The expression of a scaled input: the quantity in `unit`, times `scale`.
+fn scaled_expr(
+    s: &RawScaled,
+    controls: &ControlSet,
+    parameters: &[(String, f64, String)],
+) -> Result<(Expr, Vec<String>), String> {
+    if !s.scale.is_finite() {
+        return Err(format!("scale {} is not a finite number", s.scale));
+    }
+    let (dimension, expr, reads) = quantity(&s.quantity, controls, parameters)?;
+    let unit = units::parse(&s.unit).map_err(|e| e.to_string())?;
+    if unit.dimension != dimension {
+        return Err(format!(
+            "{} is not a unit of {} ({})",
+            s.unit,
+            s.quantity,
+            units::si_name(dimension)
+        ));
+    }
+    Ok((expr * Expr::Const(s.scale / unit.factor), reads))
+}
+
+/// A flight quantity, control or parameter: its dimension, its SI expression and the
+/// graph inputs it reads.
+fn quantity(
+    source: &str,
+    controls: &ControlSet,
+    parameters: &[(String, f64, String)],
+) -> Result<(Dimension, Expr, Vec<String>), String> {
+    if let Some((d, e)) = flight_quantity(source) {
+        let reads = standard_inputs(source)
+            .into_iter()
+            .map(str::to_string)
+            .collect();
+        Ok((d, e, reads))
+    } else if let Ok(def) = controls.get(source) {
+        let d = match def.unit {
+            ControlUnit::Angle => units::ANGLE,
+            ControlUnit::Fraction => units::NUMBER,
+        };
+        Ok((d, Expr::var(source), vec![source.to_string()]))
+    } else if parameters.iter().any(|(p, _, _)| p == source) {
+        Ok((units::NUMBER, Expr::var(source), vec![source.to_string()]))
+    } else {
+        Err(format!(
+            "'{source}' is neither a flight quantity, a control, a parameter nor COMPONENT.varID"
+        ))
+    }
+}
+
 /// The expression a component input takes from `source` (a flight quantity, a control,
 /// a parameter, or `component.varID`), in the input variable's units, and the graph
 /// inputs it reads.
@@ -533,28 +610,7 @@ fn source_expr(
         }
         return Ok((expr * Expr::Const(from.factor / to.factor), Vec::new()));
     }
-    let (dimension, expr, reads) = if let Some((d, e)) = flight_quantity(source) {
-        (
-            d,
-            e,
-            standard_inputs(source)
-                .into_iter()
-                .map(str::to_string)
-                .collect(),
-        )
-    } else if let Ok(def) = controls.get(source) {
-        let d = match def.unit {
-            ControlUnit::Angle => units::ANGLE,
-            ControlUnit::Fraction => units::NUMBER,
-        };
-        (d, Expr::var(source), vec![source.to_string()])
-    } else if parameters.iter().any(|(p, _, _)| p == source) {
-        (units::NUMBER, Expr::var(source), vec![source.to_string()])
-    } else {
-        return Err(format!(
-            "'{source}' is neither a flight quantity, a control, a parameter nor COMPONENT.varID"
-        ));
-    };
+    let (dimension, expr, reads) = quantity(source, controls, parameters)?;
     let to = units::parse(&v.units).map_err(|e| format!("{}: {e}", v.id))?;
     if to.dimension != dimension {
         return Err(format!(
