@@ -158,9 +158,47 @@ impl<T: Scalar> Quaternion<T> {
 
 /// Airspeed V (m/s), angle of attack alpha = atan2(w, u) and sideslip beta = asin(v / V)
 /// (rad) from the body-axis velocity (theory.md, "Frames and variables"; no wind).
+///
+/// Where the angles have no direction to measure they are defined: at rest
+/// (`u = v = w = 0`) `V = alpha = beta = 0`; with no velocity in the plane of symmetry
+/// (`u = w = 0`, `v != 0`) `alpha = 0` and `beta = +-pi/2`. There the angles are
+/// constants, their derivative parts zero (neither has a derivative at those points), so
+/// no dual number carries a NaN. Tiny and huge velocities are scaled by a power of two
+/// before they are squared, so `V = 1e-300` m/s gives its angles, not `0/0`; in between
+/// the result is the plain formula's, bit for bit.
 pub fn air_angles<T: Scalar>(u: T, v: T, w: T) -> (T, T, T) {
-    let airspeed = (u * u + v * v + w * w).sqrt();
-    (airspeed, w.atan2(u), (v / airspeed).asin())
+    let largest = |xs: &[T]| xs.iter().fold(0.0f64, |m, x| m.max(x.re().abs()));
+    let all = largest(&[u, v, w]);
+    if all == 0.0 {
+        return (T::zero(), T::zero(), T::zero());
+    }
+    let (up, back) = exact_rescale(all);
+    let (us, vs, ws) = (u * up, v * up, w * up);
+    let norm = (us * us + vs * vs + ws * ws).sqrt();
+    let airspeed = norm * back;
+    let in_plane = largest(&[u, w]);
+    if in_plane == 0.0 {
+        let side = T::cst(std::f64::consts::FRAC_PI_2.copysign(v.re()));
+        return (airspeed, T::zero(), side);
+    }
+    let (up_xz, _) = exact_rescale(in_plane);
+    let alpha = (w * up_xz).atan2(u * up_xz);
+    (airspeed, alpha, (vs / norm).asin())
+}
+
+/// `(2^k, 2^-k)`, exact factors that bring a magnitude `m > 0` into `[2^-500, 2^500]`
+/// (`(1, 1)` where it is there already), so that squares of the scaled components
+/// neither underflow to zero nor overflow.
+fn exact_rescale(m: f64) -> (f64, f64) {
+    let big = 2f64.powi(600);
+    let small = 2f64.powi(-600);
+    if m < 2f64.powi(-500) {
+        (big, small)
+    } else if m > 2f64.powi(500) {
+        (small, big)
+    } else {
+        (1.0, 1.0)
+    }
 }
 
 /// Body components from stability-axis components: stability axes are body axes rotated

@@ -264,9 +264,9 @@ fn show_json(a: &sixdof::Aircraft) -> Value {
             "mass": m.mass, "ixx": m.ixx, "iyy": m.iyy, "izz": m.izz, "ixz": m.ixz,
             "rotor_momentum": m.rotor_momentum,
         },
-        "geometry": {
+        "geometry": has_geometry(a).then(|| json!({
             "wing_area": a.geometry.wing_area, "span": a.geometry.span, "chord": a.geometry.chord,
-        },
+        })),
         "reference": { "altitude": a.reference.altitude, "speed": a.reference.speed },
         "class": a.class,
         "atmosphere": atmosphere_names(a.environment.atmosphere).1,
@@ -278,6 +278,12 @@ fn show_json(a: &sixdof::Aircraft) -> Value {
         "parameters": parameters,
         "internal_states": internal_states,
     })
+}
+
+/// Whether the aircraft has a reference geometry: every one with aerodynamics does; a
+/// rigid body under gravity only where its file gives one.
+fn has_geometry(a: &sixdof::Aircraft) -> bool {
+    a.geometry != sixdof::aircraft::Geometry::default()
 }
 
 /// `[1.5, 0, -0.2]` for a vector in a table.
@@ -306,12 +312,16 @@ fn show(a: &sixdof::Aircraft) -> String {
             vector(&m.rotor_momentum)
         ));
     }
-    line(format!(
-        "wing area S     {:>12.4} m^2",
-        a.geometry.wing_area
-    ));
-    line(format!("span b          {:>12.4} m", a.geometry.span));
-    line(format!("chord c         {:>12.4} m", a.geometry.chord));
+    if has_geometry(a) {
+        line(format!(
+            "wing area S     {:>12.4} m^2",
+            a.geometry.wing_area
+        ));
+        line(format!("span b          {:>12.4} m", a.geometry.span));
+        line(format!("chord c         {:>12.4} m", a.geometry.chord));
+    } else {
+        line("geometry        none".to_string());
+    }
     line(format!(
         "reference       {:.1} m, {:.2} m/s",
         a.reference.altitude, a.reference.speed
@@ -337,7 +347,11 @@ fn show(a: &sixdof::Aircraft) -> String {
         }
         _ => a.propulsion.describe().into_iter().for_each(&mut line),
     }
-    line("controls:".to_string());
+    line(if a.controls.defs().is_empty() {
+        "controls: none".to_string()
+    } else {
+        "controls:".to_string()
+    });
     for d in a.controls.defs() {
         let [lo, hi] = d.limits;
         let x_of = |x: f64| match d.unit {

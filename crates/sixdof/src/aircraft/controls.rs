@@ -163,8 +163,9 @@ fn show(unit: ControlUnit, x: f64) -> String {
     }
 }
 
-/// The controls of an aircraft, in declared order.
-#[derive(Debug, Clone, PartialEq)]
+/// The controls of an aircraft, in declared order. The default is the empty set, of a
+/// body with no controls (a rigid body under gravity).
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct ControlSet {
     defs: Vec<ControlDef>,
 }

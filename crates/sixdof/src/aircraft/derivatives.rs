@@ -224,8 +224,9 @@ impl ForceModel for DerivativeAerodynamics {
             LateralAxes::Stability => (p * ca + r * sa, r * ca - p * sa),
             LateralAxes::Body => (p, r),
         };
-        let half_span_over_v = v.recip() * (0.5 * span);
-        let half_chord_over_v = v.recip() * (0.5 * chord);
+        let half_over_v = flight.half_over_airspeed();
+        let half_span_over_v = half_over_v * span;
+        let half_chord_over_v = half_over_v * chord;
         let (p_hat, q_hat, r_hat) = (
             p_lat * half_span_over_v,
             q * half_chord_over_v,

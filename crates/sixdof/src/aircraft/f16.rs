@@ -408,7 +408,7 @@ impl ForceModel for F16Aerodynamics {
         let da = controls.aileron * DEG_PER_RAD;
         let dr = controls.rudder * DEG_PER_RAD;
         let [p, q, r] = flight.omega;
-        let half_over_v = flight.airspeed.recip() * 0.5;
+        let half_over_v = flight.half_over_airspeed();
         let (cq, b2v) = (q * half_over_v * chord, half_over_v * span);
         let (da20, dr30) = (da / 20.0, dr / 30.0);
         let d = &self.damping;

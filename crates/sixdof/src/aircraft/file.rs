@@ -296,8 +296,8 @@ struct RawAircraft {
     description: Line,
     reference: Option<RawReference>,
     mass: RawMass,
-    geometry: RawGeometry,
-    aero: RawAero,
+    geometry: Option<RawGeometry>,
+    aero: Option<RawAero>,
     propulsion: Option<RawPropulsion>,
     controls: Option<RawControls>,
     handling: Option<RawHandling>,
@@ -645,12 +645,19 @@ impl RawAircraft {
             };
             return Err((span, message));
         }
-        let geometry = Geometry {
-            wing_area: self.geometry.wing_area.0,
-            span: self.geometry.span.0,
-            chord: self.geometry.chord.0,
+        // Without [aero] the file is a rigid body under gravity: no forces, so nothing
+        // for controls or an engine's speed lapse to act through.
+        let Some(a) = &self.aero else {
+            return self.into_rigid_body(mass);
         };
-        let a = &self.aero;
+        let Some(g) = &self.geometry else {
+            return Err((0..0, "missing field `geometry`".to_string()));
+        };
+        let geometry = Geometry {
+            wing_area: g.wing_area.0,
+            span: g.span.0,
+            chord: g.chord.0,
+        };
         let alpha_range = match &a.alpha_range {
             Some(range) => {
                 let [lo, hi] = range.get_ref().0;
@@ -742,6 +749,47 @@ impl RawAircraft {
             propulsion,
             controls,
             environment,
+            reference,
+            class,
+        })
+    }
+
+    /// The aircraft of a file without `[aero]`: mass properties alone, and the geometry
+    /// where the file gives it (else none: all zero, which no force model reads).
+    fn into_rigid_body(self, mass: MassProperties) -> Result<Aircraft, SpanError> {
+        let no_forces = "a file without [aero] is a rigid body under gravity, with no forces";
+        if let Some(p) = &self.propulsion {
+            return Err((
+                p.max_thrust.span(),
+                format!("{no_forces}: [propulsion] needs [aero] (its speed lapse is relative to aero.reference_speed)"),
+            ));
+        }
+        if let Some((key, _)) = self.controls.as_ref().and_then(|c| c.0.first()) {
+            return Err((
+                key.span(),
+                format!("{no_forces}: [controls] needs [aero], which the controls act through"),
+            ));
+        }
+        let geometry = self
+            .geometry
+            .as_ref()
+            .map_or_else(Geometry::default, |g| Geometry {
+                wing_area: g.wing_area.0,
+                span: g.span.0,
+                chord: g.chord.0,
+            });
+        let reference = reference_condition(self.reference.as_ref(), 0.0)?;
+        let class = aircraft_class(self.handling.as_ref())?;
+        Ok(Aircraft {
+            name: self.name.0,
+            source: self.source.0,
+            description: self.description.0,
+            mass,
+            geometry,
+            aerodynamics: Aerodynamics::None,
+            propulsion: Propulsion::None,
+            controls: ControlSet::default(),
+            environment: Environment::default(),
             reference,
             class,
         })

@@ -15,7 +15,8 @@
 //! throttle                 0..1         wing_area m^2, span m, chord m (geometry)
 //! ```
 //!
-//! and any other input is a parameter given a value by name, or a further control of the
+//! (the hat rates are 0 below 1e-6 m/s, [`FlightState::half_over_airspeed`]), and any
+//! other input is a parameter given a value by name, or a further control of the
 //! aircraft ([`GraphAerodynamics::with_controls`]). `alpha_dot` must enter
 //! every output affinely (checked symbolically when the model is made): the loads are
 //! then `F = F(alpha' = 0) + (F(alpha' = 1) - F(alpha' = 0)) alpha'`, which the equations
@@ -348,7 +349,7 @@ impl GraphAerodynamics {
         controls: &Controls<T>,
     ) {
         let [p, q, r] = flight.omega;
-        let half_over_v = flight.airspeed.recip() * 0.5;
+        let half_over_v = flight.half_over_airspeed();
         for (value, source) in values.iter_mut().zip(&self.sources) {
             *value = match source {
                 Source::Parameter(v) => T::cst(*v),

@@ -195,6 +195,10 @@ pub struct ReferenceCondition {
     pub lift_coefficient: Option<f64>,
 }
 
+/// Below this airspeed (m/s), 1 micrometre per second, the nondimensional rates
+/// `p b / 2V` ... are taken as 0 ([`FlightState::half_over_airspeed`]).
+pub const RATE_TERMS_MIN_AIRSPEED: f64 = 1e-6;
+
 /// Everything a force model may depend on at one instant, SI units.
 #[derive(Debug, Clone, Copy)]
 pub struct FlightState<T> {
@@ -223,6 +227,19 @@ impl<T: Scalar> FlightState<T> {
     /// Mach number.
     pub fn mach(&self) -> T {
         self.airspeed / self.speed_of_sound
+    }
+
+    /// `1 / 2V`, s/m: the factor of the nondimensional rates `p b / 2V`, `q c / 2V`,
+    /// `r b / 2V` and `alpha' c / 2V`. Taken as 0 below [`RATE_TERMS_MIN_AIRSPEED`] (so at
+    /// rest), where the rates have no airflow to act through and `1 / V` would overflow
+    /// into `inf * 0 = NaN`; the forces they feed scale with the dynamic pressure, below
+    /// 1e-12 Pa there.
+    pub fn half_over_airspeed(&self) -> T {
+        if self.airspeed.re() < RATE_TERMS_MIN_AIRSPEED {
+            T::zero()
+        } else {
+            self.airspeed.recip() * 0.5
+        }
     }
 }
 
@@ -339,6 +356,9 @@ pub trait ForceModel {
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum Aerodynamics {
+    /// None: a rigid body under gravity (an aircraft file with `[mass]` alone). No force,
+    /// no moment, no data range to leave; trim has nothing to balance the weight with.
+    None,
     /// Constant nondimensional stability and control derivatives (theory.md).
     Derivatives(DerivativeAerodynamics),
     /// The F-16 of Stevens & Lewis: lookup tables in body axes.
@@ -407,6 +427,12 @@ impl Aerodynamics {
     /// The ranges over which the model's data hold.
     pub fn data_range(&self) -> DataRange {
         match self {
+            Aerodynamics::None => DataRange {
+                alpha: [-std::f64::consts::PI, std::f64::consts::PI],
+                beta: [-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2],
+                mach: [0.0, f64::INFINITY],
+                alpha_extrapolation: 0.0,
+            },
             Aerodynamics::Derivatives(a) => DataRange {
                 alpha: a.alpha_range,
                 beta: [-a.beta_limit(), a.beta_limit()],
@@ -424,6 +450,7 @@ impl Aerodynamics {
     /// The model's kind as `aircraft show --json` names it.
     pub fn kind(&self) -> &'static str {
         match self {
+            Aerodynamics::None => "none",
             Aerodynamics::Derivatives(_) => "derivatives",
             Aerodynamics::F16(_) => "f16_tables",
             Aerodynamics::Graph(_) => "function_graph",
@@ -435,6 +462,7 @@ impl Aerodynamics {
     /// their names in `controls`.
     pub fn describe(&self, controls: &ControlSet) -> Vec<String> {
         match self {
+            Aerodynamics::None => vec!["aerodynamics: none (a rigid body under gravity)".into()],
             Aerodynamics::Derivatives(d) => d.describe(controls),
             Aerodynamics::F16(f) => f.describe(),
             Aerodynamics::Graph(g) => g.describe(),
@@ -459,6 +487,7 @@ impl ForceModel for Aerodynamics {
         internal: &[T],
     ) -> Loads<T> {
         match self {
+            Aerodynamics::None => Loads::zero(),
             Aerodynamics::Derivatives(a) => a.loads(geometry, flight, controls, internal),
             Aerodynamics::F16(a) => a.loads(geometry, flight, controls, internal),
             Aerodynamics::Graph(a) => a.loads(geometry, flight, controls, internal),

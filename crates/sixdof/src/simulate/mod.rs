@@ -3,8 +3,10 @@
 //! Attitude is propagated as a unit quaternion inside the integrator, so looping and
 //! vertical flight pass through `theta = +-90 deg`; Euler angles are reported from it.
 //! The simulation stops, and says when and why, when the aircraft reaches the ground,
-//! leaves the atmosphere model, slows below the speed the aerodynamics need, or a
-//! state stops being finite.
+//! leaves the atmosphere model, or a state stops being finite. Any airspeed, zero
+//! included, is flown: at rest the air angles are defined as 0
+//! ([`crate::frames::air_angles`]) and the rate terms `p b / 2V` as 0
+//! ([`crate::aircraft::FlightState::half_over_airspeed`]).
 //!
 //! The ground: [`simulate`] puts it at sea level under a start above sea level, and
 //! assumes none under a start at or below it (a sea-level reference condition is flight
@@ -46,9 +48,6 @@ pub const GROUND_TOLERANCE: f64 = 1e-3;
 pub fn default_ground(altitude: f64) -> Option<f64> {
     (altitude > 0.0).then_some(0.0)
 }
-
-/// Below this airspeed (m/s) the aerodynamic angles and coefficients are undefined.
-pub const MIN_AIRSPEED: f64 = 1.0;
 
 /// The integration method.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -98,11 +97,6 @@ pub enum StopReason {
         /// Altitude reached, m.
         altitude: f64,
     },
-    /// Airspeed fell below [`MIN_AIRSPEED`].
-    Airspeed {
-        /// Airspeed reached, m/s.
-        airspeed: f64,
-    },
     /// A state became infinite or NaN: the solution diverged.
     NonFinite {
         /// Name of the first state that did.
@@ -141,11 +135,6 @@ impl fmt::Display for Stop {
                 f,
                 "stopped at t = {t:.3} s: altitude {altitude:.0} m is outside the atmosphere model \
                  ({MIN_ALTITUDE} to {MAX_ALTITUDE} m)"
-            ),
-            StopReason::Airspeed { airspeed } => write!(
-                f,
-                "stopped at t = {t:.3} s: airspeed fell to {airspeed:.3} m/s, below the {MIN_AIRSPEED} m/s \
-                 the aerodynamic model needs"
             ),
             StopReason::NonFinite { state } => write!(
                 f,
@@ -618,10 +607,6 @@ fn unflyable(y: &IntegratorState, ground: Option<f64>) -> Option<StopReason> {
     }
     if !(MIN_ALTITUDE..=MAX_ALTITUDE).contains(&altitude) {
         return Some(StopReason::LeftAtmosphere { altitude });
-    }
-    let airspeed = (y[0] * y[0] + y[1] * y[1] + y[2] * y[2]).sqrt();
-    if airspeed < MIN_AIRSPEED {
-        return Some(StopReason::Airspeed { airspeed });
     }
     None
 }

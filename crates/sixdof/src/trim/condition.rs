@@ -1,14 +1,15 @@
 //! The steady flight conditions trim solves for, and the checks a condition must pass
 //! before it is solved.
 
-use crate::aircraft::{Aircraft, ControlRole};
+use crate::aircraft::{Aerodynamics, Aircraft, ControlRole};
 use crate::atmosphere::{MAX_ALTITUDE, MIN_ALTITUDE};
 
 use super::TrimError;
 
-/// The lowest airspeed trim accepts, m/s: below it the aerodynamic angles are not
-/// defined (the simulation's [`crate::simulate::MIN_AIRSPEED`]).
-pub const MIN_TRIM_AIRSPEED: f64 = crate::simulate::MIN_AIRSPEED;
+/// The lowest airspeed trim accepts, m/s: a trim balances the weight with aerodynamic
+/// forces, which vanish with the airspeed (slower, the rate terms `q c / 2V` and the
+/// state scaling by `1/V` grow without bound).
+pub const MIN_TRIM_AIRSPEED: f64 = 1.0;
 
 /// How a turn is given.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -134,6 +135,13 @@ pub(super) fn check_spec(
     fixed_throttle: Option<f64>,
 ) -> Result<(), TrimError> {
     let fail = |m: String| Err(TrimError::Condition(m));
+    if aircraft.aerodynamics == Aerodynamics::None {
+        return fail(format!(
+            "{} has no aerodynamics: a trim balances the weight with aerodynamic forces, and a \
+             rigid body under gravity has none (simulate it from an untrimmed start)",
+            aircraft.name
+        ));
+    }
     let missing: Vec<&str> = ControlRole::ALL[..3]
         .iter()
         .filter(|role| aircraft.controls.role(**role).is_none())
@@ -160,8 +168,8 @@ pub(super) fn check_spec(
     }
     if spec.airspeed < MIN_TRIM_AIRSPEED {
         return fail(format!(
-            "airspeed {} m/s is below the {MIN_TRIM_AIRSPEED} m/s trim needs: the aerodynamic \
-             angles are not defined slower",
+            "airspeed {} m/s is below the {MIN_TRIM_AIRSPEED} m/s trim needs: a trim balances \
+             the weight with aerodynamic forces, which vanish with the airspeed",
             spec.airspeed
         ));
     }
