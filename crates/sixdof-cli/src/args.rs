@@ -224,6 +224,9 @@ impl ConditionArgs {
     pub fn spec(&self, aircraft: &Aircraft) -> Result<TrimSpec> {
         let altitude = self.altitude.unwrap_or(aircraft.reference.altitude);
         let airspeed = match (self.speed, self.mach) {
+            (Some(v), _) if v < 0.0 => {
+                bail!("--speed must not be negative (an airspeed is a magnitude), got {v} m/s")
+            }
             (Some(v), _) => v,
             (None, Some(mach)) => {
                 if !(mach > 0.0 && mach.is_finite()) {

@@ -26,7 +26,7 @@
 //! Earth; its air data come from its motion relative to the air mass of the
 //! [`World`] (`crate::world`).
 
-use crate::aircraft::{Aircraft, FlightState, Loads};
+use crate::aircraft::{Aircraft, FlightState, Loads, RATE_TERMS_MIN_AIRSPEED};
 use crate::atmosphere::Atmosphere;
 use crate::frames::{
     air_angles, body_to_wind_dcm, dcm_to_euler, euler_to_dcm, mul_transpose, Mat3, Vec3,
@@ -204,10 +204,11 @@ pub fn dynamics<T: Scalar>(
 /// with its rates `v_air' = a0 + offset + (F_ad / m) alpha'` affine in it:
 /// `alpha' = (u b_w - w b_u) / (u^2 + w^2 - (u Z_ad - w X_ad) / m)`, `b = a0 + offset`.
 ///
-/// With no air-relative velocity in the plane of symmetry (`u = w = 0`, so at rest) alpha
-/// is defined as 0 ([`air_angles`]) and `alpha' = 0`. Tiny velocities are scaled by a
-/// power of two `k` first (numerator and denominator times `k^2`), so the squares do not
-/// underflow into `0/0`.
+/// Below [`RATE_TERMS_MIN_AIRSPEED`] of air-relative velocity in the plane of symmetry (so
+/// at rest, where alpha is defined as 0 by [`air_angles`]) `alpha' = 0`: there it would be
+/// of order `g / V`, beyond 1e6 rad/s, and its derivatives beyond any `f64`; it enters the
+/// loads through `alpha' c / 2V`, taken as 0 there too
+/// ([`crate::aircraft::FlightState::half_over_airspeed`]).
 fn solve_alpha_dot<T: Scalar>(
     loads: &Loads<T>,
     a0: &Vec3<T>,
@@ -215,22 +216,14 @@ fn solve_alpha_dot<T: Scalar>(
     inv_mass: f64,
 ) -> T {
     let [u, _, w] = air.velocity;
-    let in_plane = u.re().abs().max(w.re().abs());
-    if in_plane == 0.0 {
+    if u.re().hypot(w.re()) < RATE_TERMS_MIN_AIRSPEED {
         return T::zero();
     }
-    let k = if in_plane < 2f64.powi(-500) {
-        2f64.powi(600)
-    } else {
-        1.0
-    };
-    let (u, w) = (u * k, w * k);
     let offset = &air.velocity_rate_offset;
     let (b_u, b_w) = (a0[0] + offset[0], a0[2] + offset[2]);
     let vxz2 = u * u + w * w;
-    let coupling =
-        (u * loads.force_per_alpha_dot[2] - w * loads.force_per_alpha_dot[0]) * (inv_mass * k);
-    (u * b_w - w * b_u) * k / (vxz2 - coupling)
+    let coupling = (u * loads.force_per_alpha_dot[2] - w * loads.force_per_alpha_dot[0]) * inv_mass;
+    (u * b_w - w * b_u) / (vxz2 - coupling)
 }
 
 fn combine<T: Scalar>(base: &Vec3<T>, per: &Vec3<T>, x: T) -> Vec3<T> {

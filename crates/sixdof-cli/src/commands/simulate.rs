@@ -6,7 +6,8 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use serde_json::json;
-use sixdof::aircraft::ControlUnit;
+use sixdof::aircraft::{Aerodynamics, ControlRole, ControlUnit};
+use sixdof::frames::{air_angles, wind_to_body};
 use sixdof::simulate::inputs::{table_unit, InputError, UnitSource};
 use sixdof::simulate::stiffness::{fastest_rate, rk4_step_refusal, unstable_roots};
 use sixdof::simulate::{
@@ -14,39 +15,75 @@ use sixdof::simulate::{
     Tolerances,
 };
 use sixdof::state::{CONTROL_NAMES, STATE_NAMES};
-use sixdof::trim::TrimPoint;
+use sixdof::trim::{TrimPoint, TrimSpec};
 use sixdof::{Aircraft, Controls, State};
 
-use crate::args::{angle, length, time, AircraftArgs, ConditionArgs};
+use crate::args::{angle, angular_rate, length, speed, time, AircraftArgs, ConditionArgs};
 use crate::{plot, report};
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
     #[command(flatten)]
     pub aircraft: AircraftArgs,
-    /// Start from the trim of the condition options (--gamma, --bank, --turn-rate, ...):
-    /// the default, kept for older command lines.
+    /// Start from the trim of the condition options (--gamma, --bank, --turn-rate, ...),
+    /// the default; given explicitly, --alpha, --theta and --phi perturb the trim too.
     #[arg(long, conflicts_with = "untrimmed")]
     pub trim: bool,
-    /// Start untrimmed, from --alpha, --theta, --phi, --elevator and --throttle at the
-    /// condition's altitude and speed (--alpha, --theta, --phi or --elevator imply it).
+    /// Start untrimmed, from the state the start options give (--alpha, --beta, --theta,
+    /// --phi, --psi, --p, --q, --r, --north, --east) at the condition's altitude and
+    /// speed, with --elevator and --throttle. Without --trim, any of --alpha, --theta,
+    /// --phi or --elevator, a zero speed (a trim needs airflow) or an aircraft without
+    /// aerodynamics imply it.
     #[arg(long)]
     pub untrimmed: bool,
     #[command(flatten)]
     pub condition: ConditionArgs,
-    /// Untrimmed start: initial angle of attack (default 0).
+    /// Angle of attack. Untrimmed: the initial value (default 0); with --trim: added to
+    /// the trim's, at the trim's pitch angle (a vertical gust's step in alpha).
     #[arg(long, value_parser = angle, allow_hyphen_values = true)]
     pub alpha: Option<f64>,
-    /// Untrimmed start: initial pitch angle (default: alpha, so level flight).
+    /// Sideslip angle. Untrimmed: the initial value (default 0), the velocity
+    /// u = V cos(alpha) cos(beta), v = V sin(beta), w = V sin(alpha) cos(beta); from a
+    /// trim: added to the trim's.
+    #[arg(long, value_parser = angle, allow_hyphen_values = true)]
+    pub beta: Option<f64>,
+    /// Pitch angle. Untrimmed: the initial value (default: alpha, so level flight); with
+    /// --trim: added to the trim's.
     #[arg(long, value_parser = angle, allow_hyphen_values = true)]
     pub theta: Option<f64>,
-    /// Untrimmed start: initial roll angle (default 0).
+    /// Roll angle. Untrimmed: the initial value (default 0); with --trim: added to the
+    /// trim's.
     #[arg(long, value_parser = angle, allow_hyphen_values = true)]
     pub phi: Option<f64>,
-    /// Initial heading.
+    /// Heading. Untrimmed: the initial value; from a trim: added to the trim's (0).
     #[arg(long, value_parser = angle, allow_hyphen_values = true, default_value = "0")]
     pub psi: f64,
-    /// Throttle, 0..1. Untrimmed start: the initial throttle (default 0.5). Trimmed
+    /// Body roll rate, e.g. 10deg/s. Untrimmed: the initial value (default 0); from a
+    /// trim: added to the trim's.
+    #[arg(long, value_parser = angular_rate, allow_hyphen_values = true)]
+    pub p: Option<f64>,
+    /// Body pitch rate, e.g. 2deg/s. Untrimmed: the initial value (default 0); from a
+    /// trim: added to the trim's (a pitch-rate kick excites the short period).
+    #[arg(long, value_parser = angular_rate, allow_hyphen_values = true)]
+    pub q: Option<f64>,
+    /// Body yaw rate, e.g. 5deg/s. Untrimmed: the initial value (default 0); from a trim:
+    /// added to the trim's.
+    #[arg(long, value_parser = angular_rate, allow_hyphen_values = true)]
+    pub r: Option<f64>,
+    /// From a trim: an airspeed added to the trim's at its alpha and beta, e.g. 2m/s (a
+    /// speed change excites the phugoid). --speed is the trim's own airspeed.
+    #[arg(long, value_parser = speed, allow_hyphen_values = true)]
+    pub speed_offset: Option<f64>,
+    /// Initial position north of the origin, e.g. 100m (default 0; from a trim, added to
+    /// the trim's, 0).
+    #[arg(long, value_parser = length, allow_hyphen_values = true, default_value = "0")]
+    pub north: f64,
+    /// Initial position east of the origin, e.g. -50m (default 0; from a trim, added to
+    /// the trim's, 0).
+    #[arg(long, value_parser = length, allow_hyphen_values = true, default_value = "0")]
+    pub east: f64,
+    /// Throttle, 0..1. Untrimmed start: the initial throttle (default 0.5, or none for an
+    /// aircraft without a throttle). Trimmed
     /// start: the throttle held while the trim solves the flight-path angle (a steady
     /// glide or climb at that throttle).
     #[arg(long, value_parser = crate::args::number, allow_hyphen_values = true)]
@@ -117,7 +154,18 @@ impl InputArg {
     /// The input on the aircraft's controls.
     pub fn resolve(&self, aircraft: &Aircraft) -> Result<Input> {
         match &self.input {
-            Some(input) => Ok(input.clone()),
+            Some(input) => {
+                let slot = input.control.index();
+                if !aircraft.controls.defs().iter().any(|d| d.slot() == slot) {
+                    bail!(
+                        "--input {}: {} has no {}",
+                        self.text,
+                        aircraft.name,
+                        input.control.name()
+                    );
+                }
+                Ok(input.clone())
+            }
             None => Ok(Input::parse_for(&self.text, &aircraft.controls)
                 .with_context(|| format!("--input for {}", aircraft.name))?),
         }
@@ -258,30 +306,30 @@ struct Start {
 }
 
 fn initial_state(aircraft: &Aircraft, args: &SimulateArgs) -> Result<Start> {
+    let spec = args.condition.spec(aircraft)?;
     let untrimmed_options = args.alpha.is_some()
         || args.theta.is_some()
         || args.phi.is_some()
         || args.elevator.is_some();
-    if !(args.untrimmed || untrimmed_options) {
-        let spec = args.condition.spec(aircraft)?;
-        let point = match args.throttle {
-            Some(throttle) => sixdof::trim::trim_at_throttle(aircraft, &spec, throttle, None)
-                .context("cannot trim at the --throttle given")?,
-            None => sixdof::trim::trim(aircraft, &spec)
-                .context("cannot trim the start (--untrimmed starts without a trim)")?,
-        };
-        let mut state = point.state;
-        state.psi = args.psi;
-        let start = format!("trimmed {}", report::condition_text(&point));
-        return Ok(Start {
-            state,
-            controls: point.controls,
-            text: start,
-            trim: Some(point),
-        });
-    }
+    let no_aerodynamics = aircraft.aerodynamics == Aerodynamics::None;
+    let at_rest = spec.airspeed == 0.0;
     if args.trim {
-        bail!("--alpha, --theta, --phi and --elevator set an untrimmed start: leave them out with --trim");
+        if at_rest {
+            bail!(
+                "--speed 0 with --trim: a trim needs airflow; leave out --trim (or give \
+                 --untrimmed) to start at rest"
+            );
+        }
+        if args.elevator.is_some() {
+            bail!("--elevator sets an untrimmed start: leave it out with --trim (an --input moves the elevator from the trim)");
+        }
+    }
+    let trimmed = args.trim || !(args.untrimmed || untrimmed_options || at_rest || no_aerodynamics);
+    if trimmed {
+        return trimmed_start(aircraft, args, &spec);
+    }
+    if args.speed_offset.is_some() {
+        bail!("--speed-offset is added to a trim's airspeed: an untrimmed start takes --speed");
     }
     let c = &args.condition;
     if c.bank.is_some()
@@ -293,33 +341,129 @@ fn initial_state(aircraft: &Aircraft, args: &SimulateArgs) -> Result<Start> {
     {
         bail!("the condition options (--gamma, --bank, --turn-rate, --load-factor, --pull-up-rate, --roll-rate) describe a trim: leave out --untrimmed, --alpha, --theta, --phi and --elevator");
     }
-    let spec = c.spec(aircraft)?;
     let alpha = args.alpha.unwrap_or(0.0);
+    let beta = args.beta.unwrap_or(0.0);
+    let [u, v, w] = wind_to_body(alpha, beta, &[spec.airspeed, 0.0, 0.0]);
     let state = State {
-        u: spec.airspeed * alpha.cos(),
-        w: spec.airspeed * alpha.sin(),
+        u,
+        v,
+        w,
+        p: args.p.unwrap_or(0.0),
+        q: args.q.unwrap_or(0.0),
+        r: args.r.unwrap_or(0.0),
         theta: args.theta.unwrap_or(alpha),
         phi: args.phi.unwrap_or(0.0),
         psi: args.psi,
+        north: args.north,
+        east: args.east,
         altitude: spec.altitude,
         ..State::zero()
     };
+    let has = |role: ControlRole| aircraft.controls.role(role).is_some();
+    for (given, role, option) in [
+        (args.elevator.is_some(), ControlRole::Elevator, "--elevator"),
+        (args.throttle.is_some(), ControlRole::Throttle, "--throttle"),
+    ] {
+        if given && !has(role) {
+            bail!("{option}: {} has no {role}", aircraft.name);
+        }
+    }
+    let default_throttle = if has(ControlRole::Throttle) { 0.5 } else { 0.0 };
     let controls = Controls {
         elevator: args.elevator.unwrap_or(0.0),
-        throttle: args.throttle.unwrap_or(0.5),
+        throttle: args.throttle.unwrap_or(default_throttle),
         ..aircraft.controls.settings()
     };
-    let start = format!(
+    let mut start = format!(
         "untrimmed start at {:.0} m, {:.2} m/s, alpha {:.2} deg",
         spec.altitude,
         spec.airspeed,
         alpha.to_degrees()
     );
+    let given: Vec<String> = [
+        ("beta", args.beta, "deg"),
+        ("p", args.p, "deg/s"),
+        ("q", args.q, "deg/s"),
+        ("r", args.r, "deg/s"),
+    ]
+    .iter()
+    .filter_map(|(name, value, unit)| value.map(|x| format!("{name} {:.2} {unit}", x.to_degrees())))
+    .collect();
+    for text in given {
+        start.push_str(", ");
+        start.push_str(&text);
+    }
     Ok(Start {
         state,
         controls,
         text: start,
         trim: None,
+    })
+}
+
+/// The start from the trim of the condition options, with each start option given
+/// added to the trimmed state: p, q, r, alpha, beta, the airspeed (--speed-offset),
+/// theta, phi, psi, north and east.
+fn trimmed_start(aircraft: &Aircraft, args: &SimulateArgs, spec: &TrimSpec) -> Result<Start> {
+    let point = match args.throttle {
+        Some(throttle) => sixdof::trim::trim_at_throttle(aircraft, spec, throttle, None)
+            .context("cannot trim at the --throttle given")?,
+        None => sixdof::trim::trim(aircraft, spec)
+            .context("cannot trim the start (--untrimmed starts without a trim)")?,
+    };
+    let trim = &point.state;
+    let (airspeed, alpha, beta) = air_angles(trim.u, trim.v, trim.w);
+    let airspeed = airspeed + args.speed_offset.unwrap_or(0.0);
+    if airspeed < 0.0 {
+        bail!(
+            "--speed-offset {} m/s takes the trim's {:.2} m/s below zero",
+            args.speed_offset.unwrap_or(0.0),
+            airspeed - args.speed_offset.unwrap_or(0.0)
+        );
+    }
+    let [u, v, w] = wind_to_body(
+        alpha + args.alpha.unwrap_or(0.0),
+        beta + args.beta.unwrap_or(0.0),
+        &[airspeed, 0.0, 0.0],
+    );
+    let state = State {
+        u,
+        v,
+        w,
+        p: trim.p + args.p.unwrap_or(0.0),
+        q: trim.q + args.q.unwrap_or(0.0),
+        r: trim.r + args.r.unwrap_or(0.0),
+        phi: trim.phi + args.phi.unwrap_or(0.0),
+        theta: trim.theta + args.theta.unwrap_or(0.0),
+        psi: trim.psi + args.psi,
+        north: trim.north + args.north,
+        east: trim.east + args.east,
+        ..*trim
+    };
+    let mut start = format!("trimmed {}", report::condition_text(&point));
+    let perturbations: Vec<String> = [
+        ("alpha", args.alpha, "deg"),
+        ("beta", args.beta, "deg"),
+        ("theta", args.theta, "deg"),
+        ("phi", args.phi, "deg"),
+        ("p", args.p, "deg/s"),
+        ("q", args.q, "deg/s"),
+        ("r", args.r, "deg/s"),
+    ]
+    .iter()
+    .filter_map(|(name, value, unit)| {
+        value.map(|x| format!("{name} {:+.2} {unit}", x.to_degrees()))
+    })
+    .chain(args.speed_offset.map(|dv| format!("airspeed {dv:+.2} m/s")))
+    .collect();
+    if !perturbations.is_empty() {
+        start.push_str(&format!(", perturbed by {}", perturbations.join(", ")));
+    }
+    Ok(Start {
+        state,
+        controls: point.controls,
+        text: start,
+        trim: Some(point),
     })
 }
 

@@ -10,6 +10,7 @@ mod linearize;
 mod modes;
 mod mutation;
 mod response;
+mod rigid_body;
 #[cfg(feature = "serde")]
 mod serialize;
 mod simulation;

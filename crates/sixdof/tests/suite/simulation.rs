@@ -238,9 +238,10 @@ fn bad_options_are_refused() {
     };
     let err = simulate(&body, &x0, &NO_CONTROLS, &options(10.0, 0.0, Method::Rk4)).unwrap_err();
     assert!(err.to_string().contains("time step"));
+    // A start at rest is no bad option: it is flown, and without gravity stays at rest.
     let x0 = State { u: 0.0, ..x0 };
-    let err = simulate(&body, &x0, &NO_CONTROLS, &options(10.0, 0.1, Method::Rk4)).unwrap_err();
-    assert!(err.to_string().contains("airspeed"), "{err}");
+    let history = simulate(&body, &x0, &NO_CONTROLS, &options(10.0, 0.1, Method::Rk4)).unwrap();
+    assert_eq!(history.samples.last().unwrap().state, x0);
 }
 
 #[test]
