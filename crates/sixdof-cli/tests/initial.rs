@@ -92,10 +92,8 @@ fn a_sphere_dropped_from_rest_falls_as_the_parabola() {
             "20s",
         ],
     );
-    let n = c["time"].len();
-    assert_eq!(n, 2001);
-    for i in 0..n {
-        let t = c["time"][i];
+    assert_eq!(c["time"].len(), 2001);
+    for (i, &t) in c["time"].iter().enumerate() {
         // h = h0 - g t^2 / 2, and at level attitude the body w is the down velocity g t.
         let h = c["altitude"][i];
         assert!((h - (h0 - G * t * t / 2.0)).abs() < 1e-8, "t {t}: h {h}");

@@ -26,7 +26,9 @@ pub struct SimulateArgs {
     #[command(flatten)]
     pub aircraft: AircraftArgs,
     /// Start from the trim of the condition options (--gamma, --bank, --turn-rate, ...),
-    /// the default; given explicitly, --alpha, --theta and --phi perturb the trim too.
+    /// the default (but see --untrimmed). From a trim each start option given is added to
+    /// the trimmed state: --p, --q, --r, --beta, --psi, --speed-offset, --north, --east,
+    /// and, with --trim given explicitly, --alpha, --theta and --phi.
     #[arg(long, conflicts_with = "untrimmed")]
     pub trim: bool,
     /// Start untrimmed, from the state the start options give (--alpha, --beta, --theta,
