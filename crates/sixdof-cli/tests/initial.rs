@@ -244,6 +244,13 @@ fn bad_start_options_are_refused_naming_the_option() {
     assert!(err.contains("--speed-offset"), "{err}");
     let err = stderr_of_failure(&["simulate", "--speed-offset", "-80m/s"]);
     assert!(err.contains("--speed-offset"), "{err}");
+    let err = stderr_of_failure(&["simulate", "--trim", "--elevator", "2deg"]);
+    assert!(err.contains("--elevator"), "{err}");
+    let err = stderr_of_failure(&["simulate", "--speed", "0", "--bank", "30deg"]);
+    assert!(
+        err.contains("a zero speed gives an untrimmed start"),
+        "{err}"
+    );
     let refused: [&[&str]; 3] = [
         &["simulate", "--p", "abc"],
         &["simulate", "--speed", "-5"],
@@ -267,7 +274,7 @@ fn a_body_of_mass_alone_has_no_surfaces_and_no_trim() {
     assert_eq!(doc["aerodynamics"]["kind"], "none");
     assert_eq!(doc["controls"].as_array().unwrap().len(), 0);
     assert!(doc["geometry"].is_null());
-    for command in ["trim", "linearize", "analyze", "modes"] {
+    for command in ["trim", "linearize", "analyze", "modes", "tf", "sweep"] {
         let err = stderr_of_failure(&[command, "--aircraft", SPHERE, "--speed", "50m/s"]);
         assert!(
             err.contains("sphere has no aerodynamics"),

@@ -341,7 +341,25 @@ fn initial_state(aircraft: &Aircraft, args: &SimulateArgs) -> Result<Start> {
         || c.roll_rate.is_some()
         || c.gamma != 0.0
     {
-        bail!("the condition options (--gamma, --bank, --turn-rate, --load-factor, --pull-up-rate, --roll-rate) describe a trim: leave out --untrimmed, --alpha, --theta, --phi and --elevator");
+        let (why, remedy) = if args.untrimmed {
+            (
+                "--untrimmed gives",
+                "leave them out, or leave out --untrimmed",
+            )
+        } else if untrimmed_options {
+            (
+                "--alpha, --theta, --phi or --elevator give",
+                "leave them out, or give --trim to add --alpha, --theta and --phi to the trim",
+            )
+        } else if no_aerodynamics {
+            ("an aircraft without aerodynamics has", "leave them out")
+        } else {
+            (
+                "a zero speed gives",
+                "leave them out, or give a speed (a trim needs airflow)",
+            )
+        };
+        bail!("the condition options (--gamma, --bank, --turn-rate, --load-factor, --pull-up-rate, --roll-rate) describe a trim, and {why} an untrimmed start: {remedy}");
     }
     let alpha = args.alpha.unwrap_or(0.0);
     let beta = args.beta.unwrap_or(0.0);

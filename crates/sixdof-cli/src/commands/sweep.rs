@@ -183,6 +183,12 @@ type Point = SweepPoint<Analysed>;
 
 pub fn run(args: SweepArgs) -> Result<()> {
     let base = args.aircraft.load_base()?;
+    if base.aerodynamics == sixdof::aircraft::Aerodynamics::None {
+        bail!(
+            "{} has no aerodynamics: a sweep trims every point, and a rigid body under gravity has no trim",
+            base.name
+        );
+    }
     let xcg_range = args.aircraft.xcg.clone().filter(|t| t.contains(".."));
     let options = args.handling.options()?;
     let mut axes = Vec::new();

@@ -182,8 +182,8 @@ fn a_torque_free_asymmetric_body_keeps_its_angular_momentum_and_energy() {
     let mut moved = 0.0f64;
     for s in &history.samples {
         let (h, e) = momentum_and_energy(&body, &s.state);
-        assert_relative_eq!(h, h0, max_relative = 1e-8);
-        assert_relative_eq!(e, e0, max_relative = 1e-8);
+        assert_relative_eq!(h, h0, max_relative = 1e-10);
+        assert_relative_eq!(e, e0, max_relative = 1e-10);
         moved = moved.max((s.state.q - start.q).abs());
     }
     // The rates do change (an asymmetric body tumbles): the test is not of a still body.
@@ -205,6 +205,7 @@ fn an_axisymmetric_body_precesses_at_the_euler_rate() {
     };
     let history = simulate(&body, &start, &Controls::zero(), &rk4(30.0, 0.01)).unwrap();
     let omega = (izz - ixx) / ixx * r0;
+    // RK4's phase error, about (Omega dt)^5 / 120 a step, reaches some 1e-10 rad/s by 30 s.
     for s in &history.samples {
         let (sin, cos) = (omega * s.time).sin_cos();
         assert_relative_eq!(s.state.p, p0 * cos - q0 * sin, epsilon = 1e-9);
