@@ -432,20 +432,22 @@ fn trimmed_start(aircraft: &Aircraft, args: &SimulateArgs, spec: &TrimSpec) -> R
             .context("cannot trim the start (--untrimmed starts without a trim)")?,
     };
     let trim = &point.state;
-    let (airspeed, alpha, beta) = air_angles(trim.u, trim.v, trim.w);
-    let airspeed = airspeed + args.speed_offset.unwrap_or(0.0);
-    if airspeed < 0.0 {
-        bail!(
-            "--speed-offset {} m/s takes the trim's {:.2} m/s below zero",
-            args.speed_offset.unwrap_or(0.0),
-            airspeed - args.speed_offset.unwrap_or(0.0)
-        );
-    }
-    let [u, v, w] = wind_to_body(
-        alpha + args.alpha.unwrap_or(0.0),
-        beta + args.beta.unwrap_or(0.0),
-        &[airspeed, 0.0, 0.0],
-    );
+    // The velocity is rebuilt from V, alpha and beta only where one of them is perturbed,
+    // so that an unperturbed start is the trim to the last bit.
+    let [u, v, w] = if args.alpha.is_some() || args.beta.is_some() || args.speed_offset.is_some() {
+        let (airspeed, alpha, beta) = air_angles(trim.u, trim.v, trim.w);
+        let offset = args.speed_offset.unwrap_or(0.0);
+        if airspeed + offset < 0.0 {
+            bail!("--speed-offset {offset} m/s takes the trim's {airspeed:.2} m/s below zero");
+        }
+        wind_to_body(
+            alpha + args.alpha.unwrap_or(0.0),
+            beta + args.beta.unwrap_or(0.0),
+            &[airspeed + offset, 0.0, 0.0],
+        )
+    } else {
+        [trim.u, trim.v, trim.w]
+    };
     let state = State {
         u,
         v,
