@@ -362,3 +362,32 @@ fn an_aircraft_that_needs_airflow_falls_from_rest_with_finite_states() {
     let fallen = 1000.0 - last.state.altitude;
     assert!(fallen > 0.5 * free_fall && fallen < free_fall, "{fallen}");
 }
+
+#[test]
+fn a_thrust_growing_with_a_fractional_power_of_the_speed_is_zero_at_rest_without_nan() {
+    // T ~ (V / V_ref)^0.5: 0 at rest, where the slope of the power is infinite.
+    let mut navion = builtin::get("navion").unwrap();
+    let Propulsion::Thrust(thrust) = &mut navion.propulsion else {
+        panic!("the Navion has a thrust model");
+    };
+    thrust.speed_exponent = 0.5;
+    let controls = Controls {
+        throttle: 1.0,
+        ..Controls::zero()
+    };
+    let (_, d) = sixdof::eom::state_derivative_and_dynamics(&navion, &at_rest(0.0), &controls);
+    assert_eq!(d.force, [0.0; 3]);
+    check_finite_at(&navion, &at_rest(0.0), &controls);
+    // At a quarter of the reference speed, half the full thrust.
+    let x = State {
+        u: 53.6448 / 4.0,
+        ..at_rest(0.0)
+    };
+    let (_, d) = sixdof::eom::state_derivative_and_dynamics(&navion, &x, &controls);
+    let (_, d_glide) = sixdof::eom::state_derivative_and_dynamics(&navion, &x, &Controls::zero());
+    assert_relative_eq!(
+        d.force[0] - d_glide.force[0],
+        0.5 * 2279.7,
+        max_relative = 1e-12
+    );
+}
