@@ -292,6 +292,14 @@ fn a_body_of_mass_alone_has_no_surfaces_and_no_trim() {
         "elevator:step:1deg:0s",
     ]);
     assert!(err.contains("sphere has no elevator"), "{err}");
+    let err = stderr_of_failure(&[
+        "simulate",
+        "--aircraft",
+        SPHERE,
+        "--input",
+        "flaps:step:1deg:0s",
+    ]);
+    assert!(err.contains("the aircraft has no controls"), "{err}");
     let err = stderr_of_failure(&["simulate", "--aircraft", SPHERE, "--throttle", "0.5"]);
     assert!(
         err.contains("--throttle") && err.contains("no throttle"),

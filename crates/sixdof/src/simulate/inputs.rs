@@ -278,10 +278,11 @@ impl Input {
         let parts: Vec<&str> = text.split(':').map(str::trim).collect();
         let control = Control::parse(parts[0], controls).ok_or_else(|| {
             let names = match controls {
-                Some(c) => c.names().join(", "),
-                None => "elevator, aileron, rudder, throttle".to_string(),
+                Some(c) if c.defs().is_empty() => "the aircraft has no controls".to_string(),
+                Some(c) => format!("one of {}", c.names().join(", ")),
+                None => "one of elevator, aileron, rudder, throttle".to_string(),
             };
-            fail(format!("unknown control '{}' (one of {names})", parts[0]))
+            fail(format!("unknown control '{}' ({names})", parts[0]))
         })?;
         let shape_name = parts.get(1).copied().unwrap_or("");
         let args = parts.get(2..).unwrap_or(&[]);
