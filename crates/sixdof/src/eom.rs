@@ -26,7 +26,7 @@
 //! Earth; its air data come from its motion relative to the air mass of the
 //! [`World`] (`crate::world`).
 
-use crate::aircraft::{Aircraft, FlightState, Loads};
+use crate::aircraft::{Aircraft, FlightState, Loads, RATE_TERMS_MIN_AIRSPEED};
 use crate::atmosphere::Atmosphere;
 use crate::frames::{
     air_angles, body_to_wind_dcm, dcm_to_euler, euler_to_dcm, mul_transpose, Mat3, Vec3,
@@ -203,6 +203,12 @@ pub fn dynamics<T: Scalar>(
 /// `alpha'` of the air-relative velocity `[u, v, w]`, `alpha' = (u w' - w u') / (u^2 + w^2)`,
 /// with its rates `v_air' = a0 + offset + (F_ad / m) alpha'` affine in it:
 /// `alpha' = (u b_w - w b_u) / (u^2 + w^2 - (u Z_ad - w X_ad) / m)`, `b = a0 + offset`.
+///
+/// Below [`RATE_TERMS_MIN_AIRSPEED`] of air-relative velocity in the plane of symmetry (so
+/// at rest, where alpha is defined as 0 by [`air_angles`]) `alpha' = 0`: there it would be
+/// of order `g / V`, beyond 1e6 rad/s, and its derivatives beyond any `f64`; it enters the
+/// loads through `alpha' c / 2V`, taken as 0 there too
+/// ([`crate::aircraft::FlightState::half_over_airspeed`]).
 fn solve_alpha_dot<T: Scalar>(
     loads: &Loads<T>,
     a0: &Vec3<T>,
@@ -210,6 +216,9 @@ fn solve_alpha_dot<T: Scalar>(
     inv_mass: f64,
 ) -> T {
     let [u, _, w] = air.velocity;
+    if u.re().hypot(w.re()) < RATE_TERMS_MIN_AIRSPEED {
+        return T::zero();
+    }
     let offset = &air.velocity_rate_offset;
     let (b_u, b_w) = (a0[0] + offset[0], a0[2] + offset[2]);
     let vxz2 = u * u + w * w;
