@@ -542,3 +542,119 @@ mod two_f16s {
         }
     }
 }
+
+mod control_laws {
+    //! NASA's F-16 control laws (F16_control.dml, F16_gnc.dml): evaluated by hand at
+    //! points their own descriptions fix, and the closed loop of the stability
+    //! augmentation against the bare airframe.
+
+    use super::*;
+    use sixdof::aircraft::{builtin, file, Aircraft};
+    use sixdof::linearize::{full_model, Axes};
+    use sixdof::trim::{trim, Condition, TrimSpec};
+    use sixdof::units::FOOT;
+
+    /// The values of `outputs` with the given inputs (by varID; the others at their
+    /// initial value or 0).
+    fn evaluate(model: &DaveModel, given: &[(&str, f64)], outputs: &[&str]) -> Vec<f64> {
+        let graph = check::standalone_graph(model).unwrap();
+        let mut work = graph.workspace::<f64>();
+        let inputs: Vec<f64> = model
+            .variables
+            .iter()
+            .filter(|v| v.is_input)
+            .map(|v| {
+                given
+                    .iter()
+                    .find(|(id, _)| *id == v.id)
+                    .map_or(v.initial.unwrap_or(0.0), |(_, x)| *x)
+            })
+            .collect();
+        graph.eval(&inputs, &mut work);
+        outputs
+            .iter()
+            .map(|id| work.value(graph.index(id).unwrap()))
+            .collect()
+    }
+
+    #[test]
+    fn with_both_loops_off_the_control_law_gives_its_trim_controls() {
+        // The check cases' README: el = -25 longStkTrim, ail = rdr = 0, PWR = 100
+        // throttleTrim, with the file's trimmed stick 0.1296382327486013 and throttle
+        // 0.1390191130965607 (the F-16 package's trim: elevator -3.2410 deg, PLA 13.9019 %).
+        let law = nesc("F16_control.dml");
+        let out = evaluate(
+            &law,
+            &[("sasOn", 0.0), ("apOn", 0.0)],
+            &["el", "ail", "rdr", "PWR"],
+        );
+        assert!(
+            (out[0] + 25.0 * 0.1296382327486013).abs() < 1e-12,
+            "{out:?}"
+        );
+        assert_eq!((out[1], out[2]), (0.0, 0.0));
+        assert!((out[3] - 13.90191130965607).abs() < 1e-12, "{out:?}");
+        // A full aft stick saturates: el = -25 deg, whatever the trim offset.
+        let out = evaluate(
+            &law,
+            &[("sasOn", 0.0), ("apOn", 0.0), ("longStk", 1.0)],
+            &["el"],
+        );
+        assert_eq!(out[0], -25.0);
+    }
+
+    #[test]
+    fn the_guidance_law_places_the_north_pole_circle() {
+        // Lateral deviation from the 3 nmi circle about the pole: 60 nmi/deg x 6076.12
+        // ft/nmi x (90 - lat) - 3 x 6076.12 ft; zero on the circle (lat 89.95 deg).
+        let gnc = nesc("F16_gnc.dml");
+        for (lat, expected) in [(89.95, 0.0), (89.9, 18_228.36), (89.0, 346_338.84)] {
+            let out = evaluate(
+                &gnc,
+                &[("circlePoleSW", 1.0), ("ownshipN_deg", lat)],
+                &["latOffset"],
+            );
+            assert!((out[0] - expected).abs() < 1e-6, "lat {lat}: {out:?}");
+        }
+    }
+
+    fn with_sas() -> Aircraft {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../aircraft/f16-nesc/f16-nesc-sas.toml");
+        file::load(&path).unwrap()
+    }
+
+    /// The eigenvalues of the full model at case 11's condition with the CG at `xcg`.
+    fn roots(mut aircraft: Aircraft, xcg: f64) -> Vec<sixdof::lti::Complex> {
+        aircraft.set("xcg", xcg).unwrap();
+        let spec = TrimSpec {
+            altitude: 10_013.0 * FOOT,
+            airspeed: 400.0 * std::f64::consts::SQRT_2 * FOOT,
+            condition: Condition::WingsLevel { gamma: 0.0 },
+        };
+        let tp = trim(&aircraft, &spec).unwrap();
+        assert!(tp.residual < 1e-9, "{}", tp.residual);
+        sixdof::lti::eigen::eigenvalues(&full_model(&aircraft, &tp, Axes::Body).a)
+    }
+
+    #[test]
+    fn the_stability_augmentation_stabilises_the_relaxed_airframe() {
+        // With the CG at the moment reference (0.35 cbar) the bare airframe's short
+        // period has a real root in the right half-plane; the LQR augmentation of
+        // F16_control.dml moves every root of the closed loop to the left (the neutral
+        // navigation roots, at 0, aside).
+        let unstable = |r: &[sixdof::lti::Complex]| r.iter().filter(|l| l.re > 1e-6).count();
+        let bare = roots(builtin::get("f16-nesc").unwrap(), 0.35);
+        assert!(unstable(&bare) >= 1, "{bare:?}");
+        let mut off = with_sas();
+        off.set("sas", 0.0).unwrap();
+        // The law with its loops off is the bare airframe again.
+        assert_eq!(unstable(&roots(off, 0.35)), unstable(&bare));
+        let closed = roots(with_sas(), 0.35);
+        assert_eq!(unstable(&closed), 0, "{closed:?}");
+        // And the augmented short period is well damped: its slowest non-navigation
+        // root is not creeping along the axis.
+        let fastest_real = closed.iter().map(|l| l.re).fold(0.0, f64::min);
+        assert!(fastest_real < -1.0, "{closed:?}");
+    }
+}
