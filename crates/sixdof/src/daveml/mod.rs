@@ -423,13 +423,11 @@ impl DaveModel {
             .file_name()
             .map_or(self.file.clone(), |f| f.to_string_lossy().into_owned());
         let mut line = format!("{file}: {}", self.header.name);
-        for part in [&self.header.version, &self.header.created]
-            .into_iter()
-            .flatten()
-        {
-            if !line.contains(part.as_str()) {
-                line += &format!(", {part}");
-            }
+        if let Some(v) = &self.header.version {
+            line += &format!(", {v}");
+        }
+        if let Some(d) = &self.header.created {
+            line += &format!(" (created {d})");
         }
         line
     }

@@ -658,3 +658,59 @@ mod control_laws {
         assert!(fastest_real < -1.0, "{closed:?}");
     }
 }
+
+mod vehicle_files {
+    //! Aircraft files of DAVE-ML components that are wrong: each refused with the
+    //! aircraft file's line and what is wrong.
+
+    use sixdof::aircraft::file;
+
+    const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../aircraft/f16-nesc");
+
+    /// The built-in f16-nesc file with `from` replaced by `to`, loaded from a scratch
+    /// file whose components are NASA's files (absolute paths).
+    fn refusal(from: &str, to: &str) -> String {
+        let text = std::fs::read_to_string(format!("{DIR}/f16-nesc.toml")).unwrap();
+        assert!(text.contains(from), "{from}");
+        let text = text
+            .replace(from, to)
+            .replace("file = \"F16_", &format!("file = \"{DIR}/F16_"));
+        let path = std::env::temp_dir().join(format!("sixdof-daveml-{}.toml", std::process::id()));
+        std::fs::write(&path, text).unwrap();
+        let e = file::load(&path).map(|_| ()).unwrap_err().to_string();
+        std::fs::remove_file(&path).unwrap();
+        e
+    }
+
+    #[test]
+    fn mapping_mistakes_are_refused_with_the_line() {
+        let e = refusal("el = \"elevator\"", "el = \"elevatorr\"");
+        assert!(
+            e.contains(":35:") && e.contains("'elevatorr' is neither"),
+            "{e}"
+        );
+        let e = refusal("vt = \"airspeed\"", "vt = \"alpha\"");
+        assert!(
+            e.contains("vt is in ft_s, which is not a unit of alpha (rad)"),
+            "{e}"
+        );
+        let e = refusal("cx = \"CX\"", "cx = \"X\"");
+        assert!(
+            e.contains(":36:") && e.contains("cx is in nd, which is not a unit of X (N)"),
+            "{e}"
+        );
+        let e = refusal("cx = \"CX\"", "cx = \"lift\"");
+        assert!(
+            e.contains("'lift' is not a quantity a component gives"),
+            "{e}"
+        );
+        let e = refusal("vt = \"airspeed\"", "vtt = \"airspeed\"");
+        assert!(e.contains("has no variable with varID 'vtt'"), "{e}");
+        let e = refusal("F16_prop.dml", "F16_propeller.dml");
+        assert!(e.contains(":39:") && e.contains("cannot read"), "{e}");
+        let e = refusal("XMASS = \"mass\", ", "");
+        assert!(e.contains("no component gives mass"), "{e}");
+        let e = refusal("[daveml.engine]", "[daveml.engine]\nspeed = 3");
+        assert!(e.contains("unknown field `speed`"), "{e}");
+    }
+}
