@@ -246,6 +246,9 @@ impl GraphAerodynamics {
                 }
             }
         }
+        // Only what the six outputs need is evaluated with every load.
+        let (graph, kept) = graph.pruned(&output_slots);
+        let output_slots = std::array::from_fn(|k| kept[k]);
         Ok(Self {
             graph,
             sources,

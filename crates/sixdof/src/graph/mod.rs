@@ -216,6 +216,130 @@ impl Graph {
         self.cells
     }
 
+    /// The graph reduced to what the value slots `keep` need: every input stays (at its
+    /// slot), operations nothing kept depends on go, and the names of the values that
+    /// remain are kept. Gives the graph and the new slots of `keep`.
+    pub fn pruned(&self, keep: &[usize]) -> (Graph, Vec<usize>) {
+        let first = self.inputs.len();
+        let mut needed = vec![false; self.value_count()];
+        for &k in keep {
+            needed[k] = true;
+        }
+        for (i, op) in self.ops.iter().enumerate().rev() {
+            if !needed[first + i] {
+                continue;
+            }
+            let mut mark = |a: usize| needed[a] = true;
+            match op {
+                Op::Const(_) => {}
+                &Op::Unary(_, a) | &Op::PowConst(a, _) => mark(a),
+                &Op::Binary(_, a, b) => {
+                    mark(a);
+                    mark(b);
+                }
+                Op::Sum(r) | Op::Product(r) => {
+                    self.operands[r.clone()].iter().for_each(|&a| mark(a))
+                }
+                &Op::Choose {
+                    condition,
+                    then,
+                    otherwise,
+                } => {
+                    mark(condition);
+                    mark(then);
+                    mark(otherwise);
+                }
+                &Op::Locate { argument, .. } => mark(argument),
+                Op::Table { located, .. } => self.located[located.clone()]
+                    .iter()
+                    .for_each(|&(_, f)| mark(f)),
+            }
+        }
+        let mut slot: Vec<Option<usize>> = (0..first)
+            .map(Some)
+            .chain((first..self.value_count()).map(|_| None))
+            .collect();
+        let mut cell: HashMap<usize, usize> = HashMap::new();
+        let mut out = Graph {
+            inputs: self.inputs.clone(),
+            names: HashMap::new(),
+            ops: Vec::new(),
+            operands: Vec::new(),
+            tables: Vec::new(),
+            dimensions: self.dimensions.clone(),
+            located: Vec::new(),
+            cells: 0,
+        };
+        for (i, op) in self.ops.iter().enumerate() {
+            if !needed[first + i] {
+                continue;
+            }
+            let s = |a: usize| slot[a].expect("an argument comes before its use");
+            let op = match op {
+                Op::Const(c) => Op::Const(*c),
+                &Op::Unary(u, a) => Op::Unary(u, s(a)),
+                &Op::Binary(b, x, y) => Op::Binary(b, s(x), s(y)),
+                &Op::PowConst(a, c) => Op::PowConst(s(a), c),
+                Op::Sum(r) | Op::Product(r) => {
+                    let start = out.operands.len();
+                    out.operands
+                        .extend(self.operands[r.clone()].iter().map(|&a| s(a)));
+                    let range = start..out.operands.len();
+                    if matches!(op, Op::Sum(_)) {
+                        Op::Sum(range)
+                    } else {
+                        Op::Product(range)
+                    }
+                }
+                &Op::Choose {
+                    condition,
+                    then,
+                    otherwise,
+                } => Op::Choose {
+                    condition: s(condition),
+                    then: s(then),
+                    otherwise: s(otherwise),
+                },
+                &Op::Locate {
+                    dimension,
+                    argument,
+                    cell: c,
+                } => {
+                    let next = out.cells;
+                    out.cells += 1;
+                    cell.insert(c, next);
+                    Op::Locate {
+                        dimension,
+                        argument: s(argument),
+                        cell: next,
+                    }
+                }
+                Op::Table { table, located } => {
+                    let start = out.located.len();
+                    out.located.extend(
+                        self.located[located.clone()]
+                            .iter()
+                            .map(|&(c, f)| (cell[&c], s(f))),
+                    );
+                    out.tables.push(self.tables[*table].clone());
+                    Op::Table {
+                        table: out.tables.len() - 1,
+                        located: start..out.located.len(),
+                    }
+                }
+            };
+            out.ops.push(op);
+            slot[first + i] = Some(first + out.ops.len() - 1);
+        }
+        out.names = self
+            .names
+            .iter()
+            .filter_map(|(n, &v)| slot[v].map(|v| (n.clone(), v)))
+            .collect();
+        let kept = keep.iter().map(|&k| slot[k].expect("kept")).collect();
+        (out, kept)
+    }
+
     /// A workspace for this graph.
     pub fn workspace<T: Scalar>(&self) -> Workspace<T> {
         Workspace {
@@ -249,6 +373,8 @@ impl Graph {
                 Op::Const(c) => T::cst(*c),
                 &Op::Unary(op, a) => unary(op, values[a]),
                 &Op::Binary(op, a, b) => binary(op, values[a], values[b]),
+                // The common square exactly and without a call to pow.
+                &Op::PowConst(a, 2.0) => values[a] * values[a],
                 &Op::PowConst(a, c) => values[a].powf(c),
                 Op::Sum(r) => match self.operands[r.clone()].split_first() {
                     Some((&a, rest)) => rest.iter().fold(values[a], |s, &b| s + values[b]),
@@ -453,6 +579,16 @@ fn binary<T: Scalar>(op: Binary, a: T, b: T) -> T {
     }
 }
 
+/// What an operation comes to at compile time.
+enum Folded {
+    /// A constant.
+    Constant(f64),
+    /// The value of another slot (a choice whose condition is constant).
+    Slot(usize),
+    /// Nothing: it is computed at run time.
+    No,
+}
+
 /// A name's meaning while compiling.
 #[derive(Debug, Clone, Copy)]
 enum Name {
@@ -469,6 +605,21 @@ struct Compiler<'a> {
     pool: BreakpointPool,
     /// `(dimension, argument slot)` to the located entry's `(cell, fraction slot)`.
     placed: HashMap<(usize, usize), (usize, usize)>,
+    /// The slot of each operation already compiled, so that one computed twice (the
+    /// same limit on alpha before each of twenty tables) is computed once.
+    interned: HashMap<OpKey, usize>,
+}
+
+/// An operation as a hashable key (constants by their bits).
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+enum OpKey {
+    Const(u64),
+    Unary(Unary, usize),
+    Binary(Binary, usize, usize),
+    PowConst(usize, u64),
+    Sum(Vec<usize>),
+    Product(Vec<usize>),
+    Choose(usize, usize, usize),
 }
 
 impl<'a> Compiler<'a> {
@@ -508,6 +659,7 @@ impl<'a> Compiler<'a> {
             slots: vec![None; builder.variables.len()],
             pool: BreakpointPool::default(),
             placed: HashMap::new(),
+            interned: HashMap::new(),
         })
     }
 
@@ -606,9 +758,89 @@ impl<'a> Compiler<'a> {
         Ok(self.graph)
     }
 
+    /// Appends an operation and gives its slot, folding it where its arguments are
+    /// constants (the result is the same in every scalar: constants carry no derivative)
+    /// and reusing the slot of an identical operation compiled before.
     fn push(&mut self, op: Op) -> usize {
+        let op = match self.folded(&op) {
+            Folded::Constant(c) => Op::Const(c),
+            Folded::Slot(slot) => return slot,
+            Folded::No => op,
+        };
+        let key = match &op {
+            Op::Const(c) => Some(OpKey::Const(c.to_bits())),
+            &Op::Unary(u, a) => Some(OpKey::Unary(u, a)),
+            &Op::Binary(b, x, y) => Some(OpKey::Binary(b, x, y)),
+            &Op::PowConst(a, c) => Some(OpKey::PowConst(a, c.to_bits())),
+            Op::Sum(r) => Some(OpKey::Sum(self.graph.operands[r.clone()].to_vec())),
+            Op::Product(r) => Some(OpKey::Product(self.graph.operands[r.clone()].to_vec())),
+            &Op::Choose {
+                condition,
+                then,
+                otherwise,
+            } => Some(OpKey::Choose(condition, then, otherwise)),
+            Op::Locate { .. } | Op::Table { .. } => None,
+        };
+        if let Some(&slot) = key.as_ref().and_then(|k| self.interned.get(k)) {
+            return slot;
+        }
         self.graph.ops.push(op);
-        self.graph.inputs.len() + self.graph.ops.len() - 1
+        let slot = self.graph.inputs.len() + self.graph.ops.len() - 1;
+        if let Some(k) = key {
+            self.interned.insert(k, slot);
+        }
+        slot
+    }
+
+    /// The value of a slot that holds a constant.
+    fn constant(&self, slot: usize) -> Option<f64> {
+        match self
+            .graph
+            .ops
+            .get(slot.checked_sub(self.graph.inputs.len())?)
+        {
+            Some(Op::Const(c)) => Some(*c),
+            _ => None,
+        }
+    }
+
+    /// What an operation of constant arguments comes to.
+    fn folded(&self, op: &Op) -> Folded {
+        let c = |slot: usize| self.constant(slot);
+        let all = |r: &Range<usize>| -> Option<Vec<f64>> {
+            self.graph.operands[r.clone()]
+                .iter()
+                .map(|&a| c(a))
+                .collect()
+        };
+        let value = match op {
+            &Op::Unary(u, a) => c(a).map(|x| unary(u, x)),
+            &Op::Binary(b, x, y) => c(x).zip(c(y)).map(|(x, y)| binary(b, x, y)),
+            &Op::PowConst(a, e) => c(a).map(|x| x.powf(e)),
+            Op::Sum(r) => all(r).map(|v| {
+                v.iter()
+                    .skip(1)
+                    .fold(v.first().copied().unwrap_or(0.0), |s, x| s + x)
+            }),
+            Op::Product(r) => all(r).map(|v| {
+                v.iter()
+                    .skip(1)
+                    .fold(v.first().copied().unwrap_or(1.0), |s, x| s * x)
+            }),
+            &Op::Choose {
+                condition,
+                then,
+                otherwise,
+            } => {
+                return match c(condition) {
+                    Some(x) if x != 0.0 => Folded::Slot(then),
+                    Some(_) => Folded::Slot(otherwise),
+                    None => Folded::No,
+                }
+            }
+            Op::Const(_) | Op::Locate { .. } | Op::Table { .. } => None,
+        };
+        value.map_or(Folded::No, Folded::Constant)
     }
 
     fn operands(&mut self, slots: Vec<usize>) -> Range<usize> {
@@ -648,16 +880,29 @@ impl<'a> Compiler<'a> {
                 }
             }
             Expr::Sum(terms) | Expr::Product(terms) => {
-                let slots = terms
+                let sum = matches!(expr, Expr::Sum(_));
+                let identity = if sum { 0.0 } else { 1.0 };
+                let mut slots = terms
                     .iter()
                     .map(|t| self.expr(variable, t))
                     .collect::<Result<Vec<_>, _>>()?;
-                let range = self.operands(slots);
-                self.push(if matches!(expr, Expr::Sum(_)) {
-                    Op::Sum(range)
-                } else {
-                    Op::Product(range)
-                })
+                // Adding 0 or multiplying by 1 changes nothing in any scalar: drop them,
+                // and a single term is itself.
+                let all_constant = slots.iter().all(|&a| self.constant(a).is_some());
+                if !all_constant {
+                    slots.retain(|&a| self.constant(a) != Some(identity));
+                }
+                match slots[..] {
+                    [only] if !all_constant => only,
+                    _ => {
+                        let range = self.operands(slots);
+                        self.push(if sum {
+                            Op::Sum(range)
+                        } else {
+                            Op::Product(range)
+                        })
+                    }
+                }
             }
             Expr::Piecewise { pieces, otherwise } => {
                 let mut slot = self.expr(variable, otherwise)?;
@@ -683,9 +928,17 @@ impl<'a> Compiler<'a> {
                     });
                 }
                 let table = table.shared(&mut self.pool);
+                let arguments = args
+                    .iter()
+                    .map(|a| self.expr(variable, a))
+                    .collect::<Result<Vec<_>, _>>()?;
+                let constants: Option<Vec<f64>> =
+                    arguments.iter().map(|&a| self.constant(a)).collect();
+                if let Some(x) = constants {
+                    return Ok(self.push(Op::Const(table.eval(&x))));
+                }
                 let mut located = Vec::with_capacity(expected);
-                for (arg, dimension) in args.iter().zip(table.dimensions()) {
-                    let argument = self.expr(variable, arg)?;
+                for (&argument, dimension) in arguments.iter().zip(table.dimensions()) {
                     located.push(self.locate(dimension, argument));
                 }
                 let range = self.graph.located.len()..self.graph.located.len() + expected;
@@ -920,6 +1173,60 @@ mod tests {
             g.compile().unwrap_err().to_string(),
             "variable 'f': table 'ramp' has 1 dimensions, given 2 arguments"
         );
+    }
+
+    #[test]
+    fn constants_are_folded_and_repeated_operations_computed_once() {
+        let mut b = GraphBuilder::new();
+        b.input("x")
+            .define("k", Expr::cst(180.0) / Expr::cst(std::f64::consts::PI))
+            .define("a", x().max(Expr::cst(-10.0)) * y())
+            .define("y", Expr::var("k") * Expr::cst(2.0))
+            .define("b", x().max(Expr::cst(-10.0)))
+            .define(
+                "c",
+                Expr::piecewise(
+                    vec![(Expr::cst(1.0).lt(Expr::cst(2.0)), x())],
+                    Expr::var("k"),
+                ),
+            );
+        let g = b.compile().unwrap();
+        // k and y are constants; max(x, -10) is one slot for a and b; c is x itself.
+        assert_eq!(g.index("b").unwrap(), g.index("a").unwrap() - 1);
+        assert_eq!(g.index("c").unwrap(), g.input("x").unwrap());
+        let mut w = g.workspace::<f64>();
+        g.eval(&[-20.0], &mut w);
+        let k = 180.0 / std::f64::consts::PI;
+        assert_eq!(w.value(g.index("y").unwrap()), k * 2.0);
+        assert_eq!(w.value(g.index("a").unwrap()), -10.0 * k * 2.0);
+        // Computed at run time: the max and the product; the rest are constants.
+        let computed = g
+            .ops
+            .iter()
+            .filter(|op| !matches!(op, Op::Const(_)))
+            .count();
+        assert_eq!(computed, 2, "{:?}", g.ops);
+    }
+
+    #[test]
+    fn a_pruned_graph_keeps_what_its_outputs_need() {
+        let mut b = GraphBuilder::new();
+        b.input("x")
+            .input("y")
+            .define("unused", x().unary(Unary::Sin) + y())
+            .define("t", Expr::table(&ramp(), vec![x() * Expr::cst(2.0)]))
+            .define("out", Expr::var("t") * y() + x().unary(Unary::Exp));
+        let g = b.compile().unwrap();
+        let (p, kept) = g.pruned(&[g.index("out").unwrap()]);
+        assert!(p.ops.len() < g.ops.len(), "{:?}", p.ops);
+        assert!(p.index("unused").is_err() && p.index("t").is_ok());
+        assert_eq!(p.input("y").unwrap(), 1);
+        for (x0, y0) in [(0.3, 2.0), (-1.0, 0.5), (7.0, -3.0)] {
+            let (mut wg, mut wp) = (g.workspace::<f64>(), p.workspace::<f64>());
+            g.eval(&[x0, y0], &mut wg);
+            p.eval(&[x0, y0], &mut wp);
+            assert_eq!(wp.value(kept[0]), wg.value(g.index("out").unwrap()));
+        }
     }
 
     #[test]
