@@ -815,6 +815,13 @@ impl<'a> Compiler<'a> {
         };
         let value = match op {
             &Op::Unary(u, a) => c(a).map(|x| unary(u, x)),
+            // x - 0 and x / 1 are x.
+            &Op::Binary(Binary::Sub, x, y) if c(x).is_none() && c(y) == Some(0.0) => {
+                return Folded::Slot(x)
+            }
+            &Op::Binary(Binary::Div, x, y) if c(x).is_none() && c(y) == Some(1.0) => {
+                return Folded::Slot(x)
+            }
             &Op::Binary(b, x, y) => c(x).zip(c(y)).map(|(x, y)| binary(b, x, y)),
             &Op::PowConst(a, e) => c(a).map(|x| x.powf(e)),
             Op::Sum(r) => all(r).map(|v| {
@@ -891,6 +898,11 @@ impl<'a> Compiler<'a> {
                 let all_constant = slots.iter().all(|&a| self.constant(a).is_some());
                 if !all_constant {
                     slots.retain(|&a| self.constant(a) != Some(identity));
+                }
+                // A product with a constant zero factor is zero (its other factors are
+                // the model's finite values).
+                if !sum && slots.iter().any(|&a| self.constant(a) == Some(0.0)) {
+                    return Ok(self.push(Op::Const(0.0)));
                 }
                 match slots[..] {
                     [only] if !all_constant => only,
