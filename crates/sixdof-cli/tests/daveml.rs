@@ -81,6 +81,13 @@ fn every_command_runs_on_the_daveml_f16() {
     ] {
         assert!(show.contains(text), "{text}: {show}");
     }
+    let doc = json_of(&["aircraft", "show", "f16-nesc", "--json"]);
+    let lines = doc["aerodynamics"]["description"].to_string();
+    assert!(
+        lines.contains("F16_prop.dml") && lines.contains("Mod P"),
+        "{lines}"
+    );
+    assert_eq!(doc["parameters"]["xcg"], 0.25);
     for condition in [
         &[][..],
         &["--bank", "30deg"],

@@ -166,6 +166,7 @@ fn show_json(a: &sixdof::Aircraft) -> Value {
     let aerodynamics = match &a.aerodynamics {
         Aerodynamics::Graph(g) => json!({
             "kind": "function_graph",
+            "description": g.describe(),
             "outputs": g.outputs().names(),
             "parameters": g
                 .parameters()
