@@ -275,6 +275,19 @@ fn build(raw: &RawVehicle, resolve: &Resolver) -> Result<Aircraft, Failure> {
         let prefix = format!("{}.", c.name);
         let mut input = |v: &crate::daveml::Variable| -> Option<Expr> {
             let Some((_, source)) = mapping.iter().find(|(k, _)| k.get_ref() == &v.id) else {
+                if v.is_state {
+                    error.get_or_insert_with(|| {
+                        Failure::Span(
+                            whole.clone(),
+                            format!(
+                                "{}.{} is a state of its model (isState): map it to the \
+                                 quantity it is, as this vehicle does not integrate it",
+                                c.name, v.id
+                            ),
+                        )
+                    });
+                    return None;
+                }
                 held.push(format!(
                     "{}.{} = {} {}",
                     c.name,

@@ -713,4 +713,27 @@ mod vehicle_files {
         let e = refusal("[daveml.engine]", "[daveml.engine]\nspeed = 3");
         assert!(e.contains("unknown field `speed`"), "{e}");
     }
+
+    #[test]
+    fn a_state_of_a_model_left_unmapped_is_refused() {
+        let dir = std::env::temp_dir().join(format!("sixdof-daveml-state-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(
+            dir.join("lag.dml"),
+            r#"<DAVEfunc><fileHeader name="lag"/>
+<variableDef name="x" varID="x" units="nd" initialValue="0"><isInput/><isState/></variableDef>
+</DAVEfunc>"#,
+        )
+        .unwrap();
+        let path = dir.join("lag.toml");
+        std::fs::write(
+            &path,
+            "name = \"lag\"\nsource = \"test\"\n[reference]\naltitude = 0.0\nspeed = 50.0\n\
+             [daveml.lag]\nfile = \"lag.dml\"\n",
+        )
+        .unwrap();
+        let e = file::load(&path).map(|_| ()).unwrap_err().to_string();
+        std::fs::remove_dir_all(&dir).unwrap();
+        assert!(e.contains("lag.x is a state of its model"), "{e}");
+    }
 }
