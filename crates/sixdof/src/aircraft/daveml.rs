@@ -197,6 +197,18 @@ fn at<T>(spanned: &Spanned<T>, message: String) -> Failure {
     Failure::Span(spanned.span(), message)
 }
 
+/// A mapping key naming no variable of the component's model.
+fn no_variable(var: &Spanned<String>, model: &DaveModel) -> Failure {
+    at(
+        var,
+        format!(
+            "{} has no variable with varID '{}'",
+            model.file,
+            var.get_ref()
+        ),
+    )
+}
+
 fn build(raw: &RawVehicle, resolve: &Resolver) -> Result<Aircraft, Failure> {
     // Errors about the vehicle as a whole are placed at its first component.
     let whole = raw.daveml.0.first().map_or(0..0, |(key, _)| key.span());
@@ -259,16 +271,7 @@ fn build(raw: &RawVehicle, resolve: &Resolver) -> Result<Aircraft, Failure> {
                         format!("'{}' is not an input of {}", var.get_ref(), c.model.file),
                     ))
                 }
-                None => {
-                    return Err(at(
-                        var,
-                        format!(
-                            "{} has no variable with varID '{}'",
-                            c.model.file,
-                            var.get_ref()
-                        ),
-                    ))
-                }
+                None => return Err(no_variable(var, &c.model)),
             }
         }
         let mut error = None;
@@ -328,14 +331,7 @@ fn build(raw: &RawVehicle, resolve: &Resolver) -> Result<Aircraft, Failure> {
     for ((_, raw_c), c) in raw.daveml.0.iter().zip(&components) {
         for (var, target) in &raw_c.get_ref().outputs.0 {
             let Some(v) = c.model.variable(var.get_ref()) else {
-                return Err(at(
-                    var,
-                    format!(
-                        "{} has no variable with varID '{}'",
-                        c.model.file,
-                        var.get_ref()
-                    ),
-                ));
+                return Err(no_variable(var, &c.model));
             };
             let Some(&(name, dimension)) = TARGETS.iter().find(|(n, _)| n == target.get_ref())
             else {
