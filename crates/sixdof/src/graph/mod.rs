@@ -124,6 +124,8 @@ enum Op {
     Binary(Binary, usize, usize),
     /// `a^c` for a constant exponent `c`.
     PowConst(usize, f64),
+    /// `a c` for a constant `c` (a unit conversion, a gain).
+    Scale(usize, f64),
     /// Terms in `operands`.
     Sum(Range<usize>),
     /// Factors in `operands`.
@@ -232,7 +234,7 @@ impl Graph {
             let mut mark = |a: usize| needed[a] = true;
             match op {
                 Op::Const(_) => {}
-                &Op::Unary(_, a) | &Op::PowConst(a, _) => mark(a),
+                &Op::Unary(_, a) | &Op::PowConst(a, _) | &Op::Scale(a, _) => mark(a),
                 &Op::Binary(_, a, b) => {
                     mark(a);
                     mark(b);
@@ -280,6 +282,7 @@ impl Graph {
                 &Op::Unary(u, a) => Op::Unary(u, s(a)),
                 &Op::Binary(b, x, y) => Op::Binary(b, s(x), s(y)),
                 &Op::PowConst(a, c) => Op::PowConst(s(a), c),
+                &Op::Scale(a, c) => Op::Scale(s(a), c),
                 Op::Sum(r) | Op::Product(r) => {
                     let start = out.operands.len();
                     out.operands
@@ -376,6 +379,7 @@ impl Graph {
                 // The common square exactly and without a call to pow.
                 &Op::PowConst(a, 2.0) => values[a] * values[a],
                 &Op::PowConst(a, c) => values[a].powf(c),
+                &Op::Scale(a, c) => values[a] * c,
                 Op::Sum(r) => match self.operands[r.clone()].split_first() {
                     Some((&a, rest)) => rest.iter().fold(values[a], |s, &b| s + values[b]),
                     None => T::zero(),
@@ -426,7 +430,7 @@ impl Graph {
         for (i, op) in self.ops.iter().enumerate() {
             depends[first + i] = match op {
                 Op::Const(_) => false,
-                &Op::Unary(_, a) | &Op::PowConst(a, _) => depends[a],
+                &Op::Unary(_, a) | &Op::PowConst(a, _) | &Op::Scale(a, _) => depends[a],
                 &Op::Binary(_, a, b) => depends[a] || depends[b],
                 Op::Sum(r) | Op::Product(r) => self.operands[r.clone()].iter().any(|&a| depends[a]),
                 &Op::Choose {
@@ -467,6 +471,7 @@ impl Graph {
                     }
                 }
                 &Op::Binary(_, a, b) => free(degree[a].max(degree[b])),
+                &Op::Scale(a, _) => degree[a],
                 &Op::PowConst(a, c) => {
                     if c == 1.0 {
                         degree[a]
@@ -617,6 +622,7 @@ enum OpKey {
     Unary(Unary, usize),
     Binary(Binary, usize, usize),
     PowConst(usize, u64),
+    Scale(usize, u64),
     Sum(Vec<usize>),
     Product(Vec<usize>),
     Choose(usize, usize, usize),
@@ -772,6 +778,7 @@ impl<'a> Compiler<'a> {
             &Op::Unary(u, a) => Some(OpKey::Unary(u, a)),
             &Op::Binary(b, x, y) => Some(OpKey::Binary(b, x, y)),
             &Op::PowConst(a, c) => Some(OpKey::PowConst(a, c.to_bits())),
+            &Op::Scale(a, c) => Some(OpKey::Scale(a, c.to_bits())),
             Op::Sum(r) => Some(OpKey::Sum(self.graph.operands[r.clone()].to_vec())),
             Op::Product(r) => Some(OpKey::Product(self.graph.operands[r.clone()].to_vec())),
             &Op::Choose {
@@ -824,6 +831,7 @@ impl<'a> Compiler<'a> {
             }
             &Op::Binary(b, x, y) => c(x).zip(c(y)).map(|(x, y)| binary(b, x, y)),
             &Op::PowConst(a, e) => c(a).map(|x| x.powf(e)),
+            &Op::Scale(a, k) => c(a).map(|x| x * k),
             Op::Sum(r) => all(r).map(|v| {
                 v.iter()
                     .skip(1)
@@ -904,8 +912,20 @@ impl<'a> Compiler<'a> {
                 if !sum && slots.iter().any(|&a| self.constant(a) == Some(0.0)) {
                     return Ok(self.push(Op::Const(0.0)));
                 }
+                let constant_of = |a: usize| self.constant(a);
                 match slots[..] {
                     [only] if !all_constant => only,
+                    [a, b]
+                        if !sum
+                            && !all_constant
+                            && (constant_of(a).is_some() || constant_of(b).is_some()) =>
+                    {
+                        let (x, k) = match constant_of(b) {
+                            Some(k) => (a, k),
+                            None => (b, constant_of(a).unwrap_or(1.0)),
+                        };
+                        self.push(Op::Scale(x, k))
+                    }
                     _ => {
                         let range = self.operands(slots);
                         self.push(if sum {
