@@ -11,11 +11,11 @@ use sixdof::frames::{air_angles, wind_to_body};
 use sixdof::simulate::inputs::{table_unit, InputError, UnitSource};
 use sixdof::simulate::stiffness::{fastest_rate, rk4_step_refusal, unstable_roots};
 use sixdof::simulate::{
-    default_ground, simulate_with_ground, Control, Input, Method, Options, Sample, TimeHistory,
-    Tolerances,
+    default_ground, simulate_in, Control, Input, Method, Options, Sample, TimeHistory, Tolerances,
 };
 use sixdof::state::{CONTROL_NAMES, STATE_NAMES};
 use sixdof::trim::{TrimPoint, TrimSpec};
+use sixdof::world::{Gust, GustAxis, Wind, WindProfile, World};
 use sixdof::{Aircraft, Controls, State};
 
 use crate::args::{angle, angular_rate, length, speed, time, AircraftArgs, ConditionArgs};
@@ -112,6 +112,8 @@ pub struct SimulateArgs {
     /// sea-level reference condition is flight in sea-level air).
     #[arg(long, allow_hyphen_values = true)]
     pub ground_elevation: Option<String>,
+    #[command(flatten)]
+    pub air: Box<WindArgs>,
     /// Write the time history here: every state, the controls, alpha, beta, airspeed,
     /// Mach, dynamic pressure and load factor (SI units, radians).
     #[arg(long)]
@@ -122,6 +124,29 @@ pub struct SimulateArgs {
     /// Print a JSON summary instead of the table.
     #[arg(long)]
     pub json: bool,
+}
+
+/// The motion of the air: a steady wind or one varying with altitude, and gusts.
+#[derive(Args, Debug)]
+pub struct WindArgs {
+    /// A steady wind FROM@SPEED: the true direction it blows from (deg by default) and its
+    /// speed with a unit, e.g. 270deg@20ft/s (from the west, blowing east), 90@15kt. The
+    /// start (the trim, or --speed) is relative to the air.
+    #[arg(long, value_parser = wind_arg, conflicts_with = "wind_at", value_name = "FROM@SPEED")]
+    pub wind: Option<[f64; 3]>,
+    /// A point of a wind varying with altitude, ALT:FROM@SPEED, e.g. 0ft:270@20ft/s: the
+    /// wind is linear in altitude between the points given and held beyond the highest and
+    /// lowest. Give it once per altitude.
+    #[arg(long = "wind-at", value_parser = wind_at_arg, value_name = "ALT:FROM@SPEED")]
+    pub wind_at: Vec<(f64, [f64; 3])>,
+    /// A discrete 1-cosine gust (MIL-F-8785C), AXIS:start=T:duration=T:amplitude=SPEED,
+    /// e.g. w:start=1s:duration=2s:amplitude=5m/s: the air's speed along AXIS rises as
+    /// (A/2)(1 - cos(2 pi (t - start)/duration)) to A at the middle and back to 0. AXIS is
+    /// a body axis, u, v or w, or north, east or down; like the wind, the air moves towards
+    /// +AXIS (a w gust pushes the nose down: an up-gust has a negative amplitude). May be
+    /// given more than once.
+    #[arg(long = "gust", value_parser = gust_arg, allow_hyphen_values = true, value_name = "AXIS:start=T:duration=T:amplitude=SPEED")]
+    pub gusts: Vec<Gust>,
 }
 
 /// An `--input` as given and as read: on one of the four controls with a role at
@@ -179,6 +204,126 @@ pub fn resolve_inputs(args: &[InputArg], aircraft: &Aircraft) -> Result<Vec<Inpu
     args.iter().map(|a| a.resolve(aircraft)).collect()
 }
 
+/// A wind FROM@SPEED as north-east-down components, m/s: `-speed [cos from, sin from, 0]`.
+fn wind_arg(text: &str) -> Result<[f64; 3], String> {
+    let Some((from, speed)) = text.split_once('@') else {
+        return Err(format!(
+            "'{text}' is not FROM@SPEED: give the direction the wind blows from and its speed, e.g. 270deg@20ft/s"
+        ));
+    };
+    let from = crate::args::angle(from).map_err(|e| format!("the direction: {e}"))?;
+    let speed = crate::args::speed(speed).map_err(|e| format!("the speed: {e}"))?;
+    if speed < 0.0 {
+        return Err(format!("the speed must not be negative, got {speed} m/s"));
+    }
+    let Wind::Steady(w) = Wind::from_direction(from, speed) else {
+        unreachable!("Wind::from_direction gives a steady wind")
+    };
+    Ok(w)
+}
+
+/// A point ALT:FROM@SPEED of a wind profile: the altitude (m) and the wind there
+/// (north-east-down, m/s).
+fn wind_at_arg(text: &str) -> Result<(f64, [f64; 3]), String> {
+    let Some((altitude, wind)) = text.split_once(':') else {
+        return Err(format!(
+            "'{text}' is not ALT:FROM@SPEED, e.g. 1000ft:270deg@20ft/s"
+        ));
+    };
+    let altitude = length(altitude).map_err(|e| format!("the altitude: {e}"))?;
+    Ok((altitude, wind_arg(wind)?))
+}
+
+/// A gust AXIS:start=T:duration=T:amplitude=SPEED.
+fn gust_arg(text: &str) -> Result<Gust, String> {
+    let form =
+        "AXIS:start=T:duration=T:amplitude=SPEED, e.g. w:start=1s:duration=2s:amplitude=5m/s";
+    let mut parts = text.split(':').map(str::trim);
+    let axis = match parts.next().unwrap_or("") {
+        "u" => GustAxis::BodyX,
+        "v" => GustAxis::BodyY,
+        "w" => GustAxis::BodyZ,
+        "north" => GustAxis::North,
+        "east" => GustAxis::East,
+        "down" => GustAxis::Down,
+        other => {
+            return Err(format!(
+                "'{other}' is not a gust axis (u, v, w, north, east or down): give {form}"
+            ))
+        }
+    };
+    let (mut start, mut duration, mut amplitude) = (None, None, None);
+    for part in parts {
+        let Some((key, value)) = part.split_once('=') else {
+            return Err(format!("'{part}' is not KEY=VALUE: give {form}"));
+        };
+        let (slot, value) = match key.trim() {
+            "start" => (&mut start, time(value)),
+            "duration" => (&mut duration, time(value)),
+            "amplitude" => (&mut amplitude, speed(value)),
+            other => {
+                return Err(format!(
+                    "'{other}' is not start, duration or amplitude: give {form}"
+                ))
+            }
+        };
+        if slot.is_some() {
+            return Err(format!("{key} is given twice"));
+        }
+        *slot = Some(value.map_err(|e| format!("{key}: {e}"))?);
+    }
+    let (Some(start), Some(duration), Some(amplitude)) = (start, duration, amplitude) else {
+        return Err(format!(
+            "a gust needs start, duration and amplitude: give {form}"
+        ));
+    };
+    Gust::new(axis, start, duration, amplitude).map_err(|e| e.to_string())
+}
+
+/// The world of a run: the aircraft's gravity and atmosphere, the wind of --wind or
+/// --wind-at and the gusts of --gust; with a sentence for each of them.
+fn world_of(aircraft: &Aircraft, args: &SimulateArgs) -> Result<(World, Vec<String>)> {
+    let mut texts = Vec::new();
+    let speed_from = |w: &[f64; 3]| {
+        let speed = w[0].hypot(w[1]);
+        let from = (-w[1]).atan2(-w[0]).to_degrees().rem_euclid(360.0);
+        format!("from {from:.1} deg at {speed:.2} m/s")
+    };
+    let wind = if let Some(w) = args.air.wind {
+        texts.push(format!("wind {}", speed_from(&w)));
+        Wind::Steady(w)
+    } else if !args.air.wind_at.is_empty() {
+        let mut points = args.air.wind_at.clone();
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        if let Some(pair) = points.windows(2).find(|p| p[0].0 == p[1].0) {
+            bail!(
+                "--wind-at is given twice at {} m: give one wind per altitude",
+                pair[0].0
+            );
+        }
+        let profile = WindProfile::new(&points).context("--wind-at")?;
+        let at: Vec<String> = points
+            .iter()
+            .map(|(h, w)| format!("{} at {h:.0} m", speed_from(w)))
+            .collect();
+        texts.push(format!(
+            "wind varying with altitude: {} (linear between, held beyond)",
+            at.join(", ")
+        ));
+        Wind::Profile(profile)
+    } else {
+        Wind::Calm
+    };
+    texts.extend(args.air.gusts.iter().map(|g| g.to_string()));
+    Ok((
+        aircraft
+            .world()
+            .with_wind(wind)
+            .with_gusts(args.air.gusts.clone()),
+        texts,
+    ))
+}
+
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
 pub enum MethodArg {
     /// Classical Runge-Kutta 4, fixed step --dt.
@@ -225,7 +370,10 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         method,
         inputs: inputs.clone(),
     };
-    let history = simulate_with_ground(&aircraft, &initial, &controls, &options, ground)?;
+    let (world, world_texts) = world_of(&aircraft, &args)?;
+    // The start is relative to the air; the simulation's state is relative to the Earth.
+    let initial = world.earth_relative(0.0, &initial);
+    let history = simulate_in(&aircraft, &world, &initial, &controls, &options, ground)?;
     if let Some(path) = &args.csv {
         write_csv(&aircraft, &history, path)?;
     }
@@ -236,10 +384,17 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     let tables = table_units(&args.inputs, &inputs)?;
     if args.json {
         crate::emit_json(&summary_json(
-            &aircraft, &history, &args, &start, ground, &tables,
+            &aircraft,
+            &history,
+            &args,
+            &start,
+            ground,
+            &tables,
+            &world_texts,
         ))?;
     } else {
-        crate::emit(&summary_table(&aircraft, &history, &args, &start, &tables))?;
+        let notes: Vec<String> = world_texts.iter().chain(&tables).cloned().collect();
+        crate::emit(&summary_table(&aircraft, &history, &args, &start, &notes))?;
     }
     for warning in &history.warnings {
         eprintln!("warning: {warning}");
@@ -679,6 +834,7 @@ fn summary_json(
     start: &str,
     ground: Option<f64>,
     tables: &[String],
+    world: &[String],
 ) -> serde_json::Value {
     let last = history
         .samples
@@ -703,6 +859,7 @@ fn summary_json(
         "stop": history.stop.as_ref().map(|s| s.to_string()),
         "warnings": history.warnings,
         "table_units": tables,
+        "wind": world,
         "final": final_values,
     })
 }

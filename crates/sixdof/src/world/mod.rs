@@ -14,13 +14,18 @@
 //! with `C_bn` the rotation from north-east-down to body axes, `w_ned` the velocity of the
 //! air mass relative to the Earth and `omega_wind` its rotation. The fields here carry no
 //! rotation of their own: the half-curl of a shear is left out, as JSBSim and the NESC
-//! check cases leave it out; turbulence will bring its rotary components.
+//! check cases leave it out.
+//!
+//! Discrete gusts ([`gust`]) add to the wind: one along a north-east-down axis adds to
+//! `w_ned`, one along a body axis to `C_bn w_ned` (it is fixed to the aircraft, so it
+//! does not turn with it: `v_air = v - C_bn w_ned - g_body`).
 //!
 //! The body-axis rate of change of the air-relative velocity differs from the inertial
 //! one by the turning of the wind vector in body axes and the wind's own change along the
 //! path: `v_air' = v' + omega x (C_bn w_ned) - C_bn dw_ned/dt`. The equations of motion
-//! need it for `alpha'`.
+//! need it for `alpha'`; a body-axis gust adds `-g_body'` to it.
 
+pub mod gust;
 pub mod wind;
 
 use crate::atmosphere::Atmosphere;
@@ -29,6 +34,7 @@ use crate::scalar::Scalar;
 use crate::state::State;
 use crate::units::STANDARD_GRAVITY;
 
+pub use gust::{Gust, GustAxis, GustError};
 pub use wind::{Position, Wind, WindField, WindProfile, WindProfileError, WindSample};
 
 /// The planet under the vehicle.
@@ -51,6 +57,8 @@ pub struct World {
     pub atmosphere: Atmosphere,
     /// The motion of the air mass relative to the Earth.
     pub wind: Wind,
+    /// Discrete gusts added to the wind.
+    pub gusts: Vec<Gust>,
     /// The planet.
     pub planet: Planet,
 }
@@ -80,6 +88,7 @@ impl World {
             gravity,
             atmosphere,
             wind: Wind::Calm,
+            gusts: Vec::new(),
             planet: Planet::Flat,
         }
     }
@@ -87,6 +96,25 @@ impl World {
     /// The same world with another wind.
     pub fn with_wind(self, wind: Wind) -> Self {
         Self { wind, ..self }
+    }
+
+    /// The same world with these discrete gusts added to its wind.
+    pub fn with_gusts(self, gusts: Vec<Gust>) -> Self {
+        Self { gusts, ..self }
+    }
+
+    /// The gusts' velocity and its rate at time `t` (s) along the axes of their frame,
+    /// body axes or (`body` false) north-east-down, m/s and m/s^2.
+    fn gusts_at(&self, t: f64, body: bool) -> ([f64; 3], [f64; 3]) {
+        let (mut v, mut rate) = ([0.0; 3], [0.0; 3]);
+        for gust in &self.gusts {
+            let (gv, grate) = gust.components(t, body);
+            for i in 0..3 {
+                v[i] += gv[i];
+                rate[i] += grate[i];
+            }
+        }
+        (v, rate)
     }
 
     /// A state given relative to the air mass at time `t` (s) (a trim point, whose `u v w`
@@ -97,11 +125,14 @@ impl World {
     pub fn earth_relative(&self, t: f64, x: &State<f64>) -> State<f64> {
         let c_bn = euler_to_dcm(x.phi, x.theta, x.psi);
         let position = Position::new(x.north, x.east, x.altitude);
-        let wind = mul(&c_bn, &self.wind.velocity(t, &position));
+        let (gust_ned, _) = self.gusts_at(t, false);
+        let (gust_body, _) = self.gusts_at(t, true);
+        let w_ned = self.wind.velocity(t, &position);
+        let wind = mul(&c_bn, &std::array::from_fn(|i| w_ned[i] + gust_ned[i]));
         State {
-            u: x.u + wind[0],
-            v: x.v + wind[1],
-            w: x.w + wind[2],
+            u: x.u + wind[0] + gust_body[0],
+            v: x.v + wind[1] + gust_body[1],
+            w: x.w + wind[2] + gust_body[2],
             ..*x
         }
     }
@@ -119,20 +150,29 @@ impl World {
         velocity: &Vec3<T>,
         omega: &Vec3<T>,
     ) -> AirRelative<T> {
-        if let Wind::Calm = self.wind {
+        if matches!(self.wind, Wind::Calm) && self.gusts.is_empty() {
             return AirRelative {
                 velocity: *velocity,
                 omega: *omega,
                 velocity_rate_offset: [T::zero(); 3],
             };
         }
-        let wind_body = mul(c_bn, &self.wind.velocity(t, position));
-        let rate_body = mul(c_bn, &self.wind.rate_along(t, position, position_rate));
+        let (gust_ned, gust_ned_rate) = self.gusts_at(t, false);
+        let (gust_body, gust_body_rate) = self.gusts_at(t, true);
+        let w_ned = self.wind.velocity(t, position);
+        let w_ned_rate = self.wind.rate_along(t, position, position_rate);
+        let wind_body = mul(c_bn, &std::array::from_fn(|i| w_ned[i] + gust_ned[i]));
+        let rate_body = mul(
+            c_bn,
+            &std::array::from_fn(|i| w_ned_rate[i] + gust_ned_rate[i]),
+        );
         let turning = cross(omega, &wind_body);
         AirRelative {
-            velocity: std::array::from_fn(|i| velocity[i] - wind_body[i]),
+            velocity: std::array::from_fn(|i| velocity[i] - wind_body[i] - gust_body[i]),
             omega: *omega,
-            velocity_rate_offset: std::array::from_fn(|i| turning[i] - rate_body[i]),
+            velocity_rate_offset: std::array::from_fn(|i| {
+                turning[i] - rate_body[i] - gust_body_rate[i]
+            }),
         }
     }
 }
@@ -242,6 +282,69 @@ mod tests {
                 "{i}: {numeric} against {analytic}"
             );
         }
+    }
+
+    #[test]
+    fn a_body_gust_follows_its_formula_and_does_not_turn_with_the_aircraft() {
+        // A w gust of 5 m/s over 2 s from t = 1 s on an aircraft pitched 10 deg, rolling:
+        // v_air = v - g_body, v_air' - v' = -g_body' (no omega x g term), at every sample.
+        let gust = Gust::new(GustAxis::BodyZ, 1.0, 2.0, 5.0).unwrap();
+        let world = World::default().with_gusts(vec![gust]);
+        let c_bn = euler_to_dcm(0.3, 10f64.to_radians(), 1.0);
+        let v = [60.0, 1.0, 4.0];
+        for t in [0.5, 1.0, 1.4, 2.0, 2.7, 3.0, 3.5] {
+            let air = world.air_relative(
+                t,
+                &Position::new(0.0_f64, 0.0, 500.0),
+                &[60.0, 0.0, 0.0],
+                &c_bn,
+                &v,
+                &[0.2, 0.1, -0.1],
+            );
+            let elapsed = t - 1.0;
+            let pi = std::f64::consts::PI;
+            let (g, g_rate) = if (0.0..=2.0).contains(&elapsed) {
+                (
+                    2.5 * (1.0 - (pi * elapsed).cos()),
+                    2.5 * pi * (pi * elapsed).sin(),
+                )
+            } else {
+                (0.0, 0.0)
+            };
+            assert!((air.velocity[2] - (4.0 - g)).abs() < 1e-12, "{t}: {air:?}");
+            assert_eq!((air.velocity[0], air.velocity[1]), (60.0, 1.0));
+            assert!((air.velocity_rate_offset[2] + g_rate).abs() < 1e-12, "{t}");
+            assert_eq!(air.velocity_rate_offset[..2], [0.0, 0.0]);
+        }
+    }
+
+    #[test]
+    fn a_north_east_down_gust_adds_to_the_wind() {
+        // An east gust on an aircraft heading east is a tailwind: at its peak of 4 m/s on a
+        // 6 m/s wind from the west, the air past the nose is 50 - 10 m/s.
+        let gust = Gust::new(GustAxis::East, 0.0, 1.0, 4.0).unwrap();
+        let world = World::default()
+            .with_wind(Wind::from_direction(1.5 * std::f64::consts::PI, 6.0))
+            .with_gusts(vec![gust]);
+        let c_bn = euler_to_dcm(0.0, 0.0, 0.5 * std::f64::consts::PI);
+        let air = world.air_relative(
+            0.5,
+            &Position::new(0.0_f64, 0.0, 0.0),
+            &[0.0, 50.0, 0.0],
+            &c_bn,
+            &[50.0, 0.0, 0.0],
+            &[0.0; 3],
+        );
+        assert!((air.velocity[0] - 40.0).abs() < 1e-12, "{air:?}");
+        let start = world.earth_relative(
+            0.5,
+            &State {
+                u: 40.0,
+                psi: 0.5 * std::f64::consts::PI,
+                ..State::zero()
+            },
+        );
+        assert!((start.u - 50.0).abs() < 1e-12);
     }
 
     /// `exp(-[omega t]x) = I - sin(a) K + (1 - cos(a)) K^2` (Rodrigues), `a = |omega| t`,
