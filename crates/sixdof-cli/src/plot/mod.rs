@@ -871,6 +871,7 @@ mod tests {
             samples,
             stop: None,
             warnings: vec![],
+            turbulence: vec![],
         }
     }
 

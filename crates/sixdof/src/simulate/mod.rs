@@ -12,6 +12,11 @@
 //! assumes none under a start at or below it (a sea-level reference condition is flight
 //! in sea-level air, and the atmosphere model goes on to -5000 m);
 //! [`simulate_with_ground`] takes it, or none, explicitly.
+//!
+//! In a world with continuous turbulence ([`crate::world::turbulence`]) the shaping
+//! filters' states are integrated with the aircraft's ([`TurbulentState`]), driven by the
+//! noise of the turbulence's seed on its own time grid, so the same seed gives the same
+//! turbulence at any step.
 
 pub mod inputs;
 pub mod integrators;
@@ -24,7 +29,8 @@ use crate::atmosphere::{MAX_ALTITUDE, MIN_ALTITUDE};
 use crate::eom::{dynamics, gravity_body, navigation, outputs, Dynamics, Motion, Outputs};
 use crate::frames::{Mat3, Quaternion};
 use crate::state::{Controls, State, MAX_INTERNAL_STATES, STATE_NAMES};
-use crate::world::{Position, World};
+use crate::world::turbulence::{Noise, TurbulenceRates, TURBULENCE_STATES};
+use crate::world::{Position, Turbulence, World};
 
 pub use inputs::{Control, Input, Shape};
 pub use integrators::Tolerances;
@@ -37,6 +43,10 @@ pub const INTEGRATOR_STATES: usize = 13 + MAX_INTERNAL_STATES;
 /// the internal states, in that order. [`pack`] and [`unpack`] convert from and to a
 /// [`State`]; [`quaternion_derivative`] is its time derivative.
 pub type IntegratorState = [f64; INTEGRATOR_STATES];
+
+/// The state a simulation integrates: the [`IntegratorState`], then the turbulence
+/// filters' states (zero in a world without turbulence).
+pub type TurbulentState = [f64; INTEGRATOR_STATES + TURBULENCE_STATES];
 
 /// How far below the ground elevation (m) the aircraft must be to have reached it:
 /// level flight at the ground's height must not be cut off by rounding errors of a few
@@ -161,6 +171,9 @@ pub struct TimeHistory {
     /// alpha, beta and Mach): from there on the results are extrapolation. Then each
     /// control an input drove past a limit ([`Clip`]).
     pub warnings: Vec<SimulationWarning>,
+    /// The continuous turbulence `[u_g, v_g, w_g]` (body axes, m/s) at each sample; empty
+    /// in a world without it.
+    pub turbulence: Vec<[f64; 3]>,
 }
 
 /// What a simulation's results rest on, beyond its model; `Display` gives it in words.
@@ -330,8 +343,13 @@ fn attitude(y: &IntegratorState) -> Quaternion<f64> {
     }
 }
 
+/// Continuous turbulence at one instant: the model, its filters' states and the noise.
+type TurbulenceInput<'a> = (&'a Turbulence, &'a [f64; TURBULENCE_STATES], &'a [f64; 3]);
+
 /// The dynamics at time `t` (s) at an integrator state whose attitude has the direction
-/// cosines `dcm` (`C_bn`), and its navigation rates `[north', east', altitude']` (m/s).
+/// cosines `dcm` (`C_bn`), and its navigation rates `[north', east', altitude']` (m/s);
+/// with turbulence, its velocity taken from the air-relative motion and the filters'
+/// rates.
 fn evaluate(
     aircraft: &Aircraft,
     world: &World,
@@ -339,15 +357,27 @@ fn evaluate(
     y: &IntegratorState,
     dcm: &Mat3<f64>,
     controls: &Controls<f64>,
-) -> (Dynamics<f64>, [f64; 3]) {
+    turbulence: Option<TurbulenceInput>,
+) -> (Dynamics<f64>, [f64; 3], Option<TurbulenceRates>) {
     let velocity = [y[0], y[1], y[2]];
     let omega = [y[3], y[4], y[5]];
     let position_rate = navigation(dcm, &velocity);
     let position = Position::new(y[10], y[11], y[12]);
+    let mut air = world.air_relative(t, &position, &position_rate, dcm, &velocity, &omega);
+    // Turbulence is a velocity of the air along the body axes: v_air -= g, v_air' -= g'.
+    let rates = turbulence.map(|(model, x, noise)| {
+        let airspeed = air.velocity.iter().map(|c| c * c).sum::<f64>().sqrt();
+        let rates = model.rates(x, noise, airspeed, y[12]);
+        for i in 0..3 {
+            air.velocity[i] -= rates.velocity[i];
+            air.velocity_rate_offset[i] -= rates.rate[i];
+        }
+        rates
+    });
     let motion = Motion {
         velocity,
         omega,
-        air: world.air_relative(t, &position, &position_rate, dcm, &velocity, &omega),
+        air,
         gravity: gravity_body(dcm, world.gravity),
         altitude: y[12],
         attitude: crate::frames::dcm_to_euler(dcm).into(),
@@ -355,7 +385,7 @@ fn evaluate(
     let mut internal = [0.0; MAX_INTERNAL_STATES];
     internal.copy_from_slice(&y[13..]);
     let d = dynamics(aircraft, &world.atmosphere, &motion, &internal, controls);
-    (d, position_rate)
+    (d, position_rate, rates)
 }
 
 /// `y' = f(t, y, u, world)` in the quaternion form: dynamics, `q' = (1/2) Omega q`,
@@ -369,7 +399,7 @@ pub fn quaternion_derivative(
 ) -> IntegratorState {
     let quat = attitude(y);
     let dcm = quat.dcm();
-    let (d, position_rate) = evaluate(aircraft, world, t, y, &dcm, controls);
+    let (d, position_rate, _) = evaluate(aircraft, world, t, y, &dcm, controls, None);
     let q_dot = quat.derivative(&[y[3], y[4], y[5]]);
     let mut dy = [0.0; INTEGRATOR_STATES];
     dy[..3].copy_from_slice(&d.velocity_dot);
@@ -377,6 +407,47 @@ pub fn quaternion_derivative(
     dy[6..10].copy_from_slice(&q_dot);
     dy[10..13].copy_from_slice(&position_rate);
     dy[13..].copy_from_slice(&d.internal_dot);
+    dy
+}
+
+/// `y' = f(t, y, u, world)` of [`quaternion_derivative`] with the turbulence of `world`
+/// (if any) driven by `noise` (the noise at `t`, axes `u v w`), its filters' states the
+/// last of `y`.
+pub fn turbulent_derivative(
+    aircraft: &Aircraft,
+    world: &World,
+    noise: &[f64; 3],
+    t: f64,
+    y: &TurbulentState,
+    controls: &Controls<f64>,
+) -> TurbulentState {
+    let body: IntegratorState = std::array::from_fn(|i| y[i]);
+    let Some(model) = &world.turbulence else {
+        let dy = quaternion_derivative(aircraft, world, t, &body, controls);
+        return std::array::from_fn(|i| if i < INTEGRATOR_STATES { dy[i] } else { 0.0 });
+    };
+    let filters: [f64; TURBULENCE_STATES] = std::array::from_fn(|i| y[INTEGRATOR_STATES + i]);
+    let quat = attitude(&body);
+    let dcm = quat.dcm();
+    let (d, position_rate, rates) = evaluate(
+        aircraft,
+        world,
+        t,
+        &body,
+        &dcm,
+        controls,
+        Some((model, &filters, noise)),
+    );
+    let q_dot = quat.derivative(&[y[3], y[4], y[5]]);
+    let mut dy = [0.0; INTEGRATOR_STATES + TURBULENCE_STATES];
+    dy[..3].copy_from_slice(&d.velocity_dot);
+    dy[3..6].copy_from_slice(&d.omega_dot);
+    dy[6..10].copy_from_slice(&q_dot);
+    dy[10..13].copy_from_slice(&position_rate);
+    dy[13..INTEGRATOR_STATES].copy_from_slice(&d.internal_dot);
+    if let Some(rates) = rates {
+        dy[INTEGRATOR_STATES..].copy_from_slice(&rates.state_rate);
+    }
     dy
 }
 
@@ -494,22 +565,38 @@ pub fn simulate_in(
             .controls
             .clamp(&controls_at(controls, &options.inputs, t))
     };
-    let sample = |t: f64, y: &IntegratorState| {
+    let mut noise = world.turbulence.as_ref().map(|t| Noise::new(t.seed));
+    let noise_at = |noise: &Option<Noise>, t: f64| noise.as_ref().map_or([0.0; 3], |n| n.at(t));
+    let body = |y: &TurbulentState| -> IntegratorState { std::array::from_fn(|i| y[i]) };
+    let filters = |y: &TurbulentState| -> [f64; TURBULENCE_STATES] {
+        std::array::from_fn(|i| y[INTEGRATOR_STATES + i])
+    };
+    // A sample, and the turbulence there.
+    let sample = |t: f64, y: &TurbulentState, noise: &Option<Noise>| {
         let c = control_at(t);
-        Sample {
+        let x = body(y);
+        let (x_f, e) = (filters(y), noise_at(noise, t));
+        let turbulence = world.turbulence.as_ref().map(|m| (m, &x_f, &e));
+        let (d, _, rates) = evaluate(aircraft, world, t, &x, &attitude(&x).dcm(), &c, turbulence);
+        let sample = Sample {
             time: t,
-            state: unpack(y),
+            state: unpack(&x),
             controls: c,
-            outputs: outputs(
-                aircraft,
-                &evaluate(aircraft, world, t, y, &attitude(y).dcm(), &c).0,
-            ),
-        }
+            outputs: outputs(aircraft, &d),
+        };
+        (sample, rates.map(|r| r.velocity))
     };
 
-    let mut y = pack(initial);
+    let mut y: TurbulentState = [0.0; INTEGRATOR_STATES + TURBULENCE_STATES];
+    y[..INTEGRATOR_STATES].copy_from_slice(&pack(initial));
     let mut samples = Vec::with_capacity(steps + 1);
-    samples.push(sample(0.0, &y));
+    let mut turbulence = Vec::new();
+    if let Some(n) = &mut noise {
+        n.prepare(0.0, 0.0);
+    }
+    let (first, gust) = sample(0.0, &y, &noise);
+    samples.push(first);
+    turbulence.extend(gust);
     let mut trial_step = options.dt;
     let mut stop = None;
     let mut warnings = Vec::new();
@@ -522,9 +609,13 @@ pub fn simulate_in(
         // on the output grid) then switches exactly there; evaluated at t_next itself, the
         // new value would enter the step's last stage, a first-order error (for RK4, the
         // switch moved h/6 early).
-        let mut rhs = |s: f64, y: &IntegratorState| {
+        if let Some(n) = &mut noise {
+            n.prepare(t, t_next);
+        }
+        let noise = &noise;
+        let mut rhs = |s: f64, y: &TurbulentState| {
             let s = if s >= t_next { t_next.next_down() } else { s };
-            quaternion_derivative(aircraft, world, s, y, &control_at(s))
+            turbulent_derivative(aircraft, world, &noise_at(noise, s), s, y, &control_at(s))
         };
         let next = match options.method {
             Method::Rk4 => Some(integrators::rk4_step(&mut rhs, t, &y, t_next - t)),
@@ -540,12 +631,13 @@ pub fn simulate_in(
             break;
         };
         normalize_quaternion(&mut next);
-        if let Some(reason) = unflyable(&next) {
+        if let Some(reason) = unflyable(&body(&next)).or_else(|| non_finite_filter(&next)) {
             stop = Some(Stop { time: t, reason });
             break;
         }
         y = next;
-        let s = sample(t_next, &y);
+        let (s, gust) = sample(t_next, &y, noise);
+        turbulence.extend(gust);
         for (i, violation) in range_violations(aircraft, &s).into_iter().enumerate() {
             if let Some(text) = violation {
                 if !reported[i] {
@@ -569,6 +661,7 @@ pub fn simulate_in(
         samples,
         stop,
         warnings,
+        turbulence,
     })
 }
 
@@ -583,7 +676,17 @@ fn range_violations(aircraft: &Aircraft, s: &Sample) -> [Option<String>; 3] {
     ]
 }
 
-fn normalize_quaternion(y: &mut IntegratorState) {
+/// A turbulence filter state that stopped being finite.
+fn non_finite_filter(y: &TurbulentState) -> Option<StopReason> {
+    y[INTEGRATOR_STATES..]
+        .iter()
+        .position(|x| !x.is_finite())
+        .map(|i| StopReason::NonFinite {
+            state: format!("turbulence filter state {i}"),
+        })
+}
+
+fn normalize_quaternion(y: &mut TurbulentState) {
     let n = (y[6] * y[6] + y[7] * y[7] + y[8] * y[8] + y[9] * y[9]).sqrt();
     for c in &mut y[6..10] {
         *c /= n;

@@ -26,6 +26,7 @@
 //! need it for `alpha'`; a body-axis gust adds `-g_body'` to it.
 
 pub mod gust;
+pub mod turbulence;
 pub mod wind;
 
 use crate::atmosphere::Atmosphere;
@@ -35,6 +36,7 @@ use crate::state::State;
 use crate::units::STANDARD_GRAVITY;
 
 pub use gust::{Gust, GustAxis, GustError};
+pub use turbulence::{Intensity, Turbulence, TurbulenceModel};
 pub use wind::{Position, Wind, WindField, WindProfile, WindProfileError, WindSample};
 
 /// The planet under the vehicle.
@@ -59,6 +61,9 @@ pub struct World {
     pub wind: Wind,
     /// Discrete gusts added to the wind.
     pub gusts: Vec<Gust>,
+    /// Continuous turbulence, whose filter states the simulation integrates; the
+    /// right-hand side on its own ([`World::air_relative`]) does not see it.
+    pub turbulence: Option<Turbulence>,
     /// The planet.
     pub planet: Planet,
 }
@@ -89,6 +94,7 @@ impl World {
             atmosphere,
             wind: Wind::Calm,
             gusts: Vec::new(),
+            turbulence: None,
             planet: Planet::Flat,
         }
     }
@@ -101,6 +107,14 @@ impl World {
     /// The same world with these discrete gusts added to its wind.
     pub fn with_gusts(self, gusts: Vec<Gust>) -> Self {
         Self { gusts, ..self }
+    }
+
+    /// The same world with continuous turbulence.
+    pub fn with_turbulence(self, turbulence: Turbulence) -> Self {
+        Self {
+            turbulence: Some(turbulence),
+            ..self
+        }
     }
 
     /// The gusts' velocity and its rate at time `t` (s) along the axes of their frame,

@@ -16,5 +16,6 @@ mod serialize;
 mod simulation;
 mod sweep;
 mod trim;
+mod turbulence;
 mod vehicle;
 mod wind;

@@ -1,0 +1,517 @@
+//! Continuous turbulence: the Dryden and von Karman forms of MIL-F-8785C (3.7.2,
+//! "Continuous random model"; the same in MIL-HDBK-1797, 4.9.2) made from seeded white
+//! noise through shaping filters whose states the simulation integrates.
+//!
+//! The spectra, one-sided in the temporal frequency `omega = Omega V` (rad/s), each
+//! integrating to `sigma^2` over `0 <= omega < inf`:
+//!
+//! ```text
+//! Dryden      Phi_u = sigma_u^2 (2 L_u / (pi V)) / (1 + (L_u omega / V)^2)
+//!             Phi_v = sigma_v^2 (L_v / (pi V)) (1 + 3 (L_v omega / V)^2) / (1 + (L_v omega / V)^2)^2
+//! von Karman  Phi_u = sigma_u^2 (2 L_u / (pi V)) / (1 + (1.339 L_u omega / V)^2)^(5/6)
+//!             Phi_v = sigma_v^2 (L_v / (pi V)) (1 + 8/3 (1.339 L_v omega / V)^2)
+//!                                         / (1 + (1.339 L_v omega / V)^2)^(11/6)
+//! ```
+//!
+//! and `w` as `v`. With white noise `n` of two-sided density `pi`
+//! (`E[n(t) n(t + s)] = pi delta(s)`), a filter `H(s)` with `|H(j omega)|^2 = Phi(omega)` has
+//! the output of that spectrum. With `T = L / V` the filters are, for Dryden (exact)
+//!
+//! ```text
+//! H_u = sigma_u sqrt(2 L_u / (pi V)) / (1 + T_u s)
+//! H_v = sigma_v sqrt(L_v / (pi V)) (1 + sqrt(3) T_v s) / (1 + T_v s)^2
+//! ```
+//!
+//! and for von Karman, whose spectra are irrational, the rational fits of the MATLAB
+//! Aerospace Blockset ("Von Karman Wind Turbulence Model (Continuous)", after MIL-HDBK-1797),
+//! written here with MIL-F-8785C's `L_v` (1797's `2 L_v`):
+//!
+//! ```text
+//! H_u = sigma_u sqrt(2 L_u / (pi V)) (1 + 0.25 T_u s) / (1 + 1.357 T_u s + 0.1987 T_u^2 s^2)
+//! H_v = sigma_v sqrt(L_v / (pi V)) (1 + 2.7478 T_v s + 0.3398 T_v^2 s^2)
+//!                             / (1 + 2.9958 T_v s + 1.9754 T_v^2 s^2 + 0.1539 T_v^3 s^3)
+//! ```
+//!
+//! within 5 % of the exact spectra for `0 <= omega T <= 10` (the tests check it), falling as
+//! `omega^-2` rather than `omega^-5/3` above.
+//!
+//! Scale lengths and intensities against the height `h` above the ground (MIL-F-8785C
+//! 3.7.2.1 to 3.7.2.3): below 1000 ft `L_w = h`, `L_u = L_v = h / (0.177 + 0.000823 h)^1.2`
+//! (ft), `sigma_w = 0.1 W_20` (`W_20` the wind at 20 ft: light 15 kt, moderate 30 kt, severe
+//! 45 kt), `sigma_u = sigma_v = sigma_w / (0.177 + 0.000823 h)^0.4`; above 2000 ft
+//! `L = 1750 ft` (Dryden) or `2500 ft` (von Karman) and `sigma_u = sigma_v = sigma_w` from the
+//! probability-of-exceedance curves of MIL-F-8785C Figure 7 (light 1e-2, moderate 1e-3,
+//! severe 1e-5); linear in `h` between 1000 and 2000 ft. The height is held at 10 ft or more.
+//!
+//! The turbulence is along the body axes, `[u_g, v_g, w_g]`, a velocity of the air as a
+//! wind is; only its linear components are modelled (no rotary `p_g q_g r_g`). The filters
+//! are evaluated at the airspeed relative to the mean wind, held at 1 m/s or more, and
+//! start at rest: the turbulence builds up over a few `L / V`.
+//!
+//! The noise: three independent sequences of normal numbers from a PCG generator seeded
+//! with the seed, one on a fixed grid of [`NOISE_INTERVAL`] whatever the time step,
+//! linearly interpolated between its points, of variance `pi / NOISE_INTERVAL` (density `pi`
+//! below about `1 / NOISE_INTERVAL` rad/s). A run at any step that divides the interval
+//! sees the same noise at every instant.
+
+use std::collections::VecDeque;
+use std::f64::consts::PI;
+
+use rand_distr::{Distribution, StandardNormal};
+use rand_pcg::Pcg64;
+
+use crate::units::{FOOT, KNOT};
+
+/// Number of filter states: `u` 2, `v` 3, `w` 3 (Dryden uses 1, 2 and 2 of them).
+pub const TURBULENCE_STATES: usize = 8;
+
+/// The spacing of the noise's grid, s.
+pub const NOISE_INTERVAL: f64 = 0.01;
+
+/// The first filter state of each axis `u v w`.
+const OFFSETS: [usize; 3] = [0, 2, 5];
+
+/// Which form of the spectra.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TurbulenceModel {
+    /// Dryden: rational spectra, exact filters.
+    Dryden,
+    /// Von Karman: the measured spectra, through rational fits.
+    VonKarman,
+}
+
+/// How strong: a MIL-F-8785C severity, or one intensity for every axis and height.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Intensity {
+    /// `W_20` 15 kt; probability of exceedance 1e-2 above 2000 ft.
+    Light,
+    /// `W_20` 30 kt; 1e-3.
+    Moderate,
+    /// `W_20` 45 kt; 1e-5.
+    Severe,
+    /// `sigma_u = sigma_v = sigma_w`, m/s, at every height.
+    Sigma(f64),
+}
+
+/// Altitudes of MIL-F-8785C Figure 7, ft.
+const POE_ALTITUDES: [f64; 12] = [
+    500.0, 1750.0, 3750.0, 7500.0, 15000.0, 25000.0, 35000.0, 45000.0, 55000.0, 65000.0, 75000.0,
+    80000.0,
+];
+/// MIL-F-8785C Figure 7, the curves for a probability of exceedance of 1e-2, 1e-3 and
+/// 1e-5: the RMS intensity (ft/s) at [`POE_ALTITUDES`] (as digitised in JSBSim's
+/// `FGWinds`).
+const POE_SIGMA: [[f64; 12]; 3] = [
+    [6.6, 6.9, 7.4, 6.7, 4.6, 2.7, 0.4, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [8.6, 9.6, 10.6, 10.1, 8.0, 6.6, 5.0, 4.2, 2.7, 0.0, 0.0, 0.0],
+    [
+        15.6, 17.6, 23.0, 23.6, 22.1, 20.0, 16.0, 15.1, 12.1, 7.9, 6.2, 5.1,
+    ],
+];
+
+/// Continuous turbulence (module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Turbulence {
+    /// The form of the spectra.
+    pub model: TurbulenceModel,
+    /// Its strength.
+    pub intensity: Intensity,
+    /// The noise's seed.
+    pub seed: u64,
+    /// The ground elevation the height is measured from, m.
+    pub ground: f64,
+}
+
+/// Why turbulence cannot be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TurbulenceError {
+    /// An intensity that is negative or not finite.
+    #[error("the turbulence intensity must be a finite speed of 0 or more, got {0} m/s")]
+    Sigma(f64),
+    /// A ground elevation that is not finite.
+    #[error("the ground elevation must be finite, got {0} m")]
+    Ground(f64),
+}
+
+/// Intensities and scale lengths at one height, axes `u v w`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scales {
+    /// RMS intensities `sigma`, m/s.
+    pub sigma: [f64; 3],
+    /// Scale lengths `L`, m.
+    pub length: [f64; 3],
+}
+
+/// A shaping filter `K N(T s) / D(T s)`, `N = 1 + n1 p + n2 p^2`,
+/// `D = 1 + d1 p + d2 p^2 + d3 p^3` of order 1 to 3.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Filter {
+    /// Gain `K`, m/s per unit noise.
+    pub gain: f64,
+    /// Time constant `T = L / V`, s.
+    pub time_constant: f64,
+    /// `[n1, n2]`.
+    pub numerator: [f64; 2],
+    /// `[d1, d2, d3]`; the order is the index of the last non-zero one, plus one.
+    pub denominator: [f64; 3],
+}
+
+/// The turbulence and its filters' rates at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TurbulenceRates {
+    /// The filter states' derivatives.
+    pub state_rate: [f64; TURBULENCE_STATES],
+    /// The turbulence velocity `[u_g, v_g, w_g]`, body axes, m/s.
+    pub velocity: [f64; 3],
+    /// Its rate of change, m/s^2.
+    pub rate: [f64; 3],
+}
+
+impl Filter {
+    fn order(&self) -> usize {
+        self.denominator
+            .iter()
+            .rposition(|&d| d != 0.0)
+            .map_or(0, |i| i + 1)
+    }
+
+    /// `|H(j omega)|^2`, (m/s)^2 per (rad/s) of noise density 1, at `omega` (rad/s).
+    pub fn gain_squared(&self, omega: f64) -> f64 {
+        let p = num_complex::Complex64::new(0.0, omega * self.time_constant);
+        let [n1, n2] = self.numerator;
+        let [d1, d2, d3] = self.denominator;
+        let n = 1.0 + p * (n1 + p * n2);
+        let d = 1.0 + p * (d1 + p * (d2 + p * d3));
+        self.gain * self.gain * (n / d).norm_sqr()
+    }
+
+    /// The states' derivatives, the output and its rate, from the states `x` (the
+    /// filter's slice) and the noise `e`: with `x_k = (T d/dt)^k z` and `D z = e`,
+    /// `x_k' = x_{k+1} / T`, `x_last' = (e - x_0 - d1 x_1 - ... - d_{n-1} x_last) / (d_n T)`,
+    /// `y = K (x_0 + n1 x_1 + n2 x_2)`.
+    fn step(&self, x: &[f64], e: f64, x_dot: &mut [f64]) -> (f64, f64) {
+        let n = self.order();
+        let t = self.time_constant;
+        let d = [
+            1.0,
+            self.denominator[0],
+            self.denominator[1],
+            self.denominator[2],
+        ];
+        for k in 0..n - 1 {
+            x_dot[k] = x[k + 1] / t;
+        }
+        let rest: f64 = (0..n).map(|k| d[k] * x[k]).sum();
+        x_dot[n - 1] = (e - rest) / (d[n] * t);
+        let c = [1.0, self.numerator[0], self.numerator[1]];
+        let y = (0..n).map(|k| c[k] * x[k]).sum::<f64>() * self.gain;
+        let y_dot = (0..n).map(|k| c[k] * x_dot[k]).sum::<f64>() * self.gain;
+        (y, y_dot)
+    }
+}
+
+/// Linear interpolation in a table, held beyond its ends.
+fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+    let last = xs.len() - 1;
+    if x <= xs[0] {
+        return ys[0];
+    }
+    if x >= xs[last] {
+        return ys[last];
+    }
+    let k = xs.partition_point(|&a| a <= x) - 1;
+    ys[k] + (ys[k + 1] - ys[k]) * (x - xs[k]) / (xs[k + 1] - xs[k])
+}
+
+impl Turbulence {
+    /// Turbulence of this form and strength from the noise of `seed`, over the ground at
+    /// sea level.
+    pub fn new(
+        model: TurbulenceModel,
+        intensity: Intensity,
+        seed: u64,
+    ) -> Result<Self, TurbulenceError> {
+        if let Intensity::Sigma(sigma) = intensity {
+            if !(sigma >= 0.0 && sigma.is_finite()) {
+                return Err(TurbulenceError::Sigma(sigma));
+            }
+        }
+        Ok(Self {
+            model,
+            intensity,
+            seed,
+            ground: 0.0,
+        })
+    }
+
+    /// The same over the ground at `elevation` (m).
+    pub fn over_ground(self, elevation: f64) -> Result<Self, TurbulenceError> {
+        if !elevation.is_finite() {
+            return Err(TurbulenceError::Ground(elevation));
+        }
+        Ok(Self {
+            ground: elevation,
+            ..self
+        })
+    }
+
+    /// The intensities and scale lengths at `altitude` (m) (module docs).
+    pub fn scales(&self, altitude: f64) -> Scales {
+        let h = ((altitude - self.ground) / FOOT).max(10.0);
+        let high_length = match self.model {
+            TurbulenceModel::Dryden => 1750.0,
+            TurbulenceModel::VonKarman => 2500.0,
+        };
+        let low = |h: f64| {
+            let factor = 0.177 + 0.000823 * h;
+            let length_uv = h / factor.powf(1.2);
+            let lengths = [length_uv, length_uv, h];
+            let sigma_w = match self.intensity {
+                Intensity::Light => 0.1 * 15.0 * KNOT,
+                Intensity::Moderate => 0.1 * 30.0 * KNOT,
+                Intensity::Severe => 0.1 * 45.0 * KNOT,
+                Intensity::Sigma(s) => s,
+            };
+            let sigma_uv = match self.intensity {
+                Intensity::Sigma(s) => s,
+                _ => sigma_w / factor.powf(0.4),
+            };
+            ([sigma_uv, sigma_uv, sigma_w], lengths)
+        };
+        let high = |h: f64| {
+            let sigma = match self.intensity {
+                Intensity::Light => interpolate(&POE_ALTITUDES, &POE_SIGMA[0], h) * FOOT,
+                Intensity::Moderate => interpolate(&POE_ALTITUDES, &POE_SIGMA[1], h) * FOOT,
+                Intensity::Severe => interpolate(&POE_ALTITUDES, &POE_SIGMA[2], h) * FOOT,
+                Intensity::Sigma(s) => s,
+            };
+            ([sigma; 3], [high_length; 3])
+        };
+        let (sigma, length_ft) = if h <= 1000.0 {
+            low(h)
+        } else if h >= 2000.0 {
+            high(h)
+        } else {
+            let (s0, l0) = low(1000.0);
+            let (s1, l1) = high(2000.0);
+            let f = (h - 1000.0) / 1000.0;
+            (
+                std::array::from_fn(|i| s0[i] + f * (s1[i] - s0[i])),
+                std::array::from_fn(|i| l0[i] + f * (l1[i] - l0[i])),
+            )
+        };
+        Scales {
+            sigma,
+            length: length_ft.map(|l| l * FOOT),
+        }
+    }
+
+    /// The shaping filters of the axes `u v w` at `airspeed` (m/s, held at 1 m/s or
+    /// more) and `altitude` (m).
+    pub fn filters(&self, airspeed: f64, altitude: f64) -> [Filter; 3] {
+        let v = airspeed.max(1.0);
+        let scales = self.scales(altitude);
+        std::array::from_fn(|axis| {
+            let (sigma, length) = (scales.sigma[axis], scales.length[axis]);
+            let factor = if axis == 0 { 2.0 } else { 1.0 };
+            let gain = sigma * (factor * length / (PI * v)).sqrt();
+            let (numerator, denominator) = match (self.model, axis) {
+                (TurbulenceModel::Dryden, 0) => ([0.0, 0.0], [1.0, 0.0, 0.0]),
+                (TurbulenceModel::Dryden, _) => ([3f64.sqrt(), 0.0], [2.0, 1.0, 0.0]),
+                (TurbulenceModel::VonKarman, 0) => ([0.25, 0.0], [1.357, 0.1987, 0.0]),
+                (TurbulenceModel::VonKarman, _) => ([2.7478, 0.3398], [2.9958, 1.9754, 0.1539]),
+            };
+            Filter {
+                gain,
+                time_constant: length / v,
+                numerator,
+                denominator,
+            }
+        })
+    }
+
+    /// The model's own spectrum (module docs) of axis `axis` (0 `u`, 1 `v`, 2 `w`) at
+    /// `omega` (rad/s), `airspeed` (m/s) and `altitude` (m), (m/s)^2 / (rad/s).
+    pub fn spectrum(&self, axis: usize, omega: f64, airspeed: f64, altitude: f64) -> f64 {
+        let v = airspeed.max(1.0);
+        let scales = self.scales(altitude);
+        let (sigma, length) = (scales.sigma[axis], scales.length[axis]);
+        let x = length * omega / v;
+        let scale = sigma * sigma * length / (PI * v);
+        match (self.model, axis) {
+            (TurbulenceModel::Dryden, 0) => 2.0 * scale / (1.0 + x * x),
+            (TurbulenceModel::Dryden, _) => scale * (1.0 + 3.0 * x * x) / (1.0 + x * x).powi(2),
+            (TurbulenceModel::VonKarman, 0) => {
+                2.0 * scale / (1.0 + (1.339 * x).powi(2)).powf(5.0 / 6.0)
+            }
+            (TurbulenceModel::VonKarman, _) => {
+                let a = (1.339 * x).powi(2);
+                scale * (1.0 + 8.0 / 3.0 * a) / (1.0 + a).powf(11.0 / 6.0)
+            }
+        }
+    }
+
+    /// The filters' state derivatives, the turbulence velocity and its rate, from the
+    /// filter states `x`, the noise `noise` of the axes `u v w`, the airspeed relative to
+    /// the mean wind (m/s) and the altitude (m).
+    pub fn rates(
+        &self,
+        x: &[f64; TURBULENCE_STATES],
+        noise: &[f64; 3],
+        airspeed: f64,
+        altitude: f64,
+    ) -> TurbulenceRates {
+        let mut out = TurbulenceRates {
+            state_rate: [0.0; TURBULENCE_STATES],
+            velocity: [0.0; 3],
+            rate: [0.0; 3],
+        };
+        for (axis, filter) in self.filters(airspeed, altitude).iter().enumerate() {
+            let k = OFFSETS[axis];
+            let end = k + filter.order();
+            let (y, y_dot) = filter.step(&x[k..end], noise[axis], &mut out.state_rate[k..end]);
+            out.velocity[axis] = y;
+            out.rate[axis] = y_dot;
+        }
+        out
+    }
+}
+
+/// The noise driving the filters (module docs): generated forward in time, kept over
+/// the span of the step being taken.
+#[derive(Debug, Clone)]
+pub struct Noise {
+    generators: [Pcg64; 3],
+    /// Grid points from `first` on, each `[u, v, w]`.
+    points: VecDeque<[f64; 3]>,
+    first: usize,
+}
+
+impl Noise {
+    /// The noise of `seed`, from t = 0.
+    pub fn new(seed: u64) -> Self {
+        Self {
+            generators: std::array::from_fn(|axis| {
+                Pcg64::new(u128::from(seed), 2 * axis as u128 + 1)
+            }),
+            points: VecDeque::new(),
+            first: 0,
+        }
+    }
+
+    /// Makes the noise on `[start, end]` (s, `0 <= start <= end`) available to
+    /// [`Noise::at`], forgetting what lies before `start`.
+    pub fn prepare(&mut self, start: f64, end: f64) {
+        let keep_from = (start.max(0.0) / NOISE_INTERVAL).floor() as usize;
+        while self.first < keep_from && !self.points.is_empty() {
+            self.points.pop_front();
+            self.first += 1;
+        }
+        let last = (end.max(0.0) / NOISE_INTERVAL).floor() as usize + 1;
+        let scale = (PI / NOISE_INTERVAL).sqrt();
+        while self.first + self.points.len() <= last {
+            let point = std::array::from_fn(|axis| {
+                let n: f64 = StandardNormal.sample(&mut self.generators[axis]);
+                scale * n
+            });
+            self.points.push_back(point);
+        }
+    }
+
+    /// The noise at time `t` (s), within the span last prepared.
+    pub fn at(&self, t: f64) -> [f64; 3] {
+        let position = t.max(0.0) / NOISE_INTERVAL;
+        let k = position.floor() as usize;
+        let i = k
+            .saturating_sub(self.first)
+            .min(self.points.len().saturating_sub(2));
+        let fraction = (position - (self.first + i) as f64).clamp(0.0, 1.0);
+        let (a, b) = (self.points[i], self.points[i + 1]);
+        std::array::from_fn(|axis| a[axis] + fraction * (b[axis] - a[axis]))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_low_altitude_scales_follow_the_standards_formulas() {
+        let t = Turbulence::new(TurbulenceModel::Dryden, Intensity::Moderate, 1).unwrap();
+        // At 500 ft: L_w = 500 ft, L_u = 500 / (0.177 + 0.4115)^1.2 ft, sigma_w = 3 kt,
+        // sigma_u = sigma_w / 0.5885^0.4.
+        let s = t.scales(500.0 * FOOT);
+        let factor: f64 = 0.177 + 0.000823 * 500.0;
+        assert!((s.length[2] - 500.0 * FOOT).abs() < 1e-9);
+        assert!((s.length[0] - 500.0 / factor.powf(1.2) * FOOT).abs() < 1e-9);
+        assert!((s.sigma[2] - 3.0 * KNOT).abs() < 1e-12);
+        assert!((s.sigma[1] - 3.0 * KNOT / factor.powf(0.4)).abs() < 1e-12);
+        // At 1000 ft the factor is 1: L = 1000 ft and sigma_u = sigma_w on every axis.
+        let s = t.scales(1000.0 * FOOT);
+        assert!(s.length.iter().all(|l| (l - 1000.0 * FOOT).abs() < 1e-9));
+        assert!((s.sigma[0] - s.sigma[2]).abs() < 1e-12);
+    }
+
+    #[test]
+    fn above_2000_ft_the_intensity_is_the_exceedance_curves_and_between_a_line() {
+        let t = Turbulence::new(TurbulenceModel::VonKarman, Intensity::Severe, 1).unwrap();
+        // 1e-5 at 7500 ft: 23.6 ft/s; L = 2500 ft.
+        let s = t.scales(7500.0 * FOOT);
+        assert!(s.sigma.iter().all(|x| (x - 23.6 * FOOT).abs() < 1e-12));
+        assert!(s.length.iter().all(|l| (l - 2500.0 * FOOT).abs() < 1e-9));
+        // 1500 ft: halfway between 1000 ft (sigma_w = 4.5 kt, L = 1000 ft) and 2000 ft
+        // (17.6 + (23.0 - 17.6) 250/2000 ft/s, 2500 ft).
+        let s = t.scales(1500.0 * FOOT);
+        let at_2000 = (17.6 + 5.4 * 250.0 / 2000.0) * FOOT;
+        assert!((s.sigma[2] - 0.5 * (4.5 * KNOT + at_2000)).abs() < 1e-12);
+        assert!((s.length[0] - 1750.0 * FOOT).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_filters_gains_are_the_spectra() {
+        // Dryden exactly; von Karman within 5 % for omega L / V up to 10.
+        for model in [TurbulenceModel::Dryden, TurbulenceModel::VonKarman] {
+            let t = Turbulence::new(model, Intensity::Light, 1).unwrap();
+            let (v, h) = (80.0, 300.0);
+            let filters = t.filters(v, h);
+            for (axis, filter) in filters.iter().enumerate() {
+                for i in 0..=30 {
+                    let x = 10f64.powf(-2.0 + i as f64 / 10.0);
+                    let omega = x / filter.time_constant;
+                    let ratio = filter.gain_squared(omega) / t.spectrum(axis, omega, v, h);
+                    let tolerance = match model {
+                        TurbulenceModel::Dryden => 1e-12,
+                        TurbulenceModel::VonKarman => 0.05,
+                    };
+                    assert!(
+                        (ratio - 1.0).abs() < tolerance,
+                        "{model:?} {axis} {x}: {ratio}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_noise_is_the_same_whatever_the_spans_it_is_prepared_over() {
+        let mut a = Noise::new(7);
+        let mut b = Noise::new(7);
+        a.prepare(0.0, 1.0);
+        let early = a.at(0.123);
+        for k in 0..100 {
+            b.prepare(k as f64 * 0.005, (k + 1) as f64 * 0.005);
+            if k == 24 {
+                assert_eq!(b.at(0.123), early);
+            }
+        }
+        let mut c = Noise::new(8);
+        c.prepare(0.0, 1.0);
+        assert_ne!(c.at(0.123), early);
+        // Between two grid points it is the line between them.
+        let (p0, p1) = (a.at(0.12), a.at(0.13));
+        let mid = a.at(0.125);
+        for i in 0..3 {
+            assert!((mid[i] - 0.5 * (p0[i] + p1[i])).abs() < 1e-12);
+        }
+    }
+}
