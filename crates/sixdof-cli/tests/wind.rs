@@ -145,6 +145,9 @@ fn malformed_winds_and_gusts_are_refused_naming_the_option() {
         ("--gust", "w:start=1s:duration=1s:amplitude=1m/s:start=2s"),
         ("--gust", "w:start=1s:duration=1s:size=1m/s"),
         ("--gust", "w:start=1s:duration=1s:amplitude=nan"),
+        ("--turbulence", "extreme"),
+        ("--turbulence", "-1m/s"),
+        ("--turbulence", "3furlongs"),
     ] {
         let out = sixdof()
             .args(["simulate", "--aircraft", "navion", option, value])
@@ -156,4 +159,69 @@ fn malformed_winds_and_gusts_are_refused_naming_the_option() {
             "{option} {value}: {stderr}"
         );
     }
+}
+
+#[test]
+fn turbulence_needs_its_option_and_the_same_seed_gives_the_same_flight() {
+    // --seed and --turbulence-model alone would be ignored: they are refused.
+    for extra in [["--seed", "3"], ["--turbulence-model", "von-karman"]] {
+        let out = sixdof()
+            .args(["simulate", "--aircraft", "navion"])
+            .args(extra)
+            .assert()
+            .failure();
+        let stderr = String::from_utf8_lossy(&out.get_output().stderr).into_owned();
+        assert!(stderr.contains("--turbulence"), "{stderr}");
+    }
+    let run = |seed: &str, dt: &str| {
+        let doc = json_of(&[
+            "simulate",
+            "--aircraft",
+            "navion",
+            "--altitude",
+            "300m",
+            "--duration",
+            "10s",
+            "--dt",
+            dt,
+            "--turbulence",
+            "moderate",
+            "--turbulence-model",
+            "von-karman",
+            "--seed",
+            seed,
+            "--json",
+        ]);
+        assert!(doc["wind"][0]
+            .as_str()
+            .unwrap()
+            .starts_with("von Karman turbulence, moderate"));
+        doc["final"].clone()
+    };
+    let (a, b) = (run("7", "0.01s"), run("7", "0.01s"));
+    assert_eq!(a, b);
+    // At half and a quarter of the step: the same turbulence, so the same flight to RK4's
+    // accuracy, which improves 16 times a halving; with other noise at each step there
+    // would be no convergence.
+    let (fine, finer) = (run("7", "0.005s"), run("7", "0.0025s"));
+    for key in ["alpha", "altitude", "u", "w"] {
+        let first = num(&a, key) - num(&fine, key);
+        let second = num(&fine, key) - num(&finer, key);
+        let order = (first / second).abs().log2();
+        assert!((3.0..5.0).contains(&order), "{key}: {first} then {second}");
+    }
+    let other = run("8", "0.01s");
+    assert!((num(&other, "alpha") - num(&a, "alpha")).abs() > 1e-4);
+    // Still air is still: the same run without --turbulence holds the trim.
+    let calm = final_of(&[
+        "simulate",
+        "--aircraft",
+        "navion",
+        "--altitude",
+        "300m",
+        "--duration",
+        "10s",
+        "--json",
+    ]);
+    assert!((num(&calm, "altitude") - 300.0).abs() < 1e-6);
 }

@@ -15,7 +15,9 @@ use sixdof::simulate::{
 };
 use sixdof::state::{CONTROL_NAMES, STATE_NAMES};
 use sixdof::trim::{TrimPoint, TrimSpec};
-use sixdof::world::{Gust, GustAxis, Wind, WindProfile, World};
+use sixdof::world::{
+    Gust, GustAxis, Intensity, Turbulence, TurbulenceModel, Wind, WindProfile, World,
+};
 use sixdof::{Aircraft, Controls, State};
 
 use crate::args::{angle, angular_rate, length, speed, time, AircraftArgs, ConditionArgs};
@@ -147,6 +149,42 @@ pub struct WindArgs {
     /// given more than once.
     #[arg(long = "gust", value_parser = gust_arg, allow_hyphen_values = true, value_name = "AXIS:start=T:duration=T:amplitude=SPEED")]
     pub gusts: Vec<Gust>,
+    /// Continuous turbulence: light, moderate or severe (MIL-F-8785C: the wind at 20 ft
+    /// below 1000 ft, the probability-of-exceedance curves 1e-2, 1e-3 and 1e-5 above 2000
+    /// ft), or one RMS intensity for every axis and height, e.g. 1.5m/s.
+    #[arg(long, value_parser = intensity_arg, allow_hyphen_values = true, value_name = "light|moderate|severe|SPEED")]
+    pub turbulence: Option<Intensity>,
+    /// The form of the turbulence's spectra.
+    #[arg(long, value_enum, default_value_t = TurbulenceModelArg::Dryden, requires = "turbulence")]
+    pub turbulence_model: TurbulenceModelArg,
+    /// The seed of the turbulence's noise: the same seed gives the same turbulence at any
+    /// --dt that divides 0.01 s.
+    #[arg(long, default_value_t = 1, requires = "turbulence")]
+    pub seed: u64,
+}
+
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TurbulenceModelArg {
+    /// Dryden's rational spectra, exact filters.
+    Dryden,
+    /// Von Karman's spectra, through rational filters within 5 % of them.
+    VonKarman,
+}
+
+/// A turbulence intensity: a severity or an RMS speed.
+fn intensity_arg(text: &str) -> Result<Intensity, String> {
+    match text.trim() {
+        "light" => Ok(Intensity::Light),
+        "moderate" => Ok(Intensity::Moderate),
+        "severe" => Ok(Intensity::Severe),
+        other => match speed(other) {
+            Ok(sigma) if sigma >= 0.0 => Ok(Intensity::Sigma(sigma)),
+            Ok(sigma) => Err(format!("an RMS intensity of {sigma} m/s is negative")),
+            Err(_) => Err(format!(
+                "'{other}' is not light, moderate, severe or an RMS speed such as 1.5m/s"
+            )),
+        },
+    }
 }
 
 /// An `--input` as given and as read: on one of the four controls with a role at
@@ -280,9 +318,15 @@ fn gust_arg(text: &str) -> Result<Gust, String> {
     Gust::new(axis, start, duration, amplitude).map_err(|e| e.to_string())
 }
 
-/// The world of a run: the aircraft's gravity and atmosphere, the wind of --wind or
-/// --wind-at and the gusts of --gust; with a sentence for each of them.
-fn world_of(aircraft: &Aircraft, args: &SimulateArgs) -> Result<(World, Vec<String>)> {
+/// The world of a run over the ground at `ground` (m, or none: sea level for the
+/// turbulence's height): the aircraft's gravity and atmosphere, the wind of --wind or
+/// --wind-at, the gusts of --gust and the turbulence of --turbulence; with a sentence for
+/// each of them.
+fn world_of(
+    aircraft: &Aircraft,
+    args: &SimulateArgs,
+    ground: Option<f64>,
+) -> Result<(World, Vec<String>)> {
     let mut texts = Vec::new();
     let speed_from = |w: &[f64; 3]| {
         let speed = w[0].hypot(w[1]);
@@ -315,13 +359,31 @@ fn world_of(aircraft: &Aircraft, args: &SimulateArgs) -> Result<(World, Vec<Stri
         Wind::Calm
     };
     texts.extend(args.air.gusts.iter().map(|g| g.to_string()));
-    Ok((
-        aircraft
-            .world()
-            .with_wind(wind)
-            .with_gusts(args.air.gusts.clone()),
-        texts,
-    ))
+    let mut world = aircraft
+        .world()
+        .with_wind(wind)
+        .with_gusts(args.air.gusts.clone());
+    if let Some(intensity) = args.air.turbulence {
+        let (model, name) = match args.air.turbulence_model {
+            TurbulenceModelArg::Dryden => (TurbulenceModel::Dryden, "Dryden"),
+            TurbulenceModelArg::VonKarman => (TurbulenceModel::VonKarman, "von Karman"),
+        };
+        let turbulence = Turbulence::new(model, intensity, args.air.seed)
+            .and_then(|t| t.over_ground(ground.unwrap_or(0.0)))
+            .context("--turbulence")?;
+        let strength = match intensity {
+            Intensity::Light => "light".to_string(),
+            Intensity::Moderate => "moderate".to_string(),
+            Intensity::Severe => "severe".to_string(),
+            Intensity::Sigma(sigma) => format!("RMS {sigma:.2} m/s"),
+        };
+        texts.push(format!(
+            "{name} turbulence, {strength} (MIL-F-8785C), seed {}",
+            args.air.seed
+        ));
+        world = world.with_turbulence(turbulence);
+    }
+    Ok((world, texts))
 }
 
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -370,7 +432,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         method,
         inputs: inputs.clone(),
     };
-    let (world, world_texts) = world_of(&aircraft, &args)?;
+    let (world, world_texts) = world_of(&aircraft, &args, ground)?;
     // The start is relative to the air; the simulation's state is relative to the Earth.
     let initial = world.earth_relative(0.0, &initial);
     let history = simulate_in(&aircraft, &world, &initial, &controls, &options, ground)?;
