@@ -188,10 +188,10 @@ impl Filter {
     /// The states' derivatives, the output and its rate, from the states `x` (the
     /// filter's slice) and the noise `e`: with `x_k = (T d/dt)^k z` and `D z = e`,
     /// `x_k' = x_{k+1} / T`, `x_last' = (e - x_0 - d1 x_1 - ... - d_{n-1} x_last) / (d_n T)`,
-    /// `y = K (x_0 + n1 x_1 + n2 x_2)`.
+    /// `y = K (x_0 + n1 x_1 + n2 x_2)`. `x` holds the filter's order of states.
     fn step(&self, x: &[f64], e: f64, x_dot: &mut [f64]) -> (f64, f64) {
-        let n = self.order();
-        let t = self.time_constant;
+        let n = x.len();
+        let rate = 1.0 / self.time_constant;
         let d = [
             1.0,
             self.denominator[0],
@@ -199,10 +199,10 @@ impl Filter {
             self.denominator[2],
         ];
         for k in 0..n - 1 {
-            x_dot[k] = x[k + 1] / t;
+            x_dot[k] = x[k + 1] * rate;
         }
         let rest: f64 = (0..n).map(|k| d[k] * x[k]).sum();
-        x_dot[n - 1] = (e - rest) / (d[n] * t);
+        x_dot[n - 1] = (e - rest) * rate / d[n];
         let c = [1.0, self.numerator[0], self.numerator[1]];
         let y = (0..n).map(|k| c[k] * x[k]).sum::<f64>() * self.gain;
         let y_dot = (0..n).map(|k| c[k] * x_dot[k]).sum::<f64>() * self.gain;
@@ -264,7 +264,9 @@ impl Turbulence {
         };
         let low = |h: f64| {
             let factor = 0.177 + 0.000823 * h;
-            let length_uv = h / factor.powf(1.2);
+            // factor^0.2, once: factor^1.2 = factor factor^0.2, factor^0.4 = (factor^0.2)^2.
+            let fifth = factor.powf(0.2);
+            let length_uv = h / (factor * fifth);
             let lengths = [length_uv, length_uv, h];
             let sigma_w = match self.intensity {
                 Intensity::Light => 0.1 * 15.0 * KNOT,
@@ -274,7 +276,7 @@ impl Turbulence {
             };
             let sigma_uv = match self.intensity {
                 Intensity::Sigma(s) => s,
-                _ => sigma_w / factor.powf(0.4),
+                _ => sigma_w / (fifth * fifth),
             };
             ([sigma_uv, sigma_uv, sigma_w], lengths)
         };
@@ -311,10 +313,16 @@ impl Turbulence {
     pub fn filters(&self, airspeed: f64, altitude: f64) -> [Filter; 3] {
         let v = airspeed.max(1.0);
         let scales = self.scales(altitude);
+        // sqrt(factor L / (pi V)) with one square root per distinct scale length.
+        let root = (1.0 / (PI * v)).sqrt();
+        let [l_u, l_v, l_w] = scales.length;
+        let sqrt_u = l_u.sqrt();
+        let sqrt_v = if l_v == l_u { sqrt_u } else { l_v.sqrt() };
+        let sqrt_w = if l_w == l_v { sqrt_v } else { l_w.sqrt() };
+        let sqrt_length = [std::f64::consts::SQRT_2 * sqrt_u, sqrt_v, sqrt_w];
         std::array::from_fn(|axis| {
-            let (sigma, length) = (scales.sigma[axis], scales.length[axis]);
-            let factor = if axis == 0 { 2.0 } else { 1.0 };
-            let gain = sigma * (factor * length / (PI * v)).sqrt();
+            let length = scales.length[axis];
+            let gain = scales.sigma[axis] * sqrt_length[axis] * root;
             let (numerator, denominator) = match (self.model, axis) {
                 (TurbulenceModel::Dryden, 0) => ([0.0, 0.0], [1.0, 0.0, 0.0]),
                 (TurbulenceModel::Dryden, _) => ([3f64.sqrt(), 0.0], [2.0, 1.0, 0.0]),
