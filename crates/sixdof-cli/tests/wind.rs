@@ -173,6 +173,26 @@ fn turbulence_needs_its_option_and_the_same_seed_gives_the_same_flight() {
         let stderr = String::from_utf8_lossy(&out.get_output().stderr).into_owned();
         assert!(stderr.contains("--turbulence"), "{stderr}");
     }
+    // Near the ground the von Karman filters' fastest pole, 11.14 V / h, is 196 1/s at
+    // 3 m (held at 10 ft) and 53.6 m/s: beyond RK4's 2.5 at 0.02 s, refused.
+    let out = sixdof()
+        .args([
+            "simulate",
+            "--aircraft",
+            "navion",
+            "--altitude",
+            "3m",
+            "--dt",
+            "0.02s",
+        ])
+        .args(["--turbulence", "severe", "--turbulence-model", "von-karman"])
+        .assert()
+        .failure();
+    let stderr = String::from_utf8_lossy(&out.get_output().stderr).into_owned();
+    assert!(
+        stderr.contains("--turbulence") && stderr.contains("196.08"),
+        "{stderr}"
+    );
     let run = |seed: &str, dt: &str| {
         let doc = json_of(&[
             "simulate",

@@ -9,7 +9,9 @@ use serde_json::json;
 use sixdof::aircraft::{Aerodynamics, ControlRole, ControlUnit};
 use sixdof::frames::{air_angles, wind_to_body};
 use sixdof::simulate::inputs::{table_unit, InputError, UnitSource};
-use sixdof::simulate::stiffness::{fastest_rate, rk4_step_refusal, unstable_roots};
+use sixdof::simulate::stiffness::{
+    fastest_rate, rk4_step_refusal, unstable_roots, RK4_STABILITY_LIMIT,
+};
 use sixdof::simulate::{
     default_ground, simulate_in, Control, Input, Method, Options, Sample, TimeHistory, Tolerances,
 };
@@ -433,6 +435,19 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         inputs: inputs.clone(),
     };
     let (world, world_texts) = world_of(&aircraft, &args, ground)?;
+    if let (Method::Rk4, Some(turbulence)) = (method, &world.turbulence) {
+        let (airspeed, _, _) = air_angles(initial.u, initial.v, initial.w);
+        let fastest = turbulence.fastest_rate(airspeed, initial.altitude);
+        if fastest * args.dt > RK4_STABILITY_LIMIT {
+            bail!(
+                "--turbulence: its fastest filter, |lambda| = {fastest:.2} 1/s at the start \
+                 (its scale lengths shrink near the ground), is beyond RK4's stability at dt \
+                 = {} s: use dt below {:.4} s",
+                args.dt,
+                RK4_STABILITY_LIMIT / fastest
+            );
+        }
+    }
     // The start is relative to the air; the simulation's state is relative to the Earth.
     let initial = world.earth_relative(0.0, &initial);
     let history = simulate_in(&aircraft, &world, &initial, &controls, &options, ground)?;

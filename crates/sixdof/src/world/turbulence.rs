@@ -338,6 +338,21 @@ impl Turbulence {
         })
     }
 
+    /// The fastest pole of the filters, 1/s, at `airspeed` (m/s) and `altitude` (m):
+    /// the largest root of each `D(p)` over its `T`, `p` = 1 for Dryden, 5.989 (`u`) and
+    /// 11.141 (`v`, `w`) for von Karman. A fixed step must keep it inside its method's
+    /// stability region.
+    pub fn fastest_rate(&self, airspeed: f64, altitude: f64) -> f64 {
+        let roots = match self.model {
+            TurbulenceModel::Dryden => [1.0; 3],
+            TurbulenceModel::VonKarman => [5.989_076, 11.140_680, 11.140_680],
+        };
+        self.filters(airspeed, altitude)
+            .iter()
+            .zip(roots)
+            .fold(0.0, |m, (f, root)| f64::max(m, root / f.time_constant))
+    }
+
     /// The model's own spectrum (module docs) of axis `axis` (0 `u`, 1 `v`, 2 `w`) at
     /// `omega` (rad/s), `airspeed` (m/s) and `altitude` (m), (m/s)^2 / (rad/s).
     pub fn spectrum(&self, axis: usize, omega: f64, airspeed: f64, altitude: f64) -> f64 {
@@ -427,6 +442,10 @@ impl Noise {
     }
 
     /// The noise at time `t` (s), within the span last prepared.
+    ///
+    /// # Panics
+    ///
+    /// Before the first [`Noise::prepare`].
     pub fn at(&self, t: f64) -> [f64; 3] {
         let position = t.max(0.0) / NOISE_INTERVAL;
         let k = position.floor() as usize;
@@ -498,6 +517,23 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_fastest_rates_are_roots_of_the_denominators() {
+        let t = Turbulence::new(TurbulenceModel::VonKarman, Intensity::Light, 1).unwrap();
+        let [u, v, _] = t.filters(50.0, 3000.0);
+        for (filter, root) in [(u, 5.989_076), (v, 11.140_680)] {
+            let [d1, d2, d3] = filter.denominator;
+            let d = |p: f64| 1.0 + p * (d1 + p * (d2 + p * d3));
+            assert!(d(-root).abs() < 1e-4, "{filter:?}");
+        }
+        // Above 2000 ft every axis has the same T = 2500 ft / V: the cubic's root over it.
+        let rate = t.fastest_rate(50.0, 3000.0);
+        assert!(
+            (rate - 11.140_680 * 50.0 / (2500.0 * FOOT)).abs() < 1e-9,
+            "{rate}"
+        );
     }
 
     #[test]
