@@ -232,6 +232,25 @@ fn turbulence_needs_its_option_and_the_same_seed_gives_the_same_flight() {
     }
     let other = run("8", "0.01s");
     assert!((num(&other, "alpha") - num(&a, "alpha")).abs() > 1e-4);
+    // The CSV ends with the turbulence velocity, a velocity of the air in body axes:
+    // alpha = atan2(w - w_g, u - u_g) at every row.
+    let csv = temp("turbulence.csv");
+    sixdof()
+        .args(["simulate", "--aircraft", "navion", "--duration", "5s"])
+        .args(["--turbulence", "2m/s", "--csv", csv.to_str().unwrap()])
+        .assert()
+        .success();
+    let c = columns(&csv);
+    let mut largest = 0.0f64;
+    for (i, alpha) in c["alpha"].iter().enumerate() {
+        let (u, w) = (
+            c["u"][i] - c["turbulence_u"][i],
+            c["w"][i] - c["turbulence_w"][i],
+        );
+        assert!((alpha - w.atan2(u)).abs() < 1e-12, "row {i}");
+        largest = largest.max(c["turbulence_w"][i].abs());
+    }
+    assert!(largest > 0.5, "{largest}");
     // Still air is still: the same run without --turbulence holds the trim.
     let calm = final_of(&[
         "simulate",

@@ -721,8 +721,8 @@ fn trimmed_start(aircraft: &Aircraft, args: &SimulateArgs, spec: &TrimSpec) -> R
     })
 }
 
-/// Column names of the CSV, in order.
-fn csv_header(aircraft: &Aircraft) -> Vec<String> {
+/// Column names of the CSV, in order; a run in turbulence ends with its velocity.
+fn csv_header(aircraft: &Aircraft, history: &TimeHistory) -> Vec<String> {
     let mut names = vec!["time".to_string()];
     names.extend(STATE_NAMES.iter().map(|s| s.to_string()));
     names.extend(
@@ -745,6 +745,9 @@ fn csv_header(aircraft: &Aircraft) -> Vec<String> {
         .iter()
         .map(|s| s.to_string()),
     );
+    if !history.turbulence.is_empty() {
+        names.extend(TURBULENCE_COLUMNS.iter().map(|s| s.to_string()));
+    }
     names
 }
 
@@ -753,7 +756,11 @@ fn further_controls(aircraft: &Aircraft) -> impl Iterator<Item = &sixdof::aircra
     aircraft.controls.defs().iter().filter(|d| d.role.is_none())
 }
 
-fn csv_row(aircraft: &Aircraft, s: &Sample) -> Vec<f64> {
+/// The turbulence velocity's columns: body axes, m/s.
+const TURBULENCE_COLUMNS: [&str; 3] = ["turbulence_u", "turbulence_v", "turbulence_w"];
+
+/// One row of the CSV: a sample, and the turbulence there in a run with it.
+fn csv_row(aircraft: &Aircraft, s: &Sample, turbulence: Option<&[f64; 3]>) -> Vec<f64> {
     let mut row = vec![s.time];
     let x = s.state.to_array();
     row.extend_from_slice(&x[..STATE_NAMES.len()]);
@@ -769,14 +776,15 @@ fn csv_row(aircraft: &Aircraft, s: &Sample) -> Vec<f64> {
         o.dynamic_pressure,
         o.load_factor,
     ]);
+    row.extend(turbulence.into_iter().flatten());
     row
 }
 
 fn write_csv(aircraft: &Aircraft, history: &TimeHistory, path: &PathBuf) -> Result<()> {
     let mut out = crate::output::create(path)?;
-    writeln!(out, "{}", csv_header(aircraft).join(","))?;
-    for s in &history.samples {
-        let row: Vec<String> = csv_row(aircraft, s)
+    writeln!(out, "{}", csv_header(aircraft, history).join(","))?;
+    for (i, s) in history.samples.iter().enumerate() {
+        let row: Vec<String> = csv_row(aircraft, s, history.turbulence.get(i))
             .iter()
             .map(|x| format!("{x}"))
             .collect();
@@ -895,7 +903,7 @@ fn summary_table(
         s.push_str(&format!(
             "\nwrote {} ({} columns)\n",
             path.display(),
-            csv_header(aircraft).len()
+            csv_header(aircraft, history).len()
         ));
     }
     if let Some(path) = &args.plot {
@@ -917,8 +925,8 @@ fn summary_json(
         .samples
         .last()
         .expect("the initial sample is always there");
-    let header = csv_header(aircraft);
-    let row = csv_row(aircraft, last);
+    let header = csv_header(aircraft, history);
+    let row = csv_row(aircraft, last, history.turbulence.last());
     let final_values: serde_json::Map<String, serde_json::Value> = header
         .into_iter()
         .zip(row)
