@@ -159,6 +159,8 @@ pub struct GraphAerodynamics {
     output_slots: [usize; 6],
     /// Input slot of `alpha_dot`, if the graph has it.
     alpha_dot: Option<usize>,
+    /// Whether an input is an Euler angle (a control law's feedback).
+    reads_attitude: bool,
     data_range: DataRange,
     /// Lines for people that replace the generic description, where given.
     description: Vec<String>,
@@ -249,11 +251,15 @@ impl GraphAerodynamics {
         // Only what the six outputs need is evaluated with every load.
         let (graph, kept) = graph.pruned(&output_slots);
         let output_slots = std::array::from_fn(|k| kept[k]);
+        let reads_attitude = sources
+            .iter()
+            .any(|s| matches!(s, Source::Flight(Flight::Phi | Flight::Theta | Flight::Psi)));
         Ok(Self {
             graph,
             sources,
             outputs,
             output_slots,
+            reads_attitude,
             alpha_dot,
             data_range,
             description: Vec::new(),
@@ -275,6 +281,11 @@ impl GraphAerodynamics {
             .iter()
             .find(|(n, d)| n == name && !d.is_empty())
             .map(|(_, d)| d.as_str())
+    }
+
+    /// Whether the model reads the attitude (`phi`, `theta` or `psi`).
+    pub fn reads_attitude(&self) -> bool {
+        self.reads_attitude
     }
 
     /// The graph.

@@ -219,7 +219,9 @@ pub struct FlightState<T> {
     /// Dynamic pressure `rho V^2 / 2`, Pa.
     pub dynamic_pressure: T,
     /// Euler angles `[phi, theta, psi]` of the body axes relative to the local
-    /// north-east-down frame, rad (control laws feed them back).
+    /// north-east-down frame, rad (control laws feed them back). The quaternion
+    /// simulation fills them only for an aircraft that reads them
+    /// ([`Aircraft::reads_attitude`]); elsewhere they may be zero.
     pub attitude: Vec3<T>,
 }
 
@@ -932,6 +934,14 @@ impl Aircraft {
             (Propulsion::None, _) => false,
             _ => true,
         }
+    }
+
+    /// Whether a force model reads the attitude ([`FlightState::attitude`]): a graph
+    /// with an Euler-angle input, or a user's model.
+    pub fn reads_attitude(&self) -> bool {
+        matches!(self.aerodynamics, Aerodynamics::Custom(_))
+            || matches!(self.propulsion, Propulsion::Custom(_))
+            || matches!(&self.aerodynamics, Aerodynamics::Graph(g) if g.reads_attitude())
     }
 
     /// Weight `m g`, N.

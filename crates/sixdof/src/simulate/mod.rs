@@ -380,7 +380,13 @@ fn evaluate(
         air,
         gravity: gravity_body(dcm, world.gravity),
         altitude: y[12],
-        attitude: crate::frames::dcm_to_euler(dcm).into(),
+        // Euler angles from the direction cosines cost three inverse trigonometric
+        // functions: only for a model that reads them.
+        attitude: if aircraft.reads_attitude() {
+            crate::frames::dcm_to_euler(dcm).into()
+        } else {
+            [0.0; 3]
+        },
     };
     let mut internal = [0.0; MAX_INTERNAL_STATES];
     internal.copy_from_slice(&y[13..]);

@@ -638,6 +638,39 @@ mod control_laws {
     }
 
     #[test]
+    fn the_augmented_aircraft_holds_its_trim_in_simulation() {
+        // The law feeds back theta and phi: the quaternion simulation must give it the
+        // Euler angles (a zero attitude would read as a 2.65 deg pitch error and pitch
+        // the aircraft away within a second).
+        use sixdof::simulate::{simulate, Method, Options};
+        let aircraft = with_sas();
+        let spec = TrimSpec {
+            altitude: aircraft.reference.altitude,
+            airspeed: aircraft.reference.speed,
+            condition: Condition::WingsLevel { gamma: 0.0 },
+        };
+        let tp = trim(&aircraft, &spec).unwrap();
+        let options = Options {
+            duration: 10.0,
+            dt: 0.01,
+            method: Method::Rk4,
+            inputs: vec![],
+        };
+        let history = simulate(&aircraft, &tp.state, &tp.controls, &options).unwrap();
+        let last = history.samples.last().unwrap();
+        assert!(
+            (last.state.theta - tp.state.theta).abs() < 1e-6,
+            "{:?}",
+            last.state
+        );
+        assert!(
+            (last.outputs.airspeed - tp.outputs.airspeed).abs() < 1e-5,
+            "{:?}",
+            last.outputs
+        );
+    }
+
+    #[test]
     fn the_stability_augmentation_stabilises_the_relaxed_airframe() {
         // With the CG at the moment reference (0.35 cbar) the bare airframe's short
         // period has a real root in the right half-plane; the LQR augmentation of
