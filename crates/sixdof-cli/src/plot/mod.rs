@@ -872,6 +872,7 @@ mod tests {
             stop: None,
             warnings: vec![],
             turbulence: vec![],
+            earth: vec![],
         }
     }
 

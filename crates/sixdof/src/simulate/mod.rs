@@ -18,6 +18,7 @@
 //! noise of the turbulence's seed on its own time grid, so the same seed gives the same
 //! turbulence at any step.
 
+pub mod earth;
 pub mod inputs;
 pub mod integrators;
 pub mod stiffness;
@@ -26,12 +27,14 @@ use std::fmt;
 
 use crate::aircraft::Aircraft;
 use crate::atmosphere::{MAX_ALTITUDE, MIN_ALTITUDE};
-use crate::eom::{dynamics, gravity_body, navigation, outputs, Dynamics, Motion, Outputs};
-use crate::frames::{Mat3, Quaternion};
+use crate::eom::{dynamics, outputs, Dynamics, Motion, Outputs};
+use crate::frames::Quaternion;
 use crate::state::{Controls, State, MAX_INTERNAL_STATES, STATE_NAMES};
 use crate::world::turbulence::{Noise, TurbulenceRates, TURBULENCE_STATES};
-use crate::world::{Position, Turbulence, World};
+use crate::world::{Planet, Turbulence, World};
 
+use earth::{attitude, earth_sample, kinematics, Kinematics};
+pub use earth::{pack_in, unpack_in, EarthSample};
 pub use inputs::{Control, Input, Shape};
 pub use integrators::Tolerances;
 
@@ -40,7 +43,8 @@ pub const INTEGRATOR_STATES: usize = 13 + MAX_INTERNAL_STATES;
 
 /// The state the simulator integrates: `u v w p q r` (m/s, rad/s), the attitude
 /// quaternion `q0 q1 q2 q3` (NED to body, scalar first), `north east altitude` (m) and
-/// the internal states, in that order. [`pack`] and [`unpack`] convert from and to a
+/// the internal states, in that order (on the flat Earth; a round one gives slots 6-12
+/// other meanings, [`earth`]). [`pack`] and [`unpack`] convert from and to a
 /// [`State`]; [`quaternion_derivative`] is its time derivative.
 pub type IntegratorState = [f64; INTEGRATOR_STATES];
 
@@ -174,6 +178,10 @@ pub struct TimeHistory {
     /// The continuous turbulence `[u_g, v_g, w_g]` (body axes, m/s) at each sample; empty
     /// in a world without it.
     pub turbulence: Vec<[f64; 3]>,
+    /// Over a round Earth, where the vehicle is and how it moves relative to the Earth at
+    /// each sample; empty over the flat one.
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Vec::is_empty"))]
+    pub earth: Vec<EarthSample>,
 }
 
 /// What a simulation's results rest on, beyond its model; `Display` gives it in words.
@@ -336,38 +344,35 @@ pub fn unpack(y: &IntegratorState) -> State<f64> {
     }
 }
 
-/// The attitude quaternion of an integrator state.
-fn attitude(y: &IntegratorState) -> Quaternion<f64> {
-    Quaternion {
-        q: [y[6], y[7], y[8], y[9]],
-    }
-}
-
 /// Continuous turbulence at one instant: the model, its filters' states and the noise.
 type TurbulenceInput<'a> = (&'a Turbulence, &'a [f64; TURBULENCE_STATES], &'a [f64; 3]);
 
-/// The dynamics at time `t` (s) at an integrator state whose attitude has the direction
-/// cosines `dcm` (`C_bn`), and its navigation rates `[north', east', altitude']` (m/s);
-/// with turbulence, its velocity taken from the air-relative motion and the filters'
-/// rates.
+/// The dynamics at time `t` (s) at an integrator state of kinematics `k`; with
+/// turbulence, its velocity taken from the air-relative motion and the filters' rates.
 fn evaluate(
     aircraft: &Aircraft,
     world: &World,
     t: f64,
     y: &IntegratorState,
-    dcm: &Mat3<f64>,
+    k: &Kinematics,
     controls: &Controls<f64>,
     turbulence: Option<TurbulenceInput>,
-) -> (Dynamics<f64>, [f64; 3], Option<TurbulenceRates>) {
+) -> (Dynamics<f64>, Option<TurbulenceRates>) {
     let velocity = [y[0], y[1], y[2]];
     let omega = [y[3], y[4], y[5]];
-    let position_rate = navigation(dcm, &velocity);
-    let position = Position::new(y[10], y[11], y[12]);
-    let mut air = world.air_relative(t, &position, &position_rate, dcm, &velocity, &omega);
+    let dcm = &k.c_bn;
+    let mut air = world.air_relative(
+        t,
+        &k.position,
+        &k.position_rate,
+        dcm,
+        &velocity,
+        &k.omega_earth,
+    );
     // Turbulence is a velocity of the air along the body axes: v_air -= g, v_air' -= g'.
     let rates = turbulence.map(|(model, x, noise)| {
         let airspeed = air.velocity.iter().map(|c| c * c).sum::<f64>().sqrt();
-        let rates = model.rates(x, noise, airspeed, y[12]);
+        let rates = model.rates(x, noise, airspeed, k.altitude);
         for i in 0..3 {
             air.velocity[i] -= rates.velocity[i];
             air.velocity_rate_offset[i] -= rates.rate[i];
@@ -378,8 +383,8 @@ fn evaluate(
         velocity,
         omega,
         air,
-        gravity: gravity_body(dcm, world.gravity),
-        altitude: y[12],
+        gravity: k.gravity,
+        altitude: k.altitude,
         // Euler angles from the direction cosines cost three inverse trigonometric
         // functions: only for a model that reads them.
         attitude: if aircraft.reads_attitude() {
@@ -391,7 +396,7 @@ fn evaluate(
     let mut internal = [0.0; MAX_INTERNAL_STATES];
     internal.copy_from_slice(&y[13..]);
     let d = dynamics(aircraft, &world.atmosphere, &motion, &internal, controls);
-    (d, position_rate, rates)
+    (d, rates)
 }
 
 /// `y' = f(t, y, u, world)` in the quaternion form: dynamics, `q' = (1/2) Omega q`,
@@ -403,15 +408,14 @@ pub fn quaternion_derivative(
     y: &IntegratorState,
     controls: &Controls<f64>,
 ) -> IntegratorState {
-    let quat = attitude(y);
-    let dcm = quat.dcm();
-    let (d, position_rate, _) = evaluate(aircraft, world, t, y, &dcm, controls, None);
-    let q_dot = quat.derivative(&[y[3], y[4], y[5]]);
+    let k = kinematics(world, y);
+    let (d, _) = evaluate(aircraft, world, t, y, &k, controls, None);
+    let q_dot = attitude(y).derivative(&k.omega_earth);
     let mut dy = [0.0; INTEGRATOR_STATES];
     dy[..3].copy_from_slice(&d.velocity_dot);
     dy[3..6].copy_from_slice(&d.omega_dot);
     dy[6..10].copy_from_slice(&q_dot);
-    dy[10..13].copy_from_slice(&position_rate);
+    dy[10..13].copy_from_slice(&k.navigation_rate);
     dy[13..].copy_from_slice(&d.internal_dot);
     dy
 }
@@ -433,23 +437,22 @@ pub fn turbulent_derivative(
         return std::array::from_fn(|i| if i < INTEGRATOR_STATES { dy[i] } else { 0.0 });
     };
     let filters: [f64; TURBULENCE_STATES] = std::array::from_fn(|i| y[INTEGRATOR_STATES + i]);
-    let quat = attitude(&body);
-    let dcm = quat.dcm();
-    let (d, position_rate, rates) = evaluate(
+    let k = kinematics(world, &body);
+    let (d, rates) = evaluate(
         aircraft,
         world,
         t,
         &body,
-        &dcm,
+        &k,
         controls,
         Some((model, &filters, noise)),
     );
-    let q_dot = quat.derivative(&[y[3], y[4], y[5]]);
+    let q_dot = attitude(&body).derivative(&k.omega_earth);
     let mut dy = [0.0; INTEGRATOR_STATES + TURBULENCE_STATES];
     dy[..3].copy_from_slice(&d.velocity_dot);
     dy[3..6].copy_from_slice(&d.omega_dot);
     dy[6..10].copy_from_slice(&q_dot);
-    dy[10..13].copy_from_slice(&position_rate);
+    dy[10..13].copy_from_slice(&k.navigation_rate);
     dy[13..INTEGRATOR_STATES].copy_from_slice(&d.internal_dot);
     if let Some(rates) = rates {
         dy[INTEGRATOR_STATES..].copy_from_slice(&rates.state_rate);
@@ -505,8 +508,12 @@ pub fn simulate_with_ground(
 }
 
 /// Simulates from a state with initial controls (clamped to their limits as they move) in
-/// a world (its gravity, atmosphere and wind) over the ground at elevation `ground` (m),
-/// or over none. The state's velocity and rates are relative to the Earth.
+/// a world (its gravity, atmosphere, wind and planet) over the ground at elevation
+/// `ground` (m), or over none. The state's velocity and rates are relative to the Earth;
+/// over a round Earth its rates are relative to inertial space
+/// ([`World::inertial_rates`] converts), its Euler angles relative to the local NED frame,
+/// its altitude the geodetic height at the world's latitude and longitude, and its
+/// `north` and `east` must be 0 ([`earth`]).
 pub fn simulate_in(
     aircraft: &Aircraft,
     world: &World,
@@ -560,8 +567,15 @@ pub fn simulate_in(
             )));
         }
     }
-    let unflyable = |y: &IntegratorState| unflyable(y, ground);
-    if let Some(reason) = unflyable(&pack(initial)) {
+    if world.planet != Planet::Flat && (initial.north != 0.0 || initial.east != 0.0) {
+        return Err(SimulationError::InitialState(
+            "over a round Earth the start is at the world's latitude and longitude: its \
+             north and east must be 0"
+                .to_string(),
+        ));
+    }
+    let unflyable = |y: &IntegratorState| unflyable(world, y, ground);
+    if let Some(reason) = unflyable(&pack_in(world, initial)) {
         return Err(SimulationError::InitialState(
             Stop { time: 0.0, reason }.to_string(),
         ));
@@ -583,26 +597,36 @@ pub fn simulate_in(
         let x = body(y);
         let (x_f, e) = (filters(y), noise_at(noise, t));
         let turbulence = world.turbulence.as_ref().map(|m| (m, &x_f, &e));
-        let (d, _, rates) = evaluate(aircraft, world, t, &x, &attitude(&x).dcm(), &c, turbulence);
+        let (d, rates) = evaluate(
+            aircraft,
+            world,
+            t,
+            &x,
+            &kinematics(world, &x),
+            &c,
+            turbulence,
+        );
         let sample = Sample {
             time: t,
-            state: unpack(&x),
+            state: unpack_in(world, &x),
             controls: c,
             outputs: outputs(aircraft, &d),
         };
-        (sample, rates.map(|r| r.velocity))
+        (sample, rates.map(|r| r.velocity), earth_sample(world, &x))
     };
 
     let mut y: TurbulentState = [0.0; INTEGRATOR_STATES + TURBULENCE_STATES];
-    y[..INTEGRATOR_STATES].copy_from_slice(&pack(initial));
+    y[..INTEGRATOR_STATES].copy_from_slice(&pack_in(world, initial));
     let mut samples = Vec::with_capacity(steps + 1);
     let mut turbulence = Vec::new();
+    let mut earth = Vec::new();
     if let Some(n) = &mut noise {
         n.prepare(0.0, 0.0);
     }
-    let (first, gust) = sample(0.0, &y, &noise);
+    let (first, gust, over) = sample(0.0, &y, &noise);
     samples.push(first);
     turbulence.extend(gust);
+    earth.extend(over);
     let mut trial_step = options.dt;
     let mut stop = None;
     let mut warnings = Vec::new();
@@ -642,8 +666,9 @@ pub fn simulate_in(
             break;
         }
         y = next;
-        let (s, gust) = sample(t_next, &y, noise);
+        let (s, gust, over) = sample(t_next, &y, noise);
         turbulence.extend(gust);
+        earth.extend(over);
         for (i, violation) in range_violations(aircraft, &s).into_iter().enumerate() {
             if let Some(text) = violation {
                 if !reported[i] {
@@ -668,6 +693,7 @@ pub fn simulate_in(
         stop,
         warnings,
         turbulence,
+        earth,
     })
 }
 
@@ -699,18 +725,22 @@ fn normalize_quaternion(y: &mut TurbulentState) {
     }
 }
 
-/// Why an integrator state cannot be flown on, if it cannot.
-fn unflyable(y: &IntegratorState, ground: Option<f64>) -> Option<StopReason> {
+/// Why an integrator state cannot be flown on in `world`, if it cannot.
+fn unflyable(world: &World, y: &IntegratorState, ground: Option<f64>) -> Option<StopReason> {
     if let Some(i) = y.iter().position(|x| !x.is_finite()) {
         let state = match i {
             0..=5 => STATE_NAMES[i].to_string(),
             6..=9 => "attitude quaternion".to_string(),
+            10..=12 if world.planet != Planet::Flat => "position".to_string(),
             10..=12 => STATE_NAMES[i - 1].to_string(),
             _ => format!("internal state {}", i - 13),
         };
         return Some(StopReason::NonFinite { state });
     }
-    let altitude = y[12];
+    let altitude = match world.planet {
+        Planet::Flat => y[12],
+        _ => kinematics(world, y).altitude,
+    };
     if ground.is_some_and(|g| altitude < g - GROUND_TOLERANCE) {
         return Some(StopReason::Ground);
     }

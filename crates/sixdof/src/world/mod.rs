@@ -25,6 +25,7 @@
 //! path: `v_air' = v' + omega x (C_bn w_ned) - C_bn dw_ned/dt`. The equations of motion
 //! need it for `alpha'`; a body-axis gust adds `-g_body'` to it.
 
+pub mod earth;
 pub mod gust;
 pub mod turbulence;
 pub mod wind;
@@ -35,6 +36,7 @@ use crate::scalar::Scalar;
 use crate::state::State;
 use crate::units::STANDARD_GRAVITY;
 
+pub use earth::{Ellipsoid, Geodetic, PlanetError, RatesRelativeTo};
 pub use gust::{Gust, GustAxis, GustError};
 pub use turbulence::{Intensity, Turbulence, TurbulenceModel};
 pub use wind::{Position, Wind, WindField, WindProfile, WindProfileError, WindSample};
@@ -47,6 +49,14 @@ pub enum Planet {
     /// north-east-down frame, the Euler angles relative to it.
     #[default]
     Flat,
+    /// A sphere of radius [`earth::ROUND_EARTH_RADIUS`] with inverse-square gravitation
+    /// `mu / r^2`, turning at [`earth::OMEGA_EARTH`] about its axis if `rotating`.
+    Round {
+        /// Whether the sphere turns relative to inertial space.
+        rotating: bool,
+    },
+    /// The WGS-84 ellipsoid turning at [`earth::OMEGA_EARTH`], with J2 gravitation.
+    Wgs84,
 }
 
 /// Where the vehicle flies: gravity, atmosphere, wind and planet.
@@ -66,6 +76,11 @@ pub struct World {
     pub turbulence: Option<Turbulence>,
     /// The planet.
     pub planet: Planet,
+    /// On a round Earth, the geodetic latitude (rad) of the point `north = east = 0`
+    /// where a simulation starts; 0 and not read on the flat one.
+    pub latitude: f64,
+    /// On a round Earth, the longitude (rad, +east) of that point.
+    pub longitude: f64,
 }
 
 impl Default for World {
@@ -96,7 +111,22 @@ impl World {
             gusts: Vec::new(),
             turbulence: None,
             planet: Planet::Flat,
+            latitude: 0.0,
+            longitude: 0.0,
         }
+    }
+
+    /// The same world over `planet`, a round one starting at this geodetic latitude and
+    /// longitude (rad); a latitude beyond +-90 deg or a position on the flat Earth is
+    /// refused.
+    pub fn on(self, planet: Planet, latitude: f64, longitude: f64) -> Result<Self, PlanetError> {
+        earth::check_position(planet, latitude, longitude)?;
+        Ok(Self {
+            planet,
+            latitude,
+            longitude,
+            ..self
+        })
     }
 
     /// The same world with another wind.

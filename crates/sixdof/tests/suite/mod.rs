@@ -1,6 +1,7 @@
 mod atmosphere;
 mod bodies;
 mod daveml;
+mod earth;
 mod eom;
 mod f16;
 mod files;

@@ -1,0 +1,262 @@
+//! Round-Earth equations of motion: hand values, conservation laws and the rates of a
+//! body held still relative to the Earth.
+
+use sixdof::simulate::{pack_in, quaternion_derivative, simulate_in, Method, Options, TimeHistory};
+use sixdof::world::earth::{
+    gravitational_potential, Ellipsoid, J2, MU_EARTH, OMEGA_EARTH, ROUND_EARTH_RADIUS, WGS84_A,
+};
+use sixdof::world::{Planet, RatesRelativeTo, World};
+use sixdof::{Aircraft, Controls, State};
+
+fn sphere() -> Aircraft {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../aircraft/examples/sphere.toml"
+    );
+    sixdof::aircraft::file::load(std::path::Path::new(path)).unwrap()
+}
+
+fn world(planet: Planet, latitude_deg: f64) -> World {
+    World::default()
+        .on(planet, latitude_deg.to_radians(), 0.0)
+        .unwrap()
+}
+
+fn fly(world: &World, start: &State<f64>, duration: f64, dt: f64) -> TimeHistory {
+    let options = Options {
+        duration,
+        dt,
+        method: Method::Rk4,
+        inputs: vec![],
+    };
+    simulate_in(&sphere(), world, start, &Controls::zero(), &options, None).unwrap()
+}
+
+#[test]
+fn a_body_at_rest_on_the_rotating_equator_feels_gravitation_less_the_centrifugal_term() {
+    // At rest relative to the Earth at latitude 0, height 0, level, heading north: body x
+    // north, z down towards the centre. The Earth-relative acceleration is
+    // mu/a^2 - Omega^2 a downwards (9.8143 - 0.0339 m/s^2, J2 adds 1.5 J2 mu/a^2 on the
+    // equator), nothing else; rates 0 relative to the Earth are (Omega, 0, 0) inertial.
+    let earth = world(Planet::Round { rotating: true }, 0.0);
+    let x = State {
+        altitude: 0.0,
+        ..State::zero()
+    };
+    let omega = earth.inertial_rates(&x, RatesRelativeTo::Earth);
+    assert!((omega[0] - OMEGA_EARTH).abs() < 1e-18 && omega[1].abs() < 1e-18);
+    let start = State {
+        p: omega[0],
+        q: omega[1],
+        r: omega[2],
+        ..x
+    };
+    let y = pack_in(&earth, &start);
+    let dy = quaternion_derivative(&sphere(), &earth, 0.0, &y, &Controls::zero());
+    let r = ROUND_EARTH_RADIUS;
+    let expected = MU_EARTH / (r * r) - OMEGA_EARTH * OMEGA_EARTH * r;
+    assert!(
+        (dy[2] - expected).abs() < 1e-12,
+        "{} against {expected}",
+        dy[2]
+    );
+    // (Zero to the rounding of the rotation of g into body axes, ~1e-16 of it.)
+    assert!(dy[0].abs() < 1e-14 && dy[1].abs() < 1e-14, "{dy:?}");
+    // The attitude holds relative to the Earth: q' = 0.
+    assert!(
+        dy[6..10].iter().all(|d| d.abs() < 1e-18),
+        "{:?}",
+        &dy[6..10]
+    );
+
+    let wgs = world(Planet::Wgs84, 0.0);
+    let dy = quaternion_derivative(
+        &sphere(),
+        &wgs,
+        0.0,
+        &pack_in(&wgs, &start),
+        &Controls::zero(),
+    );
+    let a = WGS84_A;
+    let expected = MU_EARTH / (a * a) * (1.0 + 1.5 * J2) - OMEGA_EARTH * OMEGA_EARTH * a;
+    assert!(
+        (dy[2] - expected).abs() < 1e-12,
+        "{} against {expected}",
+        dy[2]
+    );
+}
+
+#[test]
+fn a_body_facing_east_held_level_turns_at_minus_omega_in_pitch() {
+    // NASA check case 9: level, heading east on the equator, zero rotation relative to the
+    // Earth is (p, q, r) = (0, -Omega, 0) relative to inertial space (the north axis, along
+    // which the Earth turns, is body -y).
+    let earth = world(Planet::Wgs84, 0.0);
+    let x = State {
+        psi: 90f64.to_radians(),
+        ..State::zero()
+    };
+    let omega = earth.inertial_rates(&x, RatesRelativeTo::Earth);
+    assert!(
+        omega[0].abs() < 1e-18 && omega[2].abs() < 1e-18,
+        "{omega:?}"
+    );
+    assert!((omega[1] + OMEGA_EARTH).abs() < 1e-18, "{omega:?}");
+    // At 60 deg N, heading north: the Earth's rate has a down component -Omega sin(lat).
+    let north = world(Planet::Wgs84, 60.0);
+    let omega = north.inertial_rates(&State::zero(), RatesRelativeTo::Earth);
+    let expected = [OMEGA_EARTH * 0.5, 0.0, -OMEGA_EARTH * 3f64.sqrt() / 2.0];
+    for i in 0..3 {
+        assert!((omega[i] - expected[i]).abs() < 1e-18, "{omega:?}");
+    }
+}
+
+#[test]
+fn moving_north_the_ned_frame_pitches_down_at_v_over_r() {
+    // Flying north at 200 m/s at 1000 m over the non-rotating sphere, level: the local
+    // vertical turns about the east axis at -v / (R + h), so holding level relative to NED
+    // is a pitch rate q = -v / (R + h) relative to inertial space.
+    let earth = world(Planet::Round { rotating: false }, 10.0);
+    let x = State {
+        u: 200.0,
+        altitude: 1000.0,
+        ..State::zero()
+    };
+    let omega = earth.inertial_rates(&x, RatesRelativeTo::Ned);
+    let expected = -200.0 / (ROUND_EARTH_RADIUS + 1000.0);
+    assert!((omega[1] - expected).abs() < 1e-15, "{omega:?}");
+    assert!(omega[0].abs() < 1e-18 && omega[2].abs() < 1e-18);
+}
+
+#[test]
+fn an_inertially_fixed_body_rolls_back_at_the_earth_rate() {
+    // NASA check case 1: zero inertial rates at the equator, heading north: relative to
+    // the local NED frame, which turns with the Earth about north, and about north again
+    // by the longitude the Coriolis drift adds, the roll angle goes as -(Omega t + lon).
+    let earth = world(Planet::Wgs84, 0.0);
+    let start = State {
+        altitude: 9144.0,
+        ..State::zero()
+    };
+    let history = fly(&earth, &start, 30.0, 0.1);
+    let last = history.samples.last().unwrap();
+    let e = history.earth.last().unwrap();
+    let expected = -(OMEGA_EARTH * 30.0 + e.geodetic.longitude);
+    assert!(e.geodetic.longitude > 0.0, "drifts east: {:?}", e.geodetic);
+    assert!(
+        (last.state.phi - expected).abs() < 1e-14,
+        "{} against {expected}",
+        last.state.phi
+    );
+    assert!(
+        (e.omega_earth[0] + OMEGA_EARTH).abs() < 1e-15,
+        "{:?}",
+        e.omega_earth
+    );
+}
+
+/// `v_e^2/2 + U(r) - (Omega x r)^2 / 2` along a run, relative to its start.
+fn jacobi_drift(planet: Planet, start: &State<f64>, latitude: f64) -> f64 {
+    let earth = world(planet, latitude);
+    let history = fly(&earth, start, 120.0, 0.05);
+    let j2 = planet.j2();
+    let a = planet.ellipsoid().unwrap().a;
+    let w = planet.rotation_rate();
+    let jacobi = |e: &sixdof::simulate::EarthSample| {
+        let v2: f64 = e.velocity_ned.iter().map(|c| c * c).sum();
+        let r = e.position;
+        v2 / 2.0 + gravitational_potential(&r, j2, a) - w * w * (r[0] * r[0] + r[1] * r[1]) / 2.0
+    };
+    let first = jacobi(&history.earth[0]);
+    history
+        .earth
+        .iter()
+        .map(|e| (jacobi(e) - first).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn energy_is_conserved_without_drag_on_each_round_earth() {
+    // A drag-free body thrown at 300 m/s, 30 deg up, heading north-east from 45 deg N:
+    // on the non-rotating sphere v^2/2 - mu/r holds; on the rotating sphere and on the
+    // rotating WGS-84 Earth with J2 the Jacobi integral holds (Coriolis forces do no
+    // work). A sign error in the Coriolis or centrifugal term breaks them by ~1 J/kg
+    // within the run; RK4 at 0.05 s keeps them to 1e-6 J/kg of ~6e7.
+    let (speed, gamma) = (300.0, 30f64.to_radians());
+    let start = State {
+        u: speed * gamma.cos(),
+        w: -speed * gamma.sin(),
+        psi: 45f64.to_radians(),
+        altitude: 2000.0,
+        ..State::zero()
+    };
+    for planet in [
+        Planet::Round { rotating: false },
+        Planet::Round { rotating: true },
+        Planet::Wgs84,
+    ] {
+        let drift = jacobi_drift(planet, &start, 45.0);
+        assert!(drift < 1e-6, "{planet:?}: drifts by {drift} J/kg");
+    }
+}
+
+#[test]
+fn the_round_earth_start_is_where_it_was_asked_to_be() {
+    // The first sample reports the start: latitude, longitude, height, the Euler angles
+    // relative to NED, and the NED velocity of a body-axis velocity.
+    let earth = World::default()
+        .on(Planet::Wgs84, 36.0f64.to_radians(), -75.0f64.to_radians())
+        .unwrap();
+    let start = State {
+        u: 100.0,
+        theta: 0.1,
+        phi: -0.2,
+        psi: 2.0,
+        altitude: 3000.0,
+        ..State::zero()
+    };
+    let history = fly(&earth, &start, 0.1, 0.1);
+    let (s, e) = (&history.samples[0], &history.earth[0]);
+    assert!((s.state.theta - 0.1).abs() < 1e-14 && (s.state.phi + 0.2).abs() < 1e-14);
+    assert!((s.state.psi - 2.0).abs() < 1e-14 && (s.state.altitude - 3000.0).abs() < 1e-8);
+    assert!(s.state.north.abs() < 1e-8 && s.state.east.abs() < 1e-8);
+    assert!((e.geodetic.latitude - 36f64.to_radians()).abs() < 1e-15);
+    assert!((e.geodetic.longitude + 75f64.to_radians()).abs() < 1e-15);
+    let expected = [
+        100.0 * 0.1f64.cos() * 2f64.cos(),
+        100.0 * 0.1f64.cos() * 2f64.sin(),
+    ];
+    assert!(
+        (e.velocity_ned[0] - expected[0]).abs() < 1e-12,
+        "{:?}",
+        e.velocity_ned
+    );
+    assert!((e.velocity_ned[1] - expected[1]).abs() < 1e-12);
+    assert!((e.velocity_ned[2] + 100.0 * 0.1f64.sin()).abs() < 1e-12);
+    let back = Ellipsoid::WGS84.geodetic(&e.position);
+    assert_eq!(back, e.geodetic);
+}
+
+#[test]
+fn a_position_on_the_flat_earth_or_beyond_the_pole_is_refused() {
+    assert!(World::default().on(Planet::Flat, 0.1, 0.0).is_err());
+    assert!(World::default().on(Planet::Wgs84, 1.58, 0.0).is_err());
+    assert!(World::default().on(Planet::Wgs84, f64::NAN, 0.0).is_err());
+    let earth = world(Planet::Wgs84, 0.0);
+    let start = State {
+        north: 10.0,
+        altitude: 100.0,
+        ..State::zero()
+    };
+    let options = Options {
+        duration: 1.0,
+        dt: 0.1,
+        method: Method::Rk4,
+        inputs: vec![],
+    };
+    let refused = simulate_in(&sphere(), &earth, &start, &Controls::zero(), &options, None);
+    assert!(refused
+        .unwrap_err()
+        .to_string()
+        .contains("north and east must be 0"));
+}
