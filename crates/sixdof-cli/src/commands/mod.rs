@@ -2,6 +2,7 @@
 
 pub mod aircraft;
 pub mod analyze;
+pub mod earth;
 pub mod linearize;
 pub mod modes;
 pub mod response;

@@ -22,6 +22,7 @@ use sixdof::world::{
 };
 use sixdof::{Aircraft, Controls, State};
 
+use super::earth::{self, CsvColumns, EarthArgs};
 use crate::args::{angle, angular_rate, length, speed, time, AircraftArgs, ConditionArgs};
 use crate::{plot, report};
 
@@ -118,6 +119,8 @@ pub struct SimulateArgs {
     pub ground_elevation: Option<String>,
     #[command(flatten)]
     pub air: Box<WindArgs>,
+    #[command(flatten)]
+    pub earth: EarthArgs,
     /// Write the time history here: every state, the controls, alpha, beta, airspeed,
     /// Mach, dynamic pressure and load factor (SI units, radians).
     #[arg(long)]
@@ -398,6 +401,13 @@ pub enum MethodArg {
 
 pub fn run(args: SimulateArgs) -> Result<()> {
     let aircraft = args.aircraft.load()?;
+    // On a round Earth the start (a trim) is flown in the gravity felt at it.
+    let planet = args.earth.world(World::default(), args.north, args.east)?;
+    let altitude = args
+        .condition
+        .altitude
+        .unwrap_or(aircraft.reference.altitude);
+    let aircraft = earth::with_local_gravity(aircraft, &planet, altitude);
     let inputs = resolve_inputs(&args.inputs, &aircraft)?;
     let Start {
         state: initial,
@@ -435,6 +445,8 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         inputs: inputs.clone(),
     };
     let (world, world_texts) = world_of(&aircraft, &args, ground)?;
+    let world = args.earth.world(world, args.north, args.east)?;
+    let earth_text = args.earth.text(&world);
     if let (Method::Rk4, Some(turbulence)) = (method, &world.turbulence) {
         let (airspeed, _, _) = air_angles(initial.u, initial.v, initial.w);
         let fastest = turbulence.fastest_rate(airspeed, initial.altitude);
@@ -449,10 +461,15 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         }
     }
     // The start is relative to the air; the simulation's state is relative to the Earth.
+    // The start is relative to the air; the simulation's state is relative to the Earth,
+    // over a round one its rates relative to inertial space.
     let initial = world.earth_relative(0.0, &initial);
+    let initial = earth::inertial_start(&world, &initial, args.earth.rates_frame());
     let history = simulate_in(&aircraft, &world, &initial, &controls, &options, ground)?;
-    if let Some(path) = &args.csv {
-        write_csv(&aircraft, &history, path)?;
+    match (&args.csv, args.earth.csv_columns) {
+        (Some(path), CsvColumns::Nesc) => earth::write_nesc_csv(&world, &history, path)?,
+        (Some(path), CsvColumns::Sixdof) => write_csv(&aircraft, &history, path)?,
+        (None, _) => {}
     }
     if let Some(path) = &args.plot {
         let title = format!("{}: {}", aircraft.name, start);
@@ -468,9 +485,15 @@ pub fn run(args: SimulateArgs) -> Result<()> {
             ground,
             &tables,
             &world_texts,
+            earth_text.as_deref(),
         ))?;
     } else {
-        let notes: Vec<String> = world_texts.iter().chain(&tables).cloned().collect();
+        let notes: Vec<String> = earth_text
+            .iter()
+            .chain(&world_texts)
+            .chain(&tables)
+            .cloned()
+            .collect();
         crate::emit(&summary_table(&aircraft, &history, &args, &start, &notes))?;
     }
     for warning in &history.warnings {
@@ -900,11 +923,11 @@ fn summary_table(
         ));
     }
     if let Some(path) = &args.csv {
-        s.push_str(&format!(
-            "\nwrote {} ({} columns)\n",
-            path.display(),
-            csv_header(aircraft, history).len()
-        ));
+        let columns = match args.earth.csv_columns {
+            CsvColumns::Nesc => earth::NESC_COLUMNS.len(),
+            CsvColumns::Sixdof => csv_header(aircraft, history).len(),
+        };
+        s.push_str(&format!("\nwrote {} ({columns} columns)\n", path.display()));
     }
     if let Some(path) = &args.plot {
         s.push_str(&format!("drew {}\n", path.display()));
@@ -920,6 +943,7 @@ fn summary_json(
     ground: Option<f64>,
     tables: &[String],
     world: &[String],
+    earth: Option<&str>,
 ) -> serde_json::Value {
     let last = history
         .samples
@@ -932,7 +956,7 @@ fn summary_json(
         .zip(row)
         .map(|(k, v)| (k, json!(v)))
         .collect();
-    json!({
+    let mut summary = json!({
         "units": "SI",
         "aircraft": aircraft.name,
         "start": start,
@@ -946,5 +970,9 @@ fn summary_json(
         "table_units": tables,
         "wind": world,
         "final": final_values,
-    })
+    });
+    if let (Some(text), Some(last)) = (earth, history.earth.last()) {
+        summary["earth"] = json!({ "model": text, "final": last });
+    }
+    summary
 }
