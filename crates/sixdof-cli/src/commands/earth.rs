@@ -129,9 +129,9 @@ impl EarthArgs {
         }
     }
 
-    /// A words for the summary: the Earth and the start on it; none on the flat Earth.
-    pub fn text(&self, world: &World) -> Option<String> {
-        let name = match world.planet {
+    /// The Earth and the start on it, in words; none on the flat Earth.
+    pub fn text(&self) -> Option<String> {
+        let name = match self.planet() {
             Planet::Flat => return None,
             Planet::Round { rotating: false } => "a round, non-rotating Earth",
             Planet::Round { rotating: true } => "a round, rotating Earth",
@@ -144,8 +144,8 @@ impl EarthArgs {
         };
         Some(format!(
             "over {name}, from latitude {:.6} deg, longitude {:.6} deg, start rates relative to {frame}",
-            world.latitude.to_degrees(),
-            world.longitude.to_degrees()
+            self.latitude.unwrap_or(0.0).to_degrees(),
+            self.longitude.unwrap_or(0.0).to_degrees()
         ))
     }
 }

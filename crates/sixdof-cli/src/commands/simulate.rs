@@ -446,7 +446,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     };
     let (world, world_texts) = world_of(&aircraft, &args, ground)?;
     let world = args.earth.world(world, args.north, args.east)?;
-    let earth_text = args.earth.text(&world);
+    let earth_text = args.earth.text();
     if let (Method::Rk4, Some(turbulence)) = (method, &world.turbulence) {
         let (airspeed, _, _) = air_angles(initial.u, initial.v, initial.w);
         let fastest = turbulence.fastest_rate(airspeed, initial.altitude);
@@ -485,7 +485,6 @@ pub fn run(args: SimulateArgs) -> Result<()> {
             ground,
             &tables,
             &world_texts,
-            earth_text.as_deref(),
         ))?;
     } else {
         let notes: Vec<String> = earth_text
@@ -943,7 +942,6 @@ fn summary_json(
     ground: Option<f64>,
     tables: &[String],
     world: &[String],
-    earth: Option<&str>,
 ) -> serde_json::Value {
     let last = history
         .samples
@@ -971,7 +969,7 @@ fn summary_json(
         "wind": world,
         "final": final_values,
     });
-    if let (Some(text), Some(last)) = (earth, history.earth.last()) {
+    if let (Some(text), Some(last)) = (args.earth.text(), history.earth.last()) {
         summary["earth"] = json!({ "model": text, "final": last });
     }
     summary
