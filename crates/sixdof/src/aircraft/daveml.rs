@@ -133,8 +133,10 @@ fn standard_inputs(name: &str) -> Vec<&str> {
 }
 
 /// What a component output can be: name and dimension.
-const TARGETS: [(&str, Dimension); 25] = [
+const TARGETS: [(&str, Dimension); 27] = [
     ("CX", units::NUMBER),
+    ("CD", units::NUMBER),
+    ("CL", units::NUMBER),
     ("CY", units::NUMBER),
     ("CZ", units::NUMBER),
     ("Cl", units::NUMBER),
@@ -378,9 +380,28 @@ fn build(raw: &RawVehicle, resolve: &Resolver) -> Result<Aircraft, Failure> {
     let v = |n: &str| Expr::var(n);
     let o = |n: &str| Expr::var(&format!("out.{n}"));
     let qs = v("qbar") * v("wing_area");
-    builder.define("F.x", qs.clone() * o("CX") + o("X"));
-    builder.define("F.y", qs.clone() * o("CY") + o("Y"));
-    builder.define("F.z", qs.clone() * o("CZ") + o("Z"));
+    // Drag and lift along the wind axes' -x and -z, in body axes:
+    // -CD [cos a cos b, sin b, sin a cos b] + CL [sin a, 0, -cos a].
+    let body = [o("CX"), o("CY"), o("CZ")];
+    let [cx, cy, cz] = if sums.contains_key("CD") || sums.contains_key("CL") {
+        for i in ["alpha", "beta"] {
+            use_input(i, &mut graph_inputs);
+        }
+        let (sin, cos) = (crate::graph::Unary::Sin, crate::graph::Unary::Cos);
+        let (sa, ca) = (v("alpha").unary(sin), v("alpha").unary(cos));
+        let (sb, cb) = (v("beta").unary(sin), v("beta").unary(cos));
+        let [x, y, z] = body;
+        [
+            x + o("CL") * sa.clone() - o("CD") * ca.clone() * cb.clone(),
+            y - o("CD") * sb,
+            z - o("CD") * sa * cb - o("CL") * ca,
+        ]
+    } else {
+        body
+    };
+    builder.define("F.x", qs.clone() * cx + o("X"));
+    builder.define("F.y", qs.clone() * cy + o("Y"));
+    builder.define("F.z", qs.clone() * cz + o("Z"));
     builder.define("X", v("F.x"));
     builder.define("Y", v("F.y"));
     builder.define("Z", v("F.z"));
