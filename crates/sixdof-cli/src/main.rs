@@ -9,6 +9,7 @@ mod modes_report;
 mod output;
 mod plot;
 mod report;
+mod scenario;
 
 use std::io::Write;
 
@@ -64,7 +65,14 @@ pub fn emit_json(value: &serde_json::Value) -> anyhow::Result<()> {
 }
 
 fn main() -> std::process::ExitCode {
-    let cli = Cli::parse();
+    let argv = match scenario::expand(std::env::args_os().collect()) {
+        Ok(argv) => argv,
+        Err(error) => {
+            eprintln!("error: {}", error_text(&error));
+            return std::process::ExitCode::FAILURE;
+        }
+    };
+    let cli = Cli::parse_from(argv);
     let result = match cli.command {
         Command::Aircraft(c) => commands::aircraft::run(c),
         Command::Simulate(a) => commands::simulate::run(a),

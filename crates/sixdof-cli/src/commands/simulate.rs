@@ -27,6 +27,10 @@ use crate::{plot, report};
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
+    /// Read the options from a scenario file (TOML; docs/scenario.md): its keys are these
+    /// options, in sections. Options given beside it replace the file's.
+    #[arg(long, value_name = "FILE")]
+    pub scenario: Option<PathBuf>,
     #[command(flatten)]
     pub aircraft: AircraftArgs,
     /// Start from the trim of the condition options (--gamma, --bank, --turn-rate, ...),
