@@ -37,6 +37,7 @@ pub const SECTIONS: [(&str, &[&str]); 6] = [
             "turbulence",
             "turbulence-model",
             "seed",
+            "earth",
         ],
     ),
     (
@@ -66,13 +67,16 @@ pub const SECTIONS: [(&str, &[&str]); 6] = [
             "speed-offset",
             "north",
             "east",
+            "latitude",
+            "longitude",
+            "rates-relative-to",
             "throttle",
             "elevator",
         ],
     ),
     ("inputs", &["input"]),
     ("run", &["duration", "dt", "method"]),
-    ("output", &["csv", "plot", "json"]),
+    ("output", &["csv", "csv-columns", "plot", "json"]),
 ];
 
 /// The options whose value is a path.

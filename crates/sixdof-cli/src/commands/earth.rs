@@ -34,7 +34,7 @@ pub struct EarthArgs {
     pub rates_relative_to: RatesArg,
     /// The columns of --csv: sixdof's (SI units, radians) or nesc, the names and units of
     /// NASA's 6-DOF check cases (ft, deg, slug; a round Earth only).
-    #[arg(long, value_enum, default_value_t = CsvColumns::Sixdof)]
+    #[arg(long, value_enum, default_value_t = CsvColumns::Sixdof, requires = "csv")]
     pub csv_columns: CsvColumns,
 }
 

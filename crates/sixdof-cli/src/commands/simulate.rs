@@ -124,7 +124,7 @@ pub struct SimulateArgs {
     #[command(flatten)]
     pub air: Box<WindArgs>,
     #[command(flatten)]
-    pub earth: EarthArgs,
+    pub earth: Box<EarthArgs>,
     /// Write the time history here: every state, the controls, alpha, beta, airspeed,
     /// Mach, dynamic pressure and load factor (SI units, radians).
     #[arg(long)]
