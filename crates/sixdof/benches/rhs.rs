@@ -4,6 +4,9 @@
 //!   reference speed and altitude, wings level, throttle 0.5;
 //! - `rk4_step/<aircraft>`: one RK4 step of the simulator's quaternion form (four
 //!   `simulate::quaternion_derivative` calls), same condition, h = 0.01 s;
+//! - `rk4_step_earth/{flat,wgs84}`: the RK4 step of `f16-nesc` over the flat Earth and
+//!   over the rotating WGS-84 Earth with J2 gravitation (at NASA's check case 11 start,
+//!   36.019 deg N, 75.674 deg W), same state and controls;
 //! - `simulate_60s/<aircraft>`: `simulate::simulate`, 60 s at dt = 0.01 s with RK4
 //!   (6000 steps and 6001 samples) of wings-level flight trimmed at the reference speed
 //!   1000 m above the reference altitude (the trim is not timed).
@@ -16,8 +19,11 @@ use std::hint::black_box;
 use criterion::{criterion_group, criterion_main, Criterion};
 use sixdof::aircraft::builtin;
 use sixdof::simulate::integrators::rk4_step;
-use sixdof::simulate::{pack, quaternion_derivative, simulate, IntegratorState, Method, Options};
+use sixdof::simulate::{
+    pack, pack_in, quaternion_derivative, simulate, IntegratorState, Method, Options,
+};
 use sixdof::trim::{trim, Condition, TrimSpec};
+use sixdof::world::{Planet, RatesRelativeTo};
 use sixdof::{eom, Aircraft, Controls, State};
 
 /// Throttle 0.5, surfaces neutral.
@@ -68,6 +74,33 @@ fn benches(c: &mut Criterion) {
                 let controls = black_box(&controls);
                 let mut f =
                     |t: f64, y: &IntegratorState| quaternion_derivative(a, &world, t, y, controls);
+                rk4_step(&mut f, black_box(0.0), black_box(&y), black_box(0.01))
+            })
+        });
+    }
+    group.finish();
+
+    let mut group = c.benchmark_group("rk4_step_earth");
+    let f16 = builtin::get("f16-nesc").expect("the built-in f16-nesc");
+    let x = reference_state(&f16, &controls);
+    let flat = f16.world();
+    let wgs84 = f16
+        .world()
+        .on(
+            Planet::Wgs84,
+            36.019_166_67f64.to_radians(),
+            -75.674_444_44f64.to_radians(),
+        )
+        .expect("a latitude within +-90 deg");
+    for (name, world) in [("flat", &flat), ("wgs84", &wgs84)] {
+        let [p, q, r] = world.inertial_rates(&x, RatesRelativeTo::Earth);
+        let y = pack_in(world, &State { p, q, r, ..x });
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                let a = black_box(&f16);
+                let controls = black_box(&controls);
+                let mut f =
+                    |t: f64, y: &IntegratorState| quaternion_derivative(a, world, t, y, controls);
                 rk4_step(&mut f, black_box(0.0), black_box(&y), black_box(0.01))
             })
         });

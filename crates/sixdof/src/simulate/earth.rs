@@ -29,8 +29,8 @@
 
 use crate::frames::{cross, dcm_to_euler, matmul, mul, mul_transpose, transpose, Mat3, Vec3};
 use crate::state::{State, MAX_INTERNAL_STATES};
-use crate::world::earth::{ned_from_ecef, quaternion_of};
-use crate::world::{Ellipsoid, Geodetic, Planet, Position, World};
+use crate::world::earth::{ned_from_ecef, ned_from_trig, quaternion_of};
+use crate::world::{Ellipsoid, Geodetic, Planet, Position, Wind, World};
 
 use super::IntegratorState;
 use crate::eom::{gravity_body, navigation};
@@ -44,7 +44,8 @@ pub(super) struct Kinematics {
     pub c_bn: Mat3<f64>,
     /// Altitude (geodetic height), m.
     pub altitude: f64,
-    /// The position the wind is taken at.
+    /// The position the wind is taken at (on a round Earth in calm air, north and east 0:
+    /// nothing reads them).
     pub position: Position<f64>,
     /// `[north', east', altitude']`, m/s.
     pub position_rate: Vec3<f64>,
@@ -82,8 +83,8 @@ pub(super) fn kinematics(world: &World, y: &IntegratorState) -> Kinematics {
     };
     let c_be = dcm;
     let r = [y[10], y[11], y[12]];
-    let point = ellipsoid.geodetic(&r);
-    let c_ne = ned_from_ecef(point.latitude, point.longitude);
+    let (point, trig) = ellipsoid.geodetic_and_trig(&r);
+    let c_ne = ned_from_trig(trig);
     let c_bn = matmul(&c_be, &transpose(&c_ne));
     let big_omega = world.planet.rotation_rate();
     let earth_rate = [
@@ -101,7 +102,11 @@ pub(super) fn kinematics(world: &World, y: &IntegratorState) -> Kinematics {
     Kinematics {
         c_bn,
         altitude: point.height,
-        position: tangent_position(world, &ellipsoid, &r, point.height),
+        position: if matches!(world.wind, Wind::Calm) && world.gusts.is_empty() {
+            Position::new(0.0, 0.0, point.height)
+        } else {
+            tangent_position(world, &ellipsoid, &r, point.height)
+        },
         position_rate: [v_ned[0], v_ned[1], -v_ned[2]],
         gravity: std::array::from_fn(|i| apparent_body[i] - coriolis[i]),
         omega_earth: std::array::from_fn(|i| omega[i] - earth_rate[i]),
@@ -157,6 +162,10 @@ pub fn unpack_in(world: &World, y: &IntegratorState) -> State<f64> {
     }
     let k = kinematics(world, y);
     let (phi, theta, psi) = dcm_to_euler(&k.c_bn);
+    let position = match world.planet.ellipsoid() {
+        Some(e) => tangent_position(world, &e, &[y[10], y[11], y[12]], k.altitude),
+        None => k.position,
+    };
     let mut internal = [0.0; MAX_INTERNAL_STATES];
     internal.copy_from_slice(&y[13..]);
     State {
@@ -169,8 +178,8 @@ pub fn unpack_in(world: &World, y: &IntegratorState) -> State<f64> {
         phi,
         theta,
         psi,
-        north: k.position.north,
-        east: k.position.east,
+        north: position.north,
+        east: position.east,
         altitude: k.altitude,
         internal,
     }

@@ -33,9 +33,9 @@ pub const OMEGA_EARTH: f64 = 7.292_115e-5;
 pub const ROUND_EARTH_RADIUS: f64 = 6_371_007.180_9;
 
 /// Fixed number of Bowring iterations in [`Ellipsoid::geodetic`]: from his starting
-/// value the latitude error falls below 1e-15 rad after two for any height from -5 km
-/// to 1000 km; the third costs little and leaves none.
-const BOWRING_ITERATIONS: usize = 3;
+/// value one leaves a latitude error of up to 9e-10 rad, two leave 2e-16 rad (rounding)
+/// at every latitude and height from -5 km to 1000 km.
+const BOWRING_ITERATIONS: usize = 2;
 
 /// A start the planet cannot have.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -222,6 +222,11 @@ impl Ellipsoid {
     /// `beta`, `lat = atan2(z + e'^2 b sin^3 beta, p - e^2 a cos^3 beta)`, then
     /// `h = p cos(lat) + z sin(lat) - a sqrt(1 - e^2 sin^2 lat)` (exact at the poles too).
     pub fn geodetic(&self, r: &Vec3<f64>) -> Geodetic {
+        self.geodetic_and_trig(r).0
+    }
+
+    /// [`Ellipsoid::geodetic`], with `[sin(lat), cos(lat), sin(lon), cos(lon)]`.
+    pub(crate) fn geodetic_and_trig(&self, r: &Vec3<f64>) -> (Geodetic, [f64; 4]) {
         let (a, e2) = (self.a, self.e2());
         let b = a * (1.0 - self.f);
         let ep2 = e2 / (1.0 - e2);
@@ -236,11 +241,17 @@ impl Ellipsoid {
             beta = ((1.0 - self.f) * sl).atan2(cl);
         }
         let (sl, cl) = latitude.sin_cos();
-        Geodetic {
+        let (so, co) = if p > 0.0 {
+            (r[1] / p, r[0] / p)
+        } else {
+            (0.0, 1.0)
+        };
+        let point = Geodetic {
             latitude,
             longitude: r[1].atan2(r[0]),
             height: p * cl + z * sl - a * (1.0 - e2 * sl * sl).sqrt(),
-        }
+        };
+        (point, [sl, cl, so, co])
     }
 }
 
@@ -251,6 +262,11 @@ impl Ellipsoid {
 pub fn ned_from_ecef(latitude: f64, longitude: f64) -> Mat3<f64> {
     let (sl, cl) = latitude.sin_cos();
     let (so, co) = longitude.sin_cos();
+    ned_from_trig([sl, cl, so, co])
+}
+
+/// [`ned_from_ecef`] of `[sin(lat), cos(lat), sin(lon), cos(lon)]`.
+pub(crate) fn ned_from_trig([sl, cl, so, co]: [f64; 4]) -> Mat3<f64> {
     [
         [-sl * co, -sl * so, cl],
         [-so, co, 0.0],
