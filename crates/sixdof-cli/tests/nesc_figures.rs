@@ -1,5 +1,5 @@
 //! The figures and tables of docs/verification.md: for each of NASA's check cases 1 and
-//! 3 to 10, sixdof's time history (line) over NASA's simulations (markers every 0.5 s),
+//! 3 to 10, sixdof's time history (line) over NASA's simulations (markers every 1 s),
 //! and at the final time sixdof's difference to each simulation beside their spread.
 //! Ignored in the suite; remake them with
 //!
@@ -115,7 +115,11 @@ fn figure(path: &Path, title: &str, ours: &Table, reference: &Reference, fourth:
     root.fill(&WHITE).unwrap();
     let root = root.titled(title, ("sans-serif", 22)).unwrap();
     for (area, quantity) in root.split_evenly((2, 2)).iter().zip(panels) {
-        let mine = series(ours, quantity);
+        // sixdof's every 0.05 s: the line does not need the integration step's points.
+        let mine: Vec<(f64, f64)> = series(ours, quantity)
+            .into_iter()
+            .filter(|p| ((p.0 / 0.05).round() * 0.05 - p.0).abs() < 1e-6)
+            .collect();
         let theirs: Vec<(String, Vec<(f64, f64)>)> = reference
             .sims
             .iter()
@@ -138,6 +142,7 @@ fn figure(path: &Path, title: &str, ours: &Table, reference: &Reference, fourth:
         chart
             .configure_mesh()
             .x_desc("time, s")
+            .light_line_style(TRANSPARENT)
             .label_style(("sans-serif", 12))
             .draw()
             .unwrap();
