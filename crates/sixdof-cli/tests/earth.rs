@@ -94,6 +94,27 @@ fn a_latitude_on_the_flat_earth_and_north_on_a_round_one_are_refused() {
 }
 
 #[test]
+fn rates_relative_to_the_local_frame_are_refused_at_the_pole() {
+    let err = stderr_of_failure(&[
+        "simulate",
+        "--aircraft",
+        SPHERE,
+        "--speed",
+        "0",
+        "--earth",
+        "wgs84",
+        "--latitude",
+        "90deg",
+        "--rates-relative-to",
+        "ned",
+    ]);
+    assert!(
+        err.contains("--rates-relative-to ned") && err.contains("pole"),
+        "{err}"
+    );
+}
+
+#[test]
 fn the_nesc_columns_give_the_start_in_feet_and_degrees() {
     // The sphere at rest at 36 deg N, 75 deg W, 10 000 ft over WGS-84: the first row says
     // where, in the check cases' units; gravity there is J2's, 32.15 ft/s^2 or so.

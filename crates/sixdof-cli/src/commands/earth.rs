@@ -170,10 +170,16 @@ pub fn with_local_gravity(aircraft: Aircraft, world: &World, altitude: f64) -> A
     aircraft
 }
 
-/// The start with its rates made relative to inertial space, as the simulation takes them.
-pub fn inertial_start(world: &World, x: &State<f64>, frame: RatesRelativeTo) -> State<f64> {
+/// The start with its rates made relative to inertial space, as the simulation takes
+/// them; refused at a pole for rates relative to the north-east-down frame, whose east
+/// and north have no direction there.
+pub fn inertial_start(world: &World, x: &State<f64>, frame: RatesRelativeTo) -> Result<State<f64>> {
+    let at_pole = world.latitude.cos() < 1e-12 && world.planet != Planet::Flat;
+    if frame == RatesRelativeTo::Ned && at_pole {
+        bail!("--rates-relative-to ned: the north-east-down frame is not defined at a pole; give the rates relative to the Earth or to inertial space there");
+    }
     let [p, q, r] = world.inertial_rates(x, frame);
-    State { p, q, r, ..*x }
+    Ok(State { p, q, r, ..*x })
 }
 
 /// The NASA check cases' columns (NASA/TM-2015-218675, the data's `<quantity>_<unit>`

@@ -468,7 +468,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     // The start is relative to the air; the simulation's state is relative to the Earth,
     // over a round one its rates relative to inertial space.
     let initial = world.earth_relative(0.0, &initial);
-    let initial = earth::inertial_start(&world, &initial, args.earth.rates_frame());
+    let initial = earth::inertial_start(&world, &initial, args.earth.rates_frame())?;
     let history = simulate_in(&aircraft, &world, &initial, &controls, &options, ground)?;
     match (&args.csv, args.earth.csv_columns) {
         (Some(path), CsvColumns::Nesc) => earth::write_nesc_csv(&world, &history, path)?,

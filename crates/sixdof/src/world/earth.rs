@@ -119,7 +119,8 @@ pub enum RatesRelativeTo {
     /// vehicle moves over it (the transport rate):
     /// `omega_bi = omega_bn + C_bn (omega_ie + omega_en)`, with, in NED components,
     /// `omega_ie = Omega [cos(lat), 0, -sin(lat)]` and
-    /// `omega_en = [v_E / (N + h), -v_N / (M + h), -v_E tan(lat) / (N + h)]`.
+    /// `omega_en = [v_E / (N + h), -v_N / (M + h), -v_E tan(lat) / (N + h)]`; not
+    /// defined at a pole, where north and east have no direction.
     Ned,
 }
 
