@@ -210,3 +210,33 @@ fn a_round_earth_run_reports_where_it_ended_in_its_json() {
         "the flat Earth's summary is unchanged"
     );
 }
+
+#[test]
+fn the_flat_earth_run_is_the_default_one_whatever_the_rates_frame() {
+    // --earth flat is the default, and over it the rates are the Earth's and inertial
+    // ones alike: the same history to the last digit.
+    let (default, flat) = (temp("default.csv"), temp("flat-explicit.csv"));
+    let base = [
+        "simulate",
+        "--aircraft",
+        "navion",
+        "--duration",
+        "2s",
+        "--q",
+        "2deg/s",
+        "--csv",
+    ];
+    sixdof().args(base).arg(&default).assert().success();
+    sixdof()
+        .args(base)
+        .arg(&flat)
+        .args(["--earth", "flat", "--rates-relative-to", "inertial"])
+        .assert()
+        .success();
+    let (a, b) = (
+        std::fs::read_to_string(default).unwrap(),
+        std::fs::read_to_string(flat).unwrap(),
+    );
+    assert!(a.lines().count() > 200);
+    assert_eq!(a, b);
+}
