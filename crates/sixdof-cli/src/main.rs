@@ -48,6 +48,9 @@ enum Command {
     Tf(commands::tf::TfArgs),
     /// Trim and analyse every point of a grid over the flight envelope, in parallel.
     Sweep(commands::sweep::SweepArgs),
+    /// A Monte Carlo study: mass, CG, inertias, coefficients and the start dispersed; each
+    /// run trimmed, analysed and, with --simulate, flown.
+    Montecarlo(commands::montecarlo::MontecarloArgs),
 }
 
 /// Writes to stdout; a closed pipe (`sixdof ... | head`) ends the output quietly.
@@ -83,6 +86,7 @@ fn main() -> std::process::ExitCode {
         Command::Response(a) => commands::response::run(a),
         Command::Tf(a) => commands::tf::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
+        Command::Montecarlo(a) => commands::montecarlo::run(a),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

@@ -74,6 +74,7 @@ pub mod io;
 pub mod linearize;
 pub mod lti;
 pub mod modes;
+pub mod montecarlo;
 pub mod response;
 pub mod scalar;
 pub mod simulate;

@@ -131,8 +131,8 @@ pub struct SweepPoint<A> {
 /// A point's outcome as `{"analysis": ...}` or `{"error": "..."}` (with the `serde`
 /// feature).
 #[cfg(feature = "serde")]
-fn serialize_outcome<A: serde::Serialize, S: serde::Serializer>(
-    outcome: &Result<A, TrimError>,
+pub(crate) fn serialize_outcome<A: serde::Serialize, E: std::fmt::Display, S: serde::Serializer>(
+    outcome: &Result<A, E>,
     s: S,
 ) -> Result<S::Ok, S::Error> {
     use serde::ser::SerializeMap;

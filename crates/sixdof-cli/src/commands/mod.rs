@@ -4,6 +4,7 @@ pub mod aircraft;
 pub mod analyze;
 pub mod linearize;
 pub mod modes;
+pub mod montecarlo;
 pub mod response;
 pub mod simulate;
 pub mod sweep;

@@ -178,7 +178,7 @@ pub enum TurbulenceModelArg {
 }
 
 /// A turbulence intensity: a severity or an RMS speed.
-fn intensity_arg(text: &str) -> Result<Intensity, String> {
+pub(crate) fn intensity_arg(text: &str) -> Result<Intensity, String> {
     match text.trim() {
         "light" => Ok(Intensity::Light),
         "moderate" => Ok(Intensity::Moderate),

@@ -173,9 +173,9 @@ fn values(text: &str, kind: Option<Kind>, name: &str) -> Result<Given> {
 }
 
 /// What is kept of an analysed point: the [`COLUMNS`] and the handling level.
-struct Analysed {
-    columns: Vec<Option<f64>>,
-    level: Option<Level>,
+pub(crate) struct Analysed {
+    pub(crate) columns: Vec<Option<f64>>,
+    pub(crate) level: Option<Level>,
 }
 
 /// A point as the sweep hands it on.
@@ -768,7 +768,7 @@ fn draw_maps(aircraft: &Aircraft, axes: &[Axis], cells: &[Cell], dir: &Path) -> 
 
 /// `ok`, `limit`, `no_convergence` or `invalid`, and the reason; `failed` for any other
 /// reason the library gives.
-fn status(outcome: &Result<Analysed, TrimError>) -> (&'static str, String) {
+pub(crate) fn status(outcome: &Result<Analysed, TrimError>) -> (&'static str, String) {
     match outcome {
         Ok(_) => ("ok", String::new()),
         Err(e @ TrimError::Limit { violations, .. }) => (
@@ -856,7 +856,7 @@ fn summary(
 
 /// The per-point columns of the output, SI units and radians: the trim, then the modes
 /// of the seed's decoupled models, then the handling-quality level (worst criterion).
-const COLUMNS: [&str; 22] = [
+pub(crate) const COLUMNS: [&str; 22] = [
     "alpha",
     "beta",
     "theta",
@@ -883,7 +883,7 @@ const COLUMNS: [&str; 22] = [
 
 /// The values of [`COLUMNS`] at an analysed point (none where a mode is not there: a
 /// split phugoid has no frequency) and its handling level.
-fn analysed(a: &EnvelopePoint) -> Analysed {
+pub(crate) fn analysed(a: &EnvelopePoint) -> Analysed {
     let t = &a.trim;
     let c = &t.controls;
     let modes = a.decoupled_modes();

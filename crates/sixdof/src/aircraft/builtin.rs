@@ -182,5 +182,6 @@ pub fn f16(options: &F16Options) -> Aircraft {
             lift_coefficient: None,
         },
         class: Some("IV".to_string()),
+        adjustment: Default::default(),
     }
 }

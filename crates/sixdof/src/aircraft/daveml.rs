@@ -533,6 +533,7 @@ fn build(raw: &RawVehicle, resolve: &Resolver) -> Result<Aircraft, Failure> {
         environment: Environment::default(),
         reference,
         class: aircraft_class(raw.handling.as_ref())?,
+        adjustment: Default::default(),
     })
 }
 

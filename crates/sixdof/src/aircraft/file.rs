@@ -751,6 +751,7 @@ impl RawAircraft {
             environment,
             reference,
             class,
+            adjustment: Default::default(),
         })
     }
 
@@ -792,6 +793,7 @@ impl RawAircraft {
             environment: Environment::default(),
             reference,
             class,
+            adjustment: Default::default(),
         })
     }
 }

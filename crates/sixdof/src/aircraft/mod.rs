@@ -2,6 +2,7 @@
 //! propulsion) that give the body-axis forces and moments `X Y Z L M N` as functions of
 //! the motion variables and the controls.
 
+pub mod adjustment;
 pub mod builtin;
 pub mod controls;
 pub mod custom;
@@ -21,6 +22,7 @@ use std::borrow::Cow;
 use crate::state::{Controls, MAX_INTERNAL_STATES};
 use crate::units::STANDARD_GRAVITY;
 
+pub use adjustment::{LoadAdjustment, COEFFICIENTS};
 pub use controls::{ControlDef, ControlError, ControlRole, ControlSet, ControlUnit};
 pub use custom::{CustomModel, DynForceModel};
 pub use derivatives::DerivativeAerodynamics;
@@ -649,6 +651,9 @@ pub struct Aircraft {
     pub reference: ReferenceCondition,
     /// MIL-F-8785C aircraft class (`"I"` to `"IV"`), where the file gives it.
     pub class: Option<String>,
+    /// A displaced CG and factors on the aerodynamic coefficients (a study's; the
+    /// identity for an aircraft as its data give it).
+    pub adjustment: LoadAdjustment,
 }
 
 /// A vehicle parameter: a number of the aircraft's model that a user may set
@@ -761,7 +766,8 @@ impl Aircraft {
         Ok(())
     }
 
-    /// The sum of aerodynamic and propulsive loads.
+    /// The sum of aerodynamic and propulsive loads (about the CG, with the
+    /// [`LoadAdjustment`] applied).
     pub fn loads<T: Scalar>(
         &self,
         flight: &FlightState<T>,
@@ -771,13 +777,17 @@ impl Aircraft {
         let (n_aero, n_prop) = self.internal_split();
         let (aero_internal, prop_internal) = internal.split_at(n_aero);
         let prop_internal = &prop_internal[..n_prop];
-        self.aerodynamics
-            .loads(&self.geometry, flight, controls, aero_internal)
-            .add(
-                &self
-                    .propulsion
-                    .loads(&self.geometry, flight, controls, prop_internal),
-            )
+        let aero = self
+            .aerodynamics
+            .loads(&self.geometry, flight, controls, aero_internal);
+        let prop = self
+            .propulsion
+            .loads(&self.geometry, flight, controls, prop_internal);
+        if self.adjustment.is_identity() {
+            return aero.add(&prop);
+        }
+        let adjustment = &self.adjustment;
+        adjustment.about_cg(adjustment.aerodynamic(aero).add(&prop))
     }
 
     /// Time derivatives of the internal states.

@@ -35,6 +35,7 @@ pub fn inert_body(mass: MassProperties, gravity: f64) -> Aircraft {
             lift_coefficient: None,
         },
         class: None,
+        adjustment: Default::default(),
     }
 }
 

@@ -1,3 +1,4 @@
+mod adjustment;
 mod atmosphere;
 mod bodies;
 mod daveml;
@@ -8,6 +9,7 @@ mod frames;
 mod graph;
 mod linearize;
 mod modes;
+mod montecarlo;
 mod mutation;
 mod response;
 mod rigid_body;

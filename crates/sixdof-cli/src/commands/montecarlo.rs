@@ -1,0 +1,521 @@
+//! `sixdof montecarlo`: a Monte Carlo study. Each run's aircraft dispersed, trimmed,
+//! analysed and, with `--simulate`, flown; one row a run to CSV or Parquet, and a summary
+//! of the distributions.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use serde_json::{json, Map, Value};
+use sixdof::montecarlo::{
+    runs, Dispersion, Distribution, Flight, Initial, Quantity, Run, RunError, Spread, Statistics,
+    Study,
+};
+use sixdof::simulate::{Method, Options};
+use sixdof::units::{parse, Kind};
+use sixdof::world::{Turbulence, TurbulenceModel};
+use sixdof::Aircraft;
+
+use super::simulate::{intensity_arg, resolve_inputs, InputArg, TurbulenceModelArg};
+use super::sweep::{analysed, status, Analysed, COLUMNS};
+use crate::args::{time, AircraftArgs, ConditionArgs, HandlingArgs};
+
+#[derive(Args, Debug)]
+pub struct MontecarloArgs {
+    #[command(flatten)]
+    pub aircraft: AircraftArgs,
+    #[command(flatten)]
+    pub condition: ConditionArgs,
+    #[command(flatten)]
+    pub handling: HandlingArgs,
+    /// Number of runs.
+    #[arg(long, default_value_t = 100)]
+    pub runs: usize,
+    /// The study's seed: run i draws from the stream i of a generator seeded with it, so
+    /// its result does not depend on how the runs are split.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// QUANTITY:normal|uniform:SIZE, e.g. mass:normal:5% (a standard deviation of 5 %),
+    /// Cm:uniform:10% (within +-10 %), cg_x:normal:0.05m, initial_q:normal:1deg/s;
+    /// may be given more than once. Quantities: mass, ixx, iyy, izz, ixz, cg_x, cg_y, cg_z
+    /// (the CG's displacement, body axes), CX CY CZ Cl Cm Cn (factors on the body-axis
+    /// aerodynamic coefficients), a parameter of the aircraft (xcg), and with --simulate
+    /// initial_speed, initial_alpha, initial_beta, initial_p, initial_q, initial_r,
+    /// initial_phi, initial_theta, initial_psi (added to the trim).
+    #[arg(long = "disperse", value_name = "QUANTITY:DISTRIBUTION:SIZE")]
+    pub dispersions: Vec<String>,
+    /// Simulate each run from its trim for --duration, with --input and --turbulence.
+    #[arg(long)]
+    pub simulate: bool,
+    /// Length of each run's simulation.
+    #[arg(long, value_parser = time, default_value = "20s", requires = "simulate")]
+    pub duration: f64,
+    /// Step of each run's RK4 simulation.
+    #[arg(long, value_parser = time, default_value = "0.01s", requires = "simulate")]
+    pub dt: f64,
+    /// A control input, as `sixdof simulate --input`; may be given more than once.
+    #[arg(long = "input", allow_hyphen_values = true, requires = "simulate")]
+    pub inputs: Vec<InputArg>,
+    /// Continuous turbulence in each run's simulation, with the run's own seed.
+    #[arg(long, value_parser = intensity_arg, requires = "simulate", value_name = "light|moderate|severe|SPEED")]
+    pub turbulence: Option<sixdof::world::Intensity>,
+    /// The form of the turbulence's spectra.
+    #[arg(long, value_enum, default_value_t = TurbulenceModelArg::Dryden, requires = "turbulence")]
+    pub turbulence_model: TurbulenceModelArg,
+    /// Write one row a run: FILE.csv or FILE.parquet.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print the summary as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// A `--disperse` of the command line.
+fn dispersion(text: &str, aircraft: &Aircraft) -> Result<Dispersion> {
+    let fields: Vec<&str> = text.split(':').collect();
+    let [name, distribution, size] = fields.as_slice() else {
+        bail!("--disperse takes QUANTITY:normal|uniform:SIZE, e.g. mass:normal:5%; got '{text}'");
+    };
+    let quantity =
+        Quantity::parse(name, aircraft).map_err(|e| anyhow::anyhow!("--disperse {text}: {e}"))?;
+    let distribution = match *distribution {
+        "normal" => Distribution::Normal,
+        "uniform" => Distribution::Uniform,
+        other => bail!("--disperse {text}: '{other}' is not normal or uniform"),
+    };
+    let spread = match size.strip_suffix('%') {
+        Some(p) => Spread::Percent(
+            crate::args::number(p).map_err(|e| anyhow::anyhow!("--disperse {text}: {e}"))?,
+        ),
+        None => {
+            let kind = match &quantity {
+                Quantity::Mass => Some(Kind::Mass),
+                Quantity::Cg(_) => Some(Kind::Length),
+                Quantity::Initial(Initial::Speed) => Some(Kind::Speed),
+                Quantity::Initial(Initial::P | Initial::Q | Initial::R) => Some(Kind::AngularRate),
+                Quantity::Initial(_) => Some(Kind::Angle),
+                _ => None,
+            };
+            let value = match kind {
+                Some(kind) => parse(size, kind).map_err(|e| e.to_string()),
+                None => crate::args::number(size),
+            };
+            Spread::Absolute(value.map_err(|e| anyhow::anyhow!("--disperse {text}: {e}"))?)
+        }
+    };
+    Ok(Dispersion {
+        quantity,
+        distribution,
+        spread,
+    })
+}
+
+pub fn run(args: MontecarloArgs) -> Result<()> {
+    let aircraft = args.aircraft.load()?;
+    if aircraft.aerodynamics == sixdof::aircraft::Aerodynamics::None {
+        bail!(
+            "{} has no aerodynamics: each run is trimmed, and a rigid body under gravity has no trim",
+            aircraft.name
+        );
+    }
+    let condition = args.condition.spec(&aircraft)?;
+    let dispersions = args
+        .dispersions
+        .iter()
+        .map(|t| dispersion(t, &aircraft))
+        .collect::<Result<Vec<_>>>()?;
+    let flight = if args.simulate {
+        let mut world = aircraft.world();
+        if let Some(intensity) = args.turbulence {
+            let model = match args.turbulence_model {
+                TurbulenceModelArg::Dryden => TurbulenceModel::Dryden,
+                TurbulenceModelArg::VonKarman => TurbulenceModel::VonKarman,
+            };
+            let ground = sixdof::simulate::default_ground(condition.altitude).unwrap_or(0.0);
+            let turbulence = Turbulence::new(model, intensity, 0)
+                .and_then(|t| t.over_ground(ground))
+                .context("--turbulence")?;
+            world = world.with_turbulence(turbulence);
+        }
+        Some(Flight {
+            options: Options {
+                duration: args.duration,
+                dt: args.dt,
+                method: Method::Rk4,
+                inputs: resolve_inputs(&args.inputs, &aircraft)?,
+            },
+            world,
+        })
+    } else {
+        None
+    };
+    let study = Study {
+        aircraft,
+        condition,
+        dispersions,
+        runs: args.runs,
+        seed: args.seed,
+        analysis: args.handling.options()?,
+        flight,
+    };
+    study.check().map_err(anyhow::Error::msg)?;
+    let format = args.out.as_deref().map(out_format).transpose()?;
+    let began = Instant::now();
+    let results = runs(&study, 0..study.runs);
+    let elapsed = began.elapsed();
+    let table = Table::of(&study, &results);
+    if let (Some(path), Some(format)) = (&args.out, format) {
+        match format {
+            Format::Csv => table.write_csv(path)?,
+            Format::Parquet => table.write_parquet(path)?,
+        }
+    }
+    let summary = Summary::of(&study, &table);
+    if args.json {
+        crate::emit_json(&summary.json(&study, elapsed.as_secs_f64()))
+    } else {
+        let mut text = summary.text(&study, elapsed.as_secs_f64());
+        if let Some(path) = &args.out {
+            text.push_str(&format!("wrote {}\n", path.display()));
+        }
+        crate::emit(&text)
+    }
+}
+
+/// The file formats of `--out`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Format {
+    Csv,
+    Parquet,
+}
+
+fn out_format(path: &Path) -> Result<Format> {
+    match path
+        .extension()
+        .map(|e| e.to_string_lossy().to_lowercase())
+        .as_deref()
+    {
+        Some("csv") => Ok(Format::Csv),
+        Some("parquet") => Ok(Format::Parquet),
+        _ => bail!(
+            "--out writes FILE.csv or FILE.parquet, got '{}'",
+            path.display()
+        ),
+    }
+}
+
+/// The columns of a simulated run's flight, SI and radians.
+const FLIGHT_COLUMNS: [&str; 9] = [
+    "flight_time",
+    "alpha_max",
+    "alpha_min",
+    "beta_max",
+    "load_factor_max",
+    "load_factor_min",
+    "phi_max",
+    "altitude_min",
+    "airspeed_final",
+];
+
+/// One row a run: its index, turbulence seed, dispersed values, status and reason, the
+/// sweep's columns and the flight's.
+struct Table {
+    /// The names of the number columns.
+    names: Vec<String>,
+    index: Vec<u64>,
+    turbulence_seed: Vec<Option<u64>>,
+    status: Vec<String>,
+    reason: Vec<String>,
+    /// Column-major numbers: the dispersed values, [`COLUMNS`], [`FLIGHT_COLUMNS`].
+    numbers: Vec<Vec<Option<f64>>>,
+    /// Whether each run trimmed, and its handling level.
+    levels: Vec<Option<u8>>,
+}
+
+impl Table {
+    fn of(study: &Study, results: &[Run]) -> Self {
+        let mut names: Vec<String> = study
+            .dispersions
+            .iter()
+            .map(|d| d.quantity.name())
+            .collect();
+        names.extend(COLUMNS.iter().map(|c| c.to_string()));
+        if study.flight.is_some() {
+            names.extend(FLIGHT_COLUMNS.iter().map(|c| c.to_string()));
+        }
+        let width = study.dispersions.len()
+            + COLUMNS.len()
+            + if study.flight.is_some() {
+                FLIGHT_COLUMNS.len()
+            } else {
+                0
+            };
+        let mut t = Table {
+            names,
+            index: Vec::new(),
+            turbulence_seed: Vec::new(),
+            status: Vec::new(),
+            reason: Vec::new(),
+            numbers: vec![Vec::with_capacity(results.len()); width],
+            levels: Vec::new(),
+        };
+        for r in results {
+            t.index.push(r.index as u64);
+            t.turbulence_seed.push(r.turbulence_seed);
+            let (status, reason, analysed, flight) = match &r.outcome {
+                Ok(result) => {
+                    let a = analysed(&result.point);
+                    let (status, reason) = match result.flight.as_ref().and_then(|f| f.stop.clone())
+                    {
+                        Some(stop) => ("stopped", stop),
+                        None => ("ok", String::new()),
+                    };
+                    (status, reason, Some(a), result.flight.clone())
+                }
+                Err(RunError::Trim(e)) => {
+                    let (status, reason) = status(&Err::<Analysed, _>(e.clone()));
+                    (status, reason, None, None)
+                }
+                Err(e @ RunError::Aircraft(_)) => ("invalid_aircraft", e.to_string(), None, None),
+                Err(e) => ("simulation_failed", e.to_string(), None, None),
+            };
+            t.status.push(status.to_string());
+            t.reason.push(reason);
+            t.levels.push(
+                analysed
+                    .as_ref()
+                    .and_then(|a| a.level.and_then(|l| l.number())),
+            );
+            let mut row: Vec<Option<f64>> = r.values.iter().map(|v| Some(*v)).collect();
+            match &analysed {
+                Some(a) => row.extend(a.columns.iter().copied()),
+                None => row.extend(std::iter::repeat_n(None, COLUMNS.len())),
+            }
+            if study.flight.is_some() {
+                match &flight {
+                    Some(f) => row.extend(
+                        [
+                            f.time,
+                            f.alpha_max,
+                            f.alpha_min,
+                            f.beta_max,
+                            f.load_factor_max,
+                            f.load_factor_min,
+                            f.phi_max,
+                            f.altitude_min,
+                            f.airspeed_final,
+                        ]
+                        .map(Some),
+                    ),
+                    None => row.extend(std::iter::repeat_n(None, FLIGHT_COLUMNS.len())),
+                }
+            }
+            for (column, value) in t.numbers.iter_mut().zip(row) {
+                column.push(value);
+            }
+        }
+        t
+    }
+
+    fn write_csv(&self, path: &Path) -> Result<()> {
+        let mut w = csv::Writer::from_writer(crate::output::create(path)?);
+        let mut header = vec!["run".to_string(), "turbulence_seed".into()];
+        header.extend(self.names.iter().cloned());
+        header.extend(["status".to_string(), "reason".into()]);
+        w.write_record(&header)?;
+        for i in 0..self.index.len() {
+            let mut row = vec![
+                self.index[i].to_string(),
+                self.turbulence_seed[i].map_or(String::new(), |s| s.to_string()),
+            ];
+            row.extend(
+                self.numbers
+                    .iter()
+                    .map(|c| c[i].map_or(String::new(), |x| x.to_string())),
+            );
+            row.push(self.status[i].clone());
+            row.push(self.reason[i].clone());
+            w.write_record(&row)?;
+        }
+        w.flush()
+            .with_context(|| format!("cannot write '{}'", path.display()))
+    }
+
+    fn write_parquet(&self, path: &Path) -> Result<()> {
+        use arrow_array::{ArrayRef, Float64Array, RecordBatch, StringArray, UInt64Array};
+        use arrow_schema::{DataType, Field, Schema};
+        let mut fields = vec![
+            Field::new("run", DataType::UInt64, false),
+            Field::new("turbulence_seed", DataType::UInt64, true),
+        ];
+        let mut columns: Vec<ArrayRef> = vec![
+            Arc::new(UInt64Array::from(self.index.clone())),
+            Arc::new(UInt64Array::from(self.turbulence_seed.clone())),
+        ];
+        for (name, column) in self.names.iter().zip(&self.numbers) {
+            fields.push(Field::new(name, DataType::Float64, true));
+            columns.push(Arc::new(Float64Array::from(column.clone())));
+        }
+        fields.push(Field::new("status", DataType::Utf8, false));
+        columns.push(Arc::new(StringArray::from(self.status.clone())));
+        fields.push(Field::new("reason", DataType::Utf8, false));
+        columns.push(Arc::new(StringArray::from(self.reason.clone())));
+        let schema = Arc::new(Schema::new(fields));
+        let batch = RecordBatch::try_new(schema.clone(), columns)?;
+        let file = crate::output::create(path)?;
+        let mut writer = parquet::arrow::ArrowWriter::try_new(file, schema, None)?;
+        writer.write(&batch)?;
+        writer
+            .close()
+            .with_context(|| format!("cannot write '{}'", path.display()))?;
+        Ok(())
+    }
+}
+
+/// The distributions of a study's results.
+struct Summary {
+    counts: BTreeMap<String, usize>,
+    levels: BTreeMap<String, usize>,
+    statistics: Vec<(String, Option<Statistics>)>,
+}
+
+impl Summary {
+    fn of(study: &Study, table: &Table) -> Self {
+        let mut counts = BTreeMap::new();
+        for s in &table.status {
+            *counts.entry(s.clone()).or_insert(0) += 1;
+        }
+        let mut levels = BTreeMap::new();
+        for (s, l) in table.status.iter().zip(&table.levels) {
+            if s == "ok" || s == "stopped" {
+                let key = l.map_or("not rated".to_string(), |l| format!("level {l}"));
+                *levels.entry(key).or_insert(0) += 1;
+            }
+        }
+        let shown: Vec<&str> = [
+            "alpha",
+            "elevator",
+            "throttle",
+            "short_period_frequency",
+            "short_period_damping",
+            "phugoid_frequency",
+            "phugoid_damping",
+            "dutch_roll_frequency",
+            "dutch_roll_damping",
+            "roll_time_constant",
+            "spiral_time_to_double",
+        ]
+        .into_iter()
+        .chain(if study.flight.is_some() {
+            FLIGHT_COLUMNS[1..].to_vec()
+        } else {
+            Vec::new()
+        })
+        .collect();
+        let names: Vec<String> = study
+            .dispersions
+            .iter()
+            .map(|d| d.quantity.name())
+            .chain(shown.iter().map(|s| s.to_string()))
+            .collect();
+        let statistics = names
+            .into_iter()
+            .map(|name| {
+                let i = table
+                    .names
+                    .iter()
+                    .position(|n| *n == name)
+                    .expect("a column of the table");
+                let stats = Statistics::of(table.numbers[i].iter().flatten().copied());
+                (name, stats)
+            })
+            .collect();
+        Self {
+            counts,
+            levels,
+            statistics,
+        }
+    }
+
+    fn text(&self, study: &Study, seconds: f64) -> String {
+        let mut s = format!(
+            "{} runs of {} in {seconds:.3} s ({:.1} us a run), seed {}\n",
+            study.runs,
+            study.aircraft.name,
+            seconds * 1e6 / study.runs as f64,
+            study.seed
+        );
+        for d in &study.dispersions {
+            let unit = d.quantity.unit(&study.aircraft);
+            let size = match d.spread {
+                Spread::Percent(p) => format!("{p} %"),
+                Spread::Absolute(x) => {
+                    let shown = format!("{x:.6}");
+                    let shown = shown.trim_end_matches('0').trim_end_matches('.');
+                    format!("{shown} {unit}")
+                }
+            };
+            let what = match d.distribution {
+                Distribution::Normal => "normal, standard deviation",
+                Distribution::Uniform => "uniform, within +-",
+            };
+            s.push_str(&format!("  {:<16} {what} {size}\n", d.quantity.name()));
+        }
+        if let Some(flight) = &study.flight {
+            let o = &flight.options;
+            s.push_str(&format!(
+                "  each simulated for {} s from its trim (RK4, dt {} s), {} input{}",
+                o.duration,
+                o.dt,
+                o.inputs.len(),
+                if o.inputs.len() == 1 { "" } else { "s" }
+            ));
+            if flight.world.turbulence.is_some() {
+                s.push_str(", in turbulence of its own seed");
+            }
+            s.push('\n');
+        }
+        s.push('\n');
+        for (k, n) in &self.counts {
+            s.push_str(&format!("  {k:<24} {n}\n"));
+        }
+        for (k, n) in &self.levels {
+            s.push_str(&format!("  {k:<24} {n}\n"));
+        }
+        s.push_str(&format!(
+            "\n  {:<24} {:>6} {:>12} {:>12} {:>12} {:>12} {:>12}\n",
+            "(SI, rad)", "runs", "mean", "std", "5 %", "median", "95 %"
+        ));
+        for (name, stats) in &self.statistics {
+            match stats {
+                Some(t) => s.push_str(&format!(
+                    "  {name:<24} {:>6} {:>12.5} {:>12.5} {:>12.5} {:>12.5} {:>12.5}\n",
+                    t.count, t.mean, t.std, t.p05, t.p50, t.p95
+                )),
+                None => s.push_str(&format!("  {name:<24} {:>6}   (no run has it)\n", 0)),
+            }
+        }
+        s
+    }
+
+    fn json(&self, study: &Study, seconds: f64) -> Value {
+        let statistics: Map<String, Value> = self
+            .statistics
+            .iter()
+            .map(|(name, stats)| (name.clone(), json!(stats)))
+            .collect();
+        json!({
+            "aircraft": study.aircraft.name,
+            "runs": study.runs,
+            "seed": study.seed,
+            "seconds": seconds,
+            "dispersions": study.dispersions,
+            "status": self.counts,
+            "handling": self.levels,
+            "statistics": statistics,
+        })
+    }
+}
