@@ -5,6 +5,7 @@ pub mod analyze;
 pub mod earth;
 pub mod linearize;
 pub mod modes;
+pub mod montecarlo;
 pub mod response;
 pub mod simulate;
 pub mod sweep;
