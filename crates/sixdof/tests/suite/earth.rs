@@ -260,3 +260,37 @@ fn a_position_on_the_flat_earth_or_beyond_the_pole_is_refused() {
         .to_string()
         .contains("north and east must be 0"));
 }
+
+#[test]
+fn the_check_case_spheres_drag_opposes_the_air_relative_velocity() {
+    // NASA's sphere (cannonball_aero.dml, C_D = 0.1 along the wind axes): at any alpha
+    // and beta the aerodynamic force is -qbar S C_D v / |v|, here at 100 m/s with the
+    // air from ahead, below and the left.
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../verification/nesc/models/sphere.toml"
+    );
+    let sphere = sixdof::aircraft::builtin::load(path).unwrap();
+    let v = [60.0, -50.0, 62.44997998398398];
+    let speed: f64 = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let flight = sixdof::eom::flight_state(&sphere, &v, &[0.0; 3], 1000.0, &[0.0; 3]);
+    let loads = sphere.loads(
+        &flight,
+        &Controls::zero(),
+        &[0.0; sixdof::state::MAX_INTERNAL_STATES],
+    );
+    let qs = flight.dynamic_pressure * 0.1963495 * 0.3048 * 0.3048;
+    for i in 0..3 {
+        let expected = -qs * 0.1 * v[i] / speed;
+        assert!(
+            (loads.force[i] - expected).abs() < 1e-12 * qs,
+            "{i}: {:?}",
+            loads.force
+        );
+    }
+    assert!(
+        loads.moment.iter().all(|m| m.abs() < 1e-12),
+        "{:?}",
+        loads.moment
+    );
+}
