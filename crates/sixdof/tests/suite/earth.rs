@@ -271,8 +271,8 @@ fn the_check_case_spheres_drag_opposes_the_air_relative_velocity() {
         "/../../verification/nesc/models/sphere.toml"
     );
     let sphere = sixdof::aircraft::builtin::load(path).unwrap();
-    let v = [60.0, -50.0, 62.44997998398398];
-    let speed: f64 = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let v: [f64; 3] = [60.0, -50.0, 62.44997998398398];
+    let speed = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     let flight = sixdof::eom::flight_state(&sphere, &v, &[0.0; 3], 1000.0, &[0.0; 3]);
     let loads = sphere.loads(
         &flight,
