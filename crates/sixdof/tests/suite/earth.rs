@@ -280,13 +280,9 @@ fn the_check_case_spheres_drag_opposes_the_air_relative_velocity() {
         &[0.0; sixdof::state::MAX_INTERNAL_STATES],
     );
     let qs = flight.dynamic_pressure * 0.1963495 * 0.3048 * 0.3048;
-    for i in 0..3 {
-        let expected = -qs * 0.1 * v[i] / speed;
-        assert!(
-            (loads.force[i] - expected).abs() < 1e-12 * qs,
-            "{i}: {:?}",
-            loads.force
-        );
+    for (force, vi) in loads.force.iter().zip(v) {
+        let expected = -qs * 0.1 * vi / speed;
+        assert!((force - expected).abs() < 1e-12 * qs, "{:?}", loads.force);
     }
     assert!(
         loads.moment.iter().all(|m| m.abs() < 1e-12),
