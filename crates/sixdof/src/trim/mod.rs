@@ -22,11 +22,13 @@
 //! finite at any iteration is refused, never taken for convergence.
 
 mod condition;
+pub mod earth;
 pub mod limits;
 mod problem;
 mod solver;
 
 pub use condition::{Condition, PullUpBy, Sideslip, TrimSpec, TurnBy, MIN_TRIM_AIRSPEED};
+pub use earth::EarthFrame;
 pub use limits::{LimitedQuantity, Side, Violation};
 
 use condition::check_spec;
@@ -203,7 +205,28 @@ pub fn trim_from(
         Some(_) if aircraft.has_thrust() => None,
         _ => Some(aircraft.controls.limits(ControlRole::Throttle)[0]),
     };
-    trim_solve(aircraft, spec, start, fixed)
+    trim_solve(aircraft, spec, start, fixed, None)
+}
+
+/// Trims straight and level flight (wings level, `gamma` of the condition) unaccelerated
+/// relative to a round Earth, at the frame's point and heading ([`earth`]): the trim
+/// NASA's check cases fly from. The state's velocity is relative to the Earth, its rates
+/// relative to inertial space (the frame's), its `psi` the heading.
+pub fn trim_over(
+    aircraft: &Aircraft,
+    spec: &TrimSpec,
+    frame: &EarthFrame,
+) -> Result<TrimPoint, TrimError> {
+    if !matches!(spec.condition, Condition::WingsLevel { .. }) {
+        return Err(TrimError::Condition(
+            "over a round Earth, trim holds wings-level flight only".to_string(),
+        ));
+    }
+    let fixed = match aircraft.controls.role(ControlRole::Throttle) {
+        Some(_) if aircraft.has_thrust() => None,
+        _ => Some(aircraft.controls.limits(ControlRole::Throttle)[0]),
+    };
+    trim_solve(aircraft, spec, None, fixed, Some(frame))
 }
 
 /// Trims at a given throttle (0..1), solving the flight-path angle in its place: the
@@ -227,7 +250,7 @@ pub fn trim_at_throttle(
             "throttle {throttle} is outside its limits [{lo}, {hi}]"
         )));
     }
-    trim_solve(aircraft, spec, start, Some(throttle))
+    trim_solve(aircraft, spec, start, Some(throttle), None)
 }
 
 /// The condition the equations are solved for: a turn at load factor `cos(gamma)` (1 in
@@ -252,12 +275,13 @@ fn trim_solve(
     spec: &TrimSpec,
     start: Option<&TrimPoint>,
     fixed_throttle: Option<f64>,
+    earth: Option<&EarthFrame>,
 ) -> Result<TrimPoint, TrimError> {
     check_spec(aircraft, spec, fixed_throttle)?;
     if let Err(message) = aircraft.check_shape() {
         return Err(TrimError::Condition(message));
     }
-    let problem = Problem::new(
+    let mut problem = Problem::new(
         aircraft,
         TrimSpec {
             condition: solved_condition(spec.condition),
@@ -265,6 +289,7 @@ fn trim_solve(
         },
         fixed_throttle,
     );
+    problem.earth = earth.copied();
     let (z, r, total_iterations) = best_solution(&problem, start);
     if let Some(message) = non_finite(&problem, &z, &r) {
         return Err(TrimError::Condition(message));
@@ -391,6 +416,15 @@ fn non_finite(problem: &Problem, z: &Vector, r: &Vector) -> Option<String> {
 fn trim_point(problem: &Problem, z: &Vector, r: &Vector, iterations: usize) -> TrimPoint {
     let (state, controls) = problem.state(z);
     let (xdot, d) = state_derivative_and_dynamics(problem.aircraft, &state, &controls);
+    // Over a round Earth the outputs are those of its equations, and the attitude is
+    // held in the local frame: no turn.
+    let (d, turn_rate) = match &problem.earth {
+        Some(earth) => (
+            earth.accelerations(problem.aircraft, &state, &controls),
+            0.0,
+        ),
+        None => (d, xdot.psi),
+    };
     let outputs = crate::eom::outputs(problem.aircraft, &d);
     let (gamma, _, mu) = flight_path_angles(&state);
     let mut notes = Vec::new();
@@ -420,7 +454,7 @@ fn trim_point(problem: &Problem, z: &Vector, r: &Vector, iterations: usize) -> T
         outputs,
         flight_path_angle: gamma,
         flight_path_bank: mu,
-        turn_rate: xdot.psi,
+        turn_rate,
         residual: max_abs(&r[..6]),
         iterations,
         notes,

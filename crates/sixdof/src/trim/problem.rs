@@ -14,9 +14,11 @@
 use nalgebra::SMatrix;
 use num_dual::DualSVec64;
 
+use super::earth::EarthFrame;
 use super::{Condition, PullUpBy, Sideslip, TrimSpec, TurnBy};
 use crate::aircraft::Aircraft;
 use crate::eom::{flight_state, load_factor, state_derivative_and_dynamics};
+use crate::frames::{euler_to_dcm, mul_transpose};
 use crate::scalar::Scalar;
 use crate::state::{Controls, State, MAX_INTERNAL_STATES};
 
@@ -72,6 +74,8 @@ pub(super) struct Problem<'a> {
     held: Controls<f64>,
     /// Number of internal states, each an unknown.
     internal_count: usize,
+    /// Over a round Earth, the local frame the trim is steady in.
+    pub earth: Option<EarthFrame>,
 }
 
 impl<'a> Problem<'a> {
@@ -82,6 +86,7 @@ impl<'a> Problem<'a> {
             fixed_throttle,
             held: aircraft.controls.settings(),
             internal_count: aircraft.internal_count(),
+            earth: None,
         }
     }
 
@@ -145,7 +150,7 @@ impl<'a> Problem<'a> {
             r: z[R],
             phi: z[PHI],
             theta: z[THETA],
-            psi: T::zero(),
+            psi: T::cst(self.earth.map_or(0.0, |e| e.heading)),
             north: T::zero(),
             east: T::zero(),
             altitude: T::cst(self.spec.altitude),
@@ -162,6 +167,9 @@ impl<'a> Problem<'a> {
     /// The residuals (module docs), written to `out` (length [`Problem::unknowns`] or
     /// more: the rest pin the padding unknowns to zero).
     pub fn residuals<T: Scalar>(&self, z: &[T], out: &mut [T]) {
+        if let Some(earth) = &self.earth {
+            return self.residuals_over(earth, z, out);
+        }
         let (x, c) = self.state(z);
         let (xdot, d) = state_derivative_and_dynamics(self.aircraft, &x, &c);
         let v = self.spec.airspeed;
@@ -209,6 +217,42 @@ impl<'a> Problem<'a> {
         out[..6].copy_from_slice(&[xdot.u, xdot.v, xdot.w, xdot.p, xdot.q, xdot.r]);
         out[6..BASE].copy_from_slice(&constraints);
         out[BASE..self.unknowns()].copy_from_slice(&xdot.internal[..self.internal_count]);
+        let n = self.unknowns();
+        let end = out.len();
+        out[n..].copy_from_slice(&z[n..end]);
+    }
+
+    /// The residuals over a round Earth ([`super::earth`]): the accelerations relative to
+    /// the rotating Earth (`v' p' r'` replaced by `beta`, aileron and rudder for a
+    /// longitudinal trim), and wings-level flight holding its attitude in the local frame
+    /// (`phi = 0`, `[p, q, r]` the frame's rates, the flight-path angle, no turn).
+    fn residuals_over<T: Scalar>(&self, earth: &EarthFrame, z: &[T], out: &mut [T]) {
+        let (x, c) = self.state(z);
+        let d = earth.accelerations(self.aircraft, &x, &c);
+        let frame = earth.frame_rates(&x);
+        let v_n = mul_transpose(&euler_to_dcm(x.phi, x.theta, x.psi), &[x.u, x.v, x.w]);
+        let gamma = match self.fixed_throttle {
+            Some(_) => z[THROTTLE],
+            None => T::cst(self.spec.condition.gamma()),
+        };
+        let climb = -v_n[2] / self.spec.airspeed - gamma.sin();
+        let constraints = [
+            z[PHI],
+            z[P] - frame[0],
+            z[Q] - frame[1],
+            z[R] - frame[2],
+            climb,
+            z[RATE],
+        ];
+        out[..3].copy_from_slice(&d.velocity_dot);
+        out[3..6].copy_from_slice(&d.omega_dot);
+        if earth.longitudinal_only {
+            out[1] = z[BETA];
+            out[3] = z[CONTROLS0 + 1];
+            out[5] = z[CONTROLS0 + 2];
+        }
+        out[6..BASE].copy_from_slice(&constraints);
+        out[BASE..self.unknowns()].copy_from_slice(&d.internal_dot[..self.internal_count]);
         let n = self.unknowns();
         let end = out.len();
         out[n..].copy_from_slice(&z[n..end]);

@@ -2,6 +2,7 @@ mod atmosphere;
 mod bodies;
 mod daveml;
 mod earth;
+mod earth_trim;
 mod eom;
 mod f16;
 mod files;
