@@ -5,7 +5,7 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use sixdof::aircraft::{builtin, ControlUnit};
 use sixdof::atmosphere::Atmosphere;
-use sixdof::trim::{Condition, PullUpBy, Sideslip, TrimSpec, TurnBy};
+use sixdof::trim::{Request, Sideslip, TrimSpec};
 use sixdof::units::{parse, Kind};
 use sixdof::Aircraft;
 
@@ -222,21 +222,6 @@ pub struct ConditionArgs {
 impl ConditionArgs {
     /// The trim specification these options describe, for this aircraft.
     pub fn spec(&self, aircraft: &Aircraft) -> Result<TrimSpec> {
-        let altitude = self.altitude.unwrap_or(aircraft.reference.altitude);
-        let airspeed = match (self.speed, self.mach) {
-            (Some(v), _) if v < 0.0 => {
-                bail!("--speed must not be negative (an airspeed is a magnitude), got {v} m/s")
-            }
-            (Some(v), _) => v,
-            (None, Some(mach)) => {
-                if !(mach > 0.0 && mach.is_finite()) {
-                    bail!("--mach must be a positive number, got {mach}");
-                }
-                mach * aircraft.environment.atmosphere.at(altitude).speed_of_sound
-            }
-            (None, None) => aircraft.reference.speed,
-        };
-        let gamma = self.gamma;
         let sideslip = match self.sideslip.as_str() {
             "zero" | "0" => Sideslip::Zero,
             "ball" => Sideslip::ZeroLateralAcceleration,
@@ -246,41 +231,20 @@ impl ConditionArgs {
                     .context("--sideslip takes zero, ball or an angle")?,
             ),
         };
-        let turn_by = match (self.bank, self.turn_rate, self.load_factor) {
-            (Some(phi), _, _) => Some(TurnBy::Bank(phi)),
-            (_, Some(rate), _) => Some(TurnBy::Rate(rate)),
-            (_, _, Some(n)) if !self.pull_up => Some(TurnBy::LoadFactor(n)),
-            _ => None,
+        let request = Request {
+            altitude: self.altitude,
+            speed: self.speed,
+            mach: self.mach,
+            gamma: self.gamma,
+            bank: self.bank,
+            turn_rate: self.turn_rate,
+            load_factor: self.load_factor,
+            sideslip,
+            pull_up_rate: self.pull_up_rate,
+            pull_up: self.pull_up,
+            roll_rate: self.roll_rate,
         };
-        let condition = if let Some(by) = turn_by {
-            Condition::Turn {
-                by,
-                gamma,
-                sideslip,
-            }
-        } else if let Some(q) = self.pull_up_rate {
-            Condition::PullUp {
-                by: PullUpBy::Rate(q),
-                gamma,
-            }
-        } else if self.pull_up {
-            Condition::PullUp {
-                by: PullUpBy::LoadFactor(self.load_factor.unwrap_or(1.0)),
-                gamma,
-            }
-        } else if let Some(rate) = self.roll_rate {
-            Condition::Roll { rate, gamma }
-        } else {
-            Condition::WingsLevel { gamma }
-        };
-        if !matches!(condition, Condition::Turn { .. }) && sideslip != Sideslip::Zero {
-            bail!("--sideslip applies to turns only (give --bank, --turn-rate or --load-factor)");
-        }
-        Ok(TrimSpec {
-            altitude,
-            airspeed,
-            condition,
-        })
+        request.spec(aircraft).map_err(anyhow::Error::msg)
     }
 }
 

@@ -15,8 +15,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 
-use crate::aircraft::Aircraft;
-use crate::trim::{trim_from, Condition, TrimError, TrimPoint, TrimSpec, TurnBy};
+use crate::aircraft::{Aerodynamics, Aircraft};
+use crate::analysis::EnvelopePoint;
+use crate::trim::{trim_from, Condition, Sideslip, TrimError, TrimPoint, TrimSpec, TurnBy};
 
 /// A variable a sweep can vary.
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -239,6 +240,211 @@ pub fn with_mass(aircraft: &Aircraft, mass: f64) -> Aircraft {
     a.mass.izz *= k;
     a.mass.ixz *= k;
     a
+}
+
+/// `x` rounded to `digits` significant figures (the binary value nearest that decimal):
+/// removes the last-bit noise of arithmetic, so `0.2 + 0.1` reads `0.3`.
+pub fn significant(x: f64, digits: usize) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    format!("{x:.*e}", digits - 1).parse().unwrap_or(x)
+}
+
+/// The values of a range `start..end` of `count` points as the program grids them:
+/// `start + i (end - start) / (count - 1)`, rounded to 12 significant figures, so a
+/// grid of round numbers reads round.
+pub fn grid_values(start: f64, end: f64, count: usize) -> Vec<f64> {
+    match count {
+        0 => vec![],
+        1 => vec![start],
+        n => (0..n)
+            .map(|i| significant(start + i as f64 * (end - start) / (n - 1) as f64, 12))
+            .collect(),
+    }
+}
+
+/// The sweep of `axes` with the `fixed` values held: the aircraft with the fixed mass
+/// and CG put in, and the grid, every point a steady turn where a bank or load factor
+/// is given (else wings level), from the aircraft's reference condition.
+pub fn plan(
+    base: &Aircraft,
+    fixed: &[(Variable, f64)],
+    axes: Vec<Axis>,
+) -> Result<(Aircraft, SweepSpec), String> {
+    if base.aerodynamics == Aerodynamics::None {
+        return Err(format!(
+            "{} has no aerodynamics: a sweep trims every point, and a rigid body under gravity has no trim",
+            base.name
+        ));
+    }
+    let changes: Vec<(Variable, f64)> = fixed
+        .iter()
+        .copied()
+        .filter(|(v, _)| v.changes_aircraft())
+        .collect();
+    let aircraft = build_aircraft(base, &changes)?;
+    let turns = fixed
+        .iter()
+        .map(|(v, _)| *v)
+        .chain(axes.iter().map(|a| a.variable))
+        .any(|v| matches!(v, Variable::Bank | Variable::LoadFactor));
+    let condition = if turns {
+        Condition::Turn {
+            by: TurnBy::Bank(0.0),
+            gamma: 0.0,
+            sideslip: Sideslip::Zero,
+        }
+    } else {
+        Condition::WingsLevel { gamma: 0.0 }
+    };
+    let start = TrimSpec {
+        altitude: aircraft.reference.altitude,
+        airspeed: aircraft.reference.speed,
+        condition,
+    };
+    let spec = SweepSpec {
+        base: point_condition(&aircraft, &start, fixed),
+        axes,
+    };
+    Ok((aircraft, spec))
+}
+
+/// The per-point columns of a sweep's table, SI units and radians: the trim, then the
+/// modes of the seed's decoupled models, then the handling-quality level (worst
+/// criterion) and the largest real part of the modes' eigenvalues (1/s).
+pub const COLUMNS: [&str; 22] = [
+    "alpha",
+    "beta",
+    "theta",
+    "phi",
+    "elevator",
+    "aileron",
+    "rudder",
+    "throttle",
+    "load_factor",
+    "mach",
+    "residual",
+    "short_period_frequency",
+    "short_period_damping",
+    "phugoid_frequency",
+    "phugoid_damping",
+    "dutch_roll_frequency",
+    "dutch_roll_damping",
+    "roll_time_constant",
+    "spiral_time_to_half",
+    "spiral_time_to_double",
+    "handling_level",
+    "largest_real_part",
+];
+
+/// The values of [`COLUMNS`] at an analysed point (none where a mode is not there: a
+/// split phugoid has no frequency).
+pub fn columns(a: &EnvelopePoint) -> Vec<Option<f64>> {
+    let t = &a.trim;
+    let c = &t.controls;
+    let modes = a.decoupled_modes();
+    let mode = |name: &str| modes.iter().find(|m| m.name == name);
+    let frequency = |name: &str| mode(name).and_then(|m| m.natural_frequency);
+    let damping = |name: &str| mode(name).and_then(|m| m.damping_ratio);
+    let largest_real = modes
+        .iter()
+        .map(|m| m.eigenvalue.re)
+        .fold(None, |acc: Option<f64>, x| {
+            Some(acc.map_or(x, |a| a.max(x)))
+        });
+    vec![
+        Some(t.outputs.alpha),
+        Some(t.outputs.beta),
+        Some(t.state.theta),
+        Some(t.state.phi),
+        Some(c.elevator),
+        Some(c.aileron),
+        Some(c.rudder),
+        Some(c.throttle),
+        Some(t.outputs.load_factor),
+        Some(t.outputs.mach),
+        Some(t.residual),
+        frequency("short_period"),
+        damping("short_period"),
+        frequency("phugoid"),
+        damping("phugoid"),
+        frequency("dutch_roll"),
+        damping("dutch_roll"),
+        mode("roll").and_then(|m| m.time_constant),
+        mode("spiral").and_then(|m| m.time_to_half),
+        mode("spiral").and_then(|m| m.time_to_double),
+        a.handling
+            .as_ref()
+            .and_then(|h| h.level().number())
+            .map(f64::from),
+        largest_real,
+    ]
+}
+
+/// A point's status, `ok`, `limit`, `no_convergence` or `invalid`, and the reason in
+/// words.
+pub fn status<A>(outcome: &Result<A, TrimError>) -> (&'static str, String) {
+    match outcome {
+        Ok(_) => ("ok", String::new()),
+        Err(e @ TrimError::Limit { violations, .. }) => (
+            "limit",
+            violations
+                .first()
+                .map_or_else(|| e.to_string(), |v| v.to_string()),
+        ),
+        Err(e @ TrimError::NoConvergence { .. }) => ("no_convergence", e.to_string()),
+        Err(e @ TrimError::Condition(_)) => ("invalid", e.to_string()),
+    }
+}
+
+/// The quantity that stops a failed trim: a control, `alpha`, or empty.
+pub fn limiting<A>(outcome: &Result<A, TrimError>) -> &'static str {
+    match outcome {
+        Err(TrimError::Limit { violations, .. }) => {
+            violations.first().map_or("", |v| v.quantity.name())
+        }
+        Err(TrimError::NoConvergence {
+            diagnosis: Some(_), ..
+        }) => "alpha",
+        _ => "",
+    }
+}
+
+/// The number of lines of the grid (see the module's documentation): the units
+/// [`sweep_lines`] splits a sweep into.
+pub fn line_count(axes: &[Axis]) -> Result<usize, SweepError> {
+    Ok(Lines::new(axes)?.count)
+}
+
+/// The points of lines `lines` of the grid (numbered as [`line_count`] counts them), in
+/// row-major order, each line walked in parallel exactly as [`sweep`] walks it: the
+/// points of a sweep split into ranges of lines equal those of the whole sweep.
+pub fn sweep_lines<A, B, F>(
+    spec: &SweepSpec,
+    lines: std::ops::Range<usize>,
+    build: B,
+    analyze: F,
+) -> Result<Vec<SweepPoint<A>>, SweepError>
+where
+    A: Send,
+    B: Fn(&[(Variable, f64)]) -> Result<Aircraft, String> + Sync,
+    F: Fn(&Aircraft, &TrimPoint) -> A + Sync,
+{
+    let grid = Lines::new(&spec.axes)?;
+    if lines.end > grid.count {
+        return Err(SweepError::Grid(format!(
+            "lines {}..{} of a grid of {} lines",
+            lines.start, lines.end, grid.count
+        )));
+    }
+    let walked: Vec<Vec<SweepPoint<A>>> = lines
+        .into_par_iter()
+        .map(|line| walk_line(spec, &grid, line, &build, &analyze, &|| {}))
+        .collect();
+    let mut points: Vec<SweepPoint<A>> = walked.into_iter().flatten().collect();
+    points.sort_by(|a, b| a.index.cmp(&b.index));
+    Ok(points)
 }
 
 /// Sweeps a grid and collects every point. `build` gives the aircraft of a point from

@@ -19,9 +19,10 @@ use sixdof::analysis::{analyze_envelope_point, EnvelopePoint};
 use sixdof::atmosphere::Atmosphere;
 use sixdof::modes::handling::Level;
 use sixdof::sweep::{
-    build_aircraft, held_points, sweep_each, Axis, SweepPoint, SweepSpec, Variable,
+    build_aircraft, grid_values, held_points, plan, significant, sweep_each, Axis, SweepPoint,
+    SweepSpec, Variable, COLUMNS,
 };
-use sixdof::trim::{Condition, Sideslip, TrimError, TrimPoint, TrimSpec, TurnBy};
+use sixdof::trim::{TrimError, TrimPoint};
 use sixdof::units::{split, Kind};
 use sixdof::Aircraft;
 
@@ -111,15 +112,6 @@ impl Given {
     }
 }
 
-/// `x` rounded to `digits` significant figures (the binary value nearest that decimal):
-/// removes the last-bit noise of arithmetic, so `0.2 + 0.1` reads `0.3`.
-fn significant(x: f64, digits: usize) -> f64 {
-    if x == 0.0 || !x.is_finite() {
-        return x;
-    }
-    format!("{x:.*e}", digits - 1).parse().unwrap_or(x)
-}
-
 /// A quantity or a range `START..END:COUNT`: the values in the unit of `START`, evenly
 /// spaced, `start + i (end - start) / (count - 1)`, rounded to 12 significant figures,
 /// so a grid of round numbers reads round.
@@ -159,12 +151,7 @@ fn values(text: &str, kind: Option<Kind>, name: &str) -> Result<Given> {
     let (end, _, end_factor) = number(end).with_context(context)?;
     // The end in the start's unit.
     let end = significant(end * end_factor / factor, 12);
-    let values = match count {
-        1 => vec![start],
-        n => (0..n)
-            .map(|i| significant(start + i as f64 * (end - start) / (n - 1) as f64, 12))
-            .collect(),
-    };
+    let values = grid_values(start, end, count);
     Ok(Given {
         unit,
         factor,
@@ -183,12 +170,6 @@ type Point = SweepPoint<Analysed>;
 
 pub fn run(args: SweepArgs) -> Result<()> {
     let base = args.aircraft.load_base()?;
-    if base.aerodynamics == sixdof::aircraft::Aerodynamics::None {
-        bail!(
-            "{} has no aerodynamics: a sweep trims every point, and a rigid body under gravity has no trim",
-            base.name
-        );
-    }
     let xcg_range = args.aircraft.xcg.clone().filter(|t| t.contains(".."));
     let options = args.handling.options()?;
     let mut axes = Vec::new();
@@ -230,38 +211,7 @@ pub fn run(args: SweepArgs) -> Result<()> {
         );
     }
     // The fixed values: the base condition and aircraft.
-    let base = build_aircraft(
-        &base,
-        &fixed
-            .iter()
-            .copied()
-            .filter(|(v, _)| v.changes_aircraft())
-            .collect::<Vec<_>>(),
-    )
-    .map_err(anyhow::Error::msg)?;
-    let turns = fixed
-        .iter()
-        .map(|(v, _)| *v)
-        .chain(axes.iter().map(|a| a.variable))
-        .any(|v| matches!(v, Variable::Bank | Variable::LoadFactor));
-    let condition = if turns {
-        Condition::Turn {
-            by: TurnBy::Bank(0.0),
-            gamma: 0.0,
-            sideslip: Sideslip::Zero,
-        }
-    } else {
-        Condition::WingsLevel { gamma: 0.0 }
-    };
-    let start = TrimSpec {
-        altitude: base.reference.altitude,
-        airspeed: base.reference.speed,
-        condition,
-    };
-    let spec = SweepSpec {
-        base: sixdof::sweep::point_condition(&base, &start, &fixed),
-        axes,
-    };
+    let (base, spec) = plan(&base, &fixed, axes).map_err(anyhow::Error::msg)?;
     let total: usize = spec.axes.iter().map(|a| a.values.len()).product();
     check_memory(&spec, args.plot.is_some())?;
 
@@ -766,34 +716,14 @@ fn draw_maps(aircraft: &Aircraft, axes: &[Axis], cells: &[Cell], dir: &Path) -> 
     Ok(())
 }
 
-/// `ok`, `limit`, `no_convergence` or `invalid`, and the reason; `failed` for any other
-/// reason the library gives.
+/// `ok`, `limit`, `no_convergence` or `invalid`, and the reason.
 fn status(outcome: &Result<Analysed, TrimError>) -> (&'static str, String) {
-    match outcome {
-        Ok(_) => ("ok", String::new()),
-        Err(e @ TrimError::Limit { violations, .. }) => (
-            "limit",
-            violations
-                .first()
-                .map_or_else(|| e.to_string(), |v| v.to_string()),
-        ),
-        Err(e @ TrimError::NoConvergence { .. }) => ("no_convergence", e.to_string()),
-        Err(e @ TrimError::Condition(_)) => ("invalid", e.to_string()),
-        Err(e) => ("failed", e.to_string()),
-    }
+    sixdof::sweep::status(outcome)
 }
 
 /// The quantity that stops a failed trim: a control, `alpha`, or empty.
 fn limiting(outcome: &Result<Analysed, TrimError>) -> &'static str {
-    match outcome {
-        Err(TrimError::Limit { violations, .. }) => {
-            violations.first().map_or("", |v| v.quantity.name())
-        }
-        Err(TrimError::NoConvergence {
-            diagnosis: Some(_), ..
-        }) => "alpha",
-        _ => "",
-    }
+    sixdof::sweep::limiting(outcome)
 }
 
 /// The values of [`COLUMNS`] at a point: none where its trim failed.
@@ -854,77 +784,10 @@ fn summary(
     s
 }
 
-/// The per-point columns of the output, SI units and radians: the trim, then the modes
-/// of the seed's decoupled models, then the handling-quality level (worst criterion).
-const COLUMNS: [&str; 22] = [
-    "alpha",
-    "beta",
-    "theta",
-    "phi",
-    "elevator",
-    "aileron",
-    "rudder",
-    "throttle",
-    "load_factor",
-    "mach",
-    "residual",
-    "short_period_frequency",
-    "short_period_damping",
-    "phugoid_frequency",
-    "phugoid_damping",
-    "dutch_roll_frequency",
-    "dutch_roll_damping",
-    "roll_time_constant",
-    "spiral_time_to_half",
-    "spiral_time_to_double",
-    "handling_level",
-    "largest_real_part",
-];
-
-/// The values of [`COLUMNS`] at an analysed point (none where a mode is not there: a
-/// split phugoid has no frequency) and its handling level.
+/// The values of [`COLUMNS`] at an analysed point and its handling level.
 fn analysed(a: &EnvelopePoint) -> Analysed {
-    let t = &a.trim;
-    let c = &t.controls;
-    let modes = a.decoupled_modes();
-    let mode = |name: &str| modes.iter().find(|m| m.name == name);
-    let frequency = |name: &str| mode(name).and_then(|m| m.natural_frequency);
-    let damping = |name: &str| mode(name).and_then(|m| m.damping_ratio);
-    let largest_real = modes
-        .iter()
-        .map(|m| m.eigenvalue.re)
-        .fold(None, |acc: Option<f64>, x| {
-            Some(acc.map_or(x, |a| a.max(x)))
-        });
-    let columns = vec![
-        Some(t.outputs.alpha),
-        Some(t.outputs.beta),
-        Some(t.state.theta),
-        Some(t.state.phi),
-        Some(c.elevator),
-        Some(c.aileron),
-        Some(c.rudder),
-        Some(c.throttle),
-        Some(t.outputs.load_factor),
-        Some(t.outputs.mach),
-        Some(t.residual),
-        frequency("short_period"),
-        damping("short_period"),
-        frequency("phugoid"),
-        damping("phugoid"),
-        frequency("dutch_roll"),
-        damping("dutch_roll"),
-        mode("roll").and_then(|m| m.time_constant),
-        mode("spiral").and_then(|m| m.time_to_half),
-        mode("spiral").and_then(|m| m.time_to_double),
-        a.handling
-            .as_ref()
-            .and_then(|h| h.level().number())
-            .map(f64::from),
-        largest_real,
-    ];
     Analysed {
-        columns,
+        columns: sixdof::sweep::columns(a),
         level: a.handling.as_ref().map(|h| h.level()),
     }
 }

@@ -60,18 +60,28 @@ pub fn load(path: &Path) -> Result<Aircraft, FileError> {
 
 /// Parses and validates the text of an aircraft file; `file` names it in errors.
 pub fn parse(text: &str, file: &str) -> Result<Aircraft, FileError> {
+    let dir = Path::new(file)
+        .parent()
+        .unwrap_or(Path::new("."))
+        .to_path_buf();
+    let resolve = |name: &str| {
+        let path = dir.join(name);
+        crate::io::read_capped(&path)
+            .map(|text| (text, path.display().to_string()))
+            .map_err(|e| format!("cannot read {}: {e}", path.display()))
+    };
+    parse_with(text, file, &resolve)
+}
+
+/// [`parse`], the DAVE-ML files a vehicle names read by `resolve` (text and the name to
+/// show) instead of from the file's directory: a vehicle whose files travel with it.
+pub fn parse_with(
+    text: &str,
+    file: &str,
+    resolve: &super::daveml::Resolver,
+) -> Result<Aircraft, FileError> {
     if is_daveml_vehicle(text) {
-        let dir = Path::new(file)
-            .parent()
-            .unwrap_or(Path::new("."))
-            .to_path_buf();
-        let resolve = |name: &str| {
-            let path = dir.join(name);
-            crate::io::read_capped(&path)
-                .map(|text| (text, path.display().to_string()))
-                .map_err(|e| format!("cannot read {}: {e}", path.display()))
-        };
-        return super::daveml::parse(text, file, &resolve);
+        return super::daveml::parse(text, file, resolve);
     }
     let raw: RawAircraft = toml::from_str(text).map_err(|e| {
         let span = e.span().unwrap_or(0..0);

@@ -129,6 +129,112 @@ pub struct TrimSpec {
     pub condition: Condition,
 }
 
+/// A flight condition as a caller gives it (the program's options, the Python keywords):
+/// each quantity optional, SI and radians. [`Request::spec`] makes it a [`TrimSpec`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Request {
+    /// Altitude, m (default: the aircraft's reference condition).
+    pub altitude: Option<f64>,
+    /// True airspeed, m/s (default: the reference condition).
+    pub speed: Option<f64>,
+    /// Mach number, instead of the speed.
+    pub mach: Option<f64>,
+    /// Flight-path angle, rad, positive climbing.
+    pub gamma: f64,
+    /// A steady turn at this roll angle (Euler phi), rad.
+    pub bank: Option<f64>,
+    /// A steady turn at this turn rate, rad/s.
+    pub turn_rate: Option<f64>,
+    /// A steady turn (or, with `pull_up`, a pull-up) at this normal load factor.
+    pub load_factor: Option<f64>,
+    /// The sideslip rule of a turn.
+    pub sideslip: Sideslip,
+    /// A steady pull-up at this pitch rate, rad/s.
+    pub pull_up_rate: Option<f64>,
+    /// With `load_factor`: a pull-up, not a turn.
+    pub pull_up: bool,
+    /// A steady roll at this roll rate, rad/s.
+    pub roll_rate: Option<f64>,
+}
+
+impl Request {
+    /// The trim specification for this aircraft, or why the request is not one
+    /// condition.
+    pub fn spec(&self, aircraft: &Aircraft) -> Result<TrimSpec, String> {
+        let given = |x: &Option<f64>| usize::from(x.is_some());
+        let turns = given(&self.bank)
+            + given(&self.turn_rate)
+            + usize::from(self.load_factor.is_some() && !self.pull_up);
+        if self.speed.is_some() && self.mach.is_some() {
+            return Err("give the speed or the Mach number, not both".into());
+        }
+        if turns > 1 {
+            return Err("a turn is given by one of bank, turn rate or load factor".into());
+        }
+        if self.pull_up && self.load_factor.is_none() {
+            return Err("a pull-up by load factor needs the load factor".into());
+        }
+        let pull_ups = given(&self.pull_up_rate) + usize::from(self.pull_up);
+        if turns + pull_ups + given(&self.roll_rate) > 1 {
+            return Err("give one steady condition: a turn, a pull-up or a roll".into());
+        }
+        let altitude = self.altitude.unwrap_or(aircraft.reference.altitude);
+        let airspeed = match (self.speed, self.mach) {
+            (Some(v), _) if v < 0.0 => {
+                return Err(format!(
+                    "speed must not be negative (an airspeed is a magnitude), got {v} m/s"
+                ))
+            }
+            (Some(v), _) => v,
+            (None, Some(mach)) => {
+                if !(mach > 0.0 && mach.is_finite()) {
+                    return Err(format!("mach must be a positive number, got {mach}"));
+                }
+                mach * aircraft.environment.atmosphere.at(altitude).speed_of_sound
+            }
+            (None, None) => aircraft.reference.speed,
+        };
+        let gamma = self.gamma;
+        let turn_by = match (self.bank, self.turn_rate, self.load_factor) {
+            (Some(phi), _, _) => Some(TurnBy::Bank(phi)),
+            (_, Some(rate), _) => Some(TurnBy::Rate(rate)),
+            (_, _, Some(n)) if !self.pull_up => Some(TurnBy::LoadFactor(n)),
+            _ => None,
+        };
+        let condition = if let Some(by) = turn_by {
+            Condition::Turn {
+                by,
+                gamma,
+                sideslip: self.sideslip,
+            }
+        } else if let Some(q) = self.pull_up_rate {
+            Condition::PullUp {
+                by: PullUpBy::Rate(q),
+                gamma,
+            }
+        } else if let Some(n) = self.load_factor.filter(|_| self.pull_up) {
+            Condition::PullUp {
+                by: PullUpBy::LoadFactor(n),
+                gamma,
+            }
+        } else if let Some(rate) = self.roll_rate {
+            Condition::Roll { rate, gamma }
+        } else {
+            Condition::WingsLevel { gamma }
+        };
+        if !matches!(condition, Condition::Turn { .. }) && self.sideslip != Sideslip::Zero {
+            return Err(
+                "sideslip applies to turns only (give a bank, turn rate or load factor)".into(),
+            );
+        }
+        Ok(TrimSpec {
+            altitude,
+            airspeed,
+            condition,
+        })
+    }
+}
+
 pub(super) fn check_spec(
     aircraft: &Aircraft,
     spec: &TrimSpec,

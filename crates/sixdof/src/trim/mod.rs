@@ -26,7 +26,7 @@ pub mod limits;
 mod problem;
 mod solver;
 
-pub use condition::{Condition, PullUpBy, Sideslip, TrimSpec, TurnBy, MIN_TRIM_AIRSPEED};
+pub use condition::{Condition, PullUpBy, Request, Sideslip, TrimSpec, TurnBy, MIN_TRIM_AIRSPEED};
 pub use limits::{LimitedQuantity, Side, Violation};
 
 use condition::check_spec;
