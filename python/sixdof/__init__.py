@@ -21,7 +21,7 @@ from ._sixdof import (
     TrimError,
     TrimPoint,
 )
-from ._results import Handling, History, Linearization, LinearModel, Mode
+from ._results import Handling, History, Linearization, LinearModel, Mode, Modes, Report
 from ._sweep import sweep
 
 __all__ = [
@@ -31,6 +31,8 @@ __all__ = [
     "Linearization",
     "LinearModel",
     "Mode",
+    "Modes",
+    "Report",
     "Handling",
     "History",
     "sweep",

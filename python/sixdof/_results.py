@@ -218,3 +218,55 @@ class History:
         k = len(self) - 1
         rows = [[n, self.columns[n][0], self.columns[n][k]] for n in names]
         return _table(["quantity", "first", "last"], rows, repr(self))
+
+
+class Modes(list):
+    """A list of :class:`Mode` that shows as one table."""
+
+    def __reduce__(self):
+        return (Modes, (list(self),))
+
+    def _repr_html_(self):
+        return modes_html(self)
+
+
+def trim_html(tp):
+    """A trim point as a table: the condition, the air data, the attitude, the
+    controls (angles in rad, with degrees beside them)."""
+    import math
+
+    rows = [["altitude", tp.altitude, "m", ""], ["airspeed", tp.airspeed, "m/s", ""],
+            ["mach", tp.mach, "", ""],
+            ["alpha", tp.alpha, "rad", f"{math.degrees(tp.alpha):.3f} deg"],
+            ["beta", tp.beta, "rad", f"{math.degrees(tp.beta):.3f} deg"],
+            ["theta", tp.state["theta"], "rad", f"{math.degrees(tp.state['theta']):.3f} deg"],
+            ["phi", tp.state["phi"], "rad", f"{math.degrees(tp.state['phi']):.3f} deg"],
+            ["flight-path angle", tp.flight_path_angle, "rad",
+             f"{math.degrees(tp.flight_path_angle):.3f} deg"],
+            ["load factor", tp.load_factor, "", ""]]
+    units = dict(tp.aircraft.control_units)
+    for name, value in tp.controls.items():
+        deg = f"{math.degrees(value):.3f} deg" if units.get(name) == "rad" else ""
+        rows.append([name, value, units.get(name, ""), deg])
+    rows.append(["residual", tp.residual, "", ""])
+    notes = "".join(f"<p>{html.escape(n)}</p>" for n in tp.notes)
+    return _table(["quantity", "value", "unit", ""], rows,
+                  f"{tp.aircraft.name}: {tp.condition['kind'].replace('_', ' ')} trim") + notes
+
+
+class Report:
+    """The analysis report at a trim point: ``trim``, ``linearization``, ``modes`` and
+    ``handling``, as the program's ``analyze`` command gives them."""
+
+    def __init__(self, trim, linearization, modes, handling):
+        self.trim = trim
+        self.linearization = linearization
+        self.modes = modes
+        self.handling = handling
+
+    def __repr__(self):
+        return f"<sixdof.Report at {self.trim!r}: {len(self.modes)} modes, level {self.handling.level}>"
+
+    def _repr_html_(self):
+        return (trim_html(self.trim) + self.linearization._repr_html_()
+                + modes_html(self.modes) + self.handling._repr_html_())

@@ -22,15 +22,19 @@ VARIABLES = {
 
 def grid(quantities):
     """The axes ``[(name, start, end, count)]`` and held values ``[(name, value)]`` of
-    a sweep's keywords: a range is ``(start, end, count)``, a held value a number."""
+    a sweep's keywords, in the program's order: a range is ``(start, end, count)``, a
+    held value a number."""
     axes, fixed = [], []
-    for name, given in quantities.items():
-        if given is None:
-            continue
+    for name in quantities:
         if name not in VARIABLES:
             raise _sixdof.InputError(
                 f"'{name}' is not a sweep variable ({', '.join(VARIABLES)})"
             )
+    # The program's order of the quantities, whatever the keywords' order.
+    for name in VARIABLES:
+        given = quantities.get(name)
+        if given is None:
+            continue
         if isinstance(given, numbers.Real):
             fixed.append((name, float(given)))
             continue

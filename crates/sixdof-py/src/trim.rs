@@ -67,16 +67,11 @@ pub fn check_finite(asked: &Asked) -> PyResult<()> {
 pub fn solve(py: Python<'_>, aircraft: &PyAircraft, asked: Asked) -> PyResult<PyTrimPoint> {
     check_finite(&asked)?;
     let a = aircraft.aircraft.clone();
+    let spec = asked.request.spec(&a).map_err(input)?;
     let point = py
-        .detach(move || {
-            let spec = asked
-                .request
-                .spec(&a)
-                .map_err(sixdof::trim::TrimError::Condition)?;
-            match asked.throttle {
-                Some(t) => sixdof::trim::trim_at_throttle(&a, &spec, t, None),
-                None => sixdof::trim::trim(&a, &spec),
-            }
+        .detach(move || match asked.throttle {
+            Some(t) => sixdof::trim::trim_at_throttle(&a, &spec, t, None),
+            None => sixdof::trim::trim(&a, &spec),
         })
         .map_err(|e| e.to_py())?;
     Ok(PyTrimPoint {
@@ -329,7 +324,7 @@ impl PyTrimPoint {
     /// one model (`longitudinal`, `longitudinal_alpha`, `lateral`, `lateral_beta`,
     /// `full`).
     #[pyo3(signature = (model=None))]
-    fn modes<'py>(&self, py: Python<'py>, model: Option<&str>) -> PyResult<Bound<'py, PyList>> {
+    fn modes<'py>(&self, py: Python<'py>, model: Option<&str>) -> PyResult<Bound<'py, PyAny>> {
         let aircraft = self.aircraft.aircraft.clone();
         let point = self.point.clone();
         let analysis =
@@ -355,12 +350,39 @@ impl PyTrimPoint {
                 }
             },
         };
-        let class = py.import("sixdof._results")?.getattr("Mode")?;
+        let results = py.import("sixdof._results")?;
+        let class = results.getattr("Mode")?;
         let list = PyList::empty(py);
         for m in &modes {
             list.append(class.call((), Some(&convert::mode(py, m)?))?)?;
         }
-        Ok(list)
+        results.getattr("Modes")?.call1((list,))
+    }
+
+    /// The whole report at this trim: the trim, the linearization, the modes and the
+    /// handling qualities (see `handling` for the keywords).
+    #[pyo3(signature = (aircraft_class=None, category="B"))]
+    fn analyze<'py>(
+        slf: &Bound<'py, Self>,
+        aircraft_class: Option<&str>,
+        category: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = slf.py();
+        let this = slf.get();
+        let report = py.import("sixdof._results")?.getattr("Report")?;
+        report.call1((
+            slf,
+            Self::linearize(slf, "stability")?,
+            this.modes(py, None)?,
+            this.handling(py, aircraft_class, category)?,
+        ))
+    }
+
+    fn _repr_html_<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
+        let py = slf.py();
+        py.import("sixdof._results")?
+            .getattr("trim_html")?
+            .call1((slf,))
     }
 
     /// The MIL-F-8785C handling qualities of the decoupled modes: each criterion's
