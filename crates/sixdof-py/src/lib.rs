@@ -22,6 +22,7 @@ fn sixdof_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<trim::PyTrimPoint>()?;
     m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_size, m)?)?;
+    m.add_function(wrap_pyfunction!(trim::rust_trim_seconds, m)?)?;
     m.add("SixdofError", py.get_type::<errors::SixdofError>())?;
     m.add("FileError", py.get_type::<errors::FileError>())?;
     m.add("InputError", py.get_type::<errors::InputError>())?;

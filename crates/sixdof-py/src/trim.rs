@@ -494,3 +494,37 @@ pub fn asked(
         throttle,
     })
 }
+
+/// Seconds one trim of `aircraft` at `altitude` (m) and `speed` (m/s) takes in Rust, the
+/// median of `repeat` calls, with the spec made once as `Aircraft.trim` makes it: what
+/// the Python call's overhead is measured against (`bench/python_overhead.py`).
+#[pyfunction]
+pub fn rust_trim_seconds(
+    py: Python<'_>,
+    aircraft: &PyAircraft,
+    altitude: f64,
+    speed: f64,
+    repeat: usize,
+) -> PyResult<f64> {
+    let a = aircraft.aircraft.clone();
+    let request = Request {
+        altitude: Some(altitude),
+        speed: Some(speed),
+        ..Request::default()
+    };
+    let spec = request.spec(&a).map_err(input)?;
+    py.detach(move || {
+        let mut times: Vec<f64> = (0..repeat.max(1))
+            .map(|_| {
+                let start = std::time::Instant::now();
+                let point = sixdof::trim::trim(&a, &spec);
+                let t = start.elapsed().as_secs_f64();
+                std::hint::black_box(point)
+                    .map(|_| t)
+                    .map_err(|e| e.to_py())
+            })
+            .collect::<PyResult<_>>()?;
+        times.sort_by(f64::total_cmp);
+        Ok(times[times.len() / 2])
+    })
+}
