@@ -108,3 +108,14 @@ def test_bad_sweeps(navion):
         sixdof.sweep(navion, speed=(40.0, 80.0, 1_000_000))
     with pytest.raises(sixdof.InputError, match="not both"):
         sixdof.sweep(navion, speed=(40.0, 80.0, 3), mach=0.2)
+    with pytest.raises(sixdof.InputError, match="would hold about .* sweep fewer points"):
+        sixdof.sweep(navion, altitude=(0.0, 1e4, 100_000), speed=(40.0, 80.0, 100_000))
+
+
+
+def test_a_body_without_aerodynamics_has_no_sweep(root, program):
+    sphere = str(root / "aircraft/examples/sphere.toml")
+    with pytest.raises(sixdof.InputError) as e:
+        sixdof.sweep(sixdof.Aircraft.load(sphere), speed=(40.0, 80.0, 3))
+    assert str(e.value) == program_error(program, "sweep", "--aircraft", sphere,
+                                         "--speed", "40..80:3")

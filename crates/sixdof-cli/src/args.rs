@@ -244,7 +244,10 @@ impl ConditionArgs {
             pull_up: self.pull_up,
             roll_rate: self.roll_rate,
         };
-        request.spec(aircraft).map_err(anyhow::Error::msg)
+        request.spec(aircraft).map_err(|e| match e.quantity {
+            Some(q) => anyhow::anyhow!("--{}: {}", q.replace('_', "-"), e.message),
+            None => anyhow::Error::msg(e.message),
+        })
     }
 }
 

@@ -43,6 +43,7 @@ fn grid(
     axes: &[(String, f64, f64, usize)],
     fixed: &[(String, f64)],
 ) -> PyResult<(sixdof::Aircraft, SweepSpec)> {
+    sixdof::sweep::trimmable(&aircraft.aircraft).map_err(input)?;
     let mut grid_axes = Vec::new();
     for (name, start, end, count) in axes {
         let v = variable(name)?;
@@ -97,8 +98,43 @@ fn grid(
             "give the bank or the load factor of the turns, not both",
         ));
     }
-    sixdof::sweep::held_points(&grid_axes).map_err(|e| e.to_py())?;
+    check_memory(&grid_axes)?;
     plan(&aircraft.aircraft, &held, grid_axes).map_err(input)
+}
+
+/// Refuses a sweep whose table (and the chunk of points held while it is computed)
+/// would not fit in the memory available.
+fn check_memory(axes: &[Axis]) -> PyResult<()> {
+    let total: f64 = axes.iter().map(|a| a.values.len() as f64).product();
+    let held = sixdof::sweep::held_points(axes).map_err(|e| e.to_py())? as f64;
+    // A row: the index, the axes' values and the columns (8 bytes each), the status
+    // and limiting, and the reason's text; a held point keeps its trim besides.
+    let row = 8.0 * (1 + axes.len() + COLUMNS.len()) as f64 + 16.0 + 24.0 + 120.0;
+    let point = std::mem::size_of::<sixdof::trim::TrimPoint>() as f64 + 512.0;
+    let bytes = total * row + held * point;
+    let available = available_memory();
+    if bytes > available {
+        return Err(input(format!(
+            "this sweep of {total} points would hold about {:.1} GB in memory, and {:.1} GB \
+             is available: sweep fewer points",
+            bytes / 1e9,
+            available / 1e9
+        )));
+    }
+    Ok(())
+}
+
+/// The memory available, bytes: `MemAvailable` of `/proc/meminfo` where there is one,
+/// else 4 GiB.
+fn available_memory() -> f64 {
+    std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|text| {
+            text.lines()
+                .find_map(|l| l.strip_prefix("MemAvailable:"))
+                .and_then(|l| l.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
+        })
+        .map_or(4.0 * 1024f64.powi(3), |kb| kb * 1024.0)
 }
 
 /// The table of a sweep, a column at a time.

@@ -67,7 +67,7 @@ pub fn check_finite(asked: &Asked) -> PyResult<()> {
 pub fn solve(py: Python<'_>, aircraft: &PyAircraft, asked: Asked) -> PyResult<PyTrimPoint> {
     check_finite(&asked)?;
     let a = aircraft.aircraft.clone();
-    let spec = asked.request.spec(&a).map_err(input)?;
+    let spec = asked.request.spec(&a).map_err(|e| input(e.message))?;
     let point = py
         .detach(move || match asked.throttle {
             Some(t) => sixdof::trim::trim_at_throttle(&a, &spec, t, None),
@@ -512,7 +512,7 @@ pub fn rust_trim_seconds(
         speed: Some(speed),
         ..Request::default()
     };
-    let spec = request.spec(&a).map_err(input)?;
+    let spec = request.spec(&a).map_err(|e| input(e.message))?;
     py.detach(move || {
         let mut times: Vec<f64> = (0..repeat.max(1))
             .map(|_| {

@@ -264,6 +264,17 @@ pub fn grid_values(start: f64, end: f64, count: usize) -> Vec<f64> {
     }
 }
 
+/// Refuses an aircraft without aerodynamics: a sweep trims every point.
+pub fn trimmable(aircraft: &Aircraft) -> Result<(), String> {
+    if aircraft.aerodynamics == Aerodynamics::None {
+        return Err(format!(
+            "{} has no aerodynamics: a sweep trims every point, and a rigid body under gravity has no trim",
+            aircraft.name
+        ));
+    }
+    Ok(())
+}
+
 /// The sweep of `axes` with the `fixed` values held: the aircraft with the fixed mass
 /// and CG put in, and the grid, every point a steady turn where a bank or load factor
 /// is given (else wings level), from the aircraft's reference condition.
@@ -272,12 +283,7 @@ pub fn plan(
     fixed: &[(Variable, f64)],
     axes: Vec<Axis>,
 ) -> Result<(Aircraft, SweepSpec), String> {
-    if base.aerodynamics == Aerodynamics::None {
-        return Err(format!(
-            "{} has no aerodynamics: a sweep trims every point, and a rigid body under gravity has no trim",
-            base.name
-        ));
-    }
+    trimmable(base)?;
     let changes: Vec<(Variable, f64)> = fixed
         .iter()
         .copied()

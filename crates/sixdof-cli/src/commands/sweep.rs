@@ -170,6 +170,7 @@ type Point = SweepPoint<Analysed>;
 
 pub fn run(args: SweepArgs) -> Result<()> {
     let base = args.aircraft.load_base()?;
+    sixdof::sweep::trimmable(&base).map_err(anyhow::Error::msg)?;
     let xcg_range = args.aircraft.xcg.clone().filter(|t| t.contains(".."));
     let options = args.handling.options()?;
     let mut axes = Vec::new();

@@ -157,10 +157,43 @@ pub struct Request {
     pub roll_rate: Option<f64>,
 }
 
+/// Why a [`Request`] is not one flight condition: the message, and the quantity it is
+/// about where it is about one (`speed`, `mach`, `sideslip`).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{message}")]
+pub struct RequestError {
+    /// The quantity at fault, as the request names it.
+    pub quantity: Option<&'static str>,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl From<String> for RequestError {
+    fn from(message: String) -> Self {
+        Self {
+            quantity: None,
+            message,
+        }
+    }
+}
+
+impl From<&str> for RequestError {
+    fn from(message: &str) -> Self {
+        message.to_string().into()
+    }
+}
+
+fn about(quantity: &'static str, message: String) -> RequestError {
+    RequestError {
+        quantity: Some(quantity),
+        message,
+    }
+}
+
 impl Request {
     /// The trim specification for this aircraft, or why the request is not one
     /// condition.
-    pub fn spec(&self, aircraft: &Aircraft) -> Result<TrimSpec, String> {
+    pub fn spec(&self, aircraft: &Aircraft) -> Result<TrimSpec, RequestError> {
         let given = |x: &Option<f64>| usize::from(x.is_some());
         let turns = given(&self.bank)
             + given(&self.turn_rate)
@@ -181,14 +214,18 @@ impl Request {
         let altitude = self.altitude.unwrap_or(aircraft.reference.altitude);
         let airspeed = match (self.speed, self.mach) {
             (Some(v), _) if v < 0.0 => {
-                return Err(format!(
-                    "speed must not be negative (an airspeed is a magnitude), got {v} m/s"
+                return Err(about(
+                    "speed",
+                    format!("speed must not be negative (an airspeed is a magnitude), got {v} m/s"),
                 ))
             }
             (Some(v), _) => v,
             (None, Some(mach)) => {
                 if !(mach > 0.0 && mach.is_finite()) {
-                    return Err(format!("mach must be a positive number, got {mach}"));
+                    return Err(about(
+                        "mach",
+                        format!("mach must be a positive number, got {mach}"),
+                    ));
                 }
                 mach * aircraft.environment.atmosphere.at(altitude).speed_of_sound
             }
@@ -223,9 +260,10 @@ impl Request {
             Condition::WingsLevel { gamma }
         };
         if !matches!(condition, Condition::Turn { .. }) && self.sideslip != Sideslip::Zero {
-            return Err(
+            return Err(about(
+                "sideslip",
                 "sideslip applies to turns only (give a bank, turn rate or load factor)".into(),
-            );
+            ));
         }
         Ok(TrimSpec {
             altitude,

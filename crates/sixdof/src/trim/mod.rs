@@ -26,7 +26,9 @@ pub mod limits;
 mod problem;
 mod solver;
 
-pub use condition::{Condition, PullUpBy, Request, Sideslip, TrimSpec, TurnBy, MIN_TRIM_AIRSPEED};
+pub use condition::{
+    Condition, PullUpBy, Request, RequestError, Sideslip, TrimSpec, TurnBy, MIN_TRIM_AIRSPEED,
+};
 pub use limits::{LimitedQuantity, Side, Violation};
 
 use condition::check_spec;
