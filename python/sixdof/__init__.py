@@ -22,6 +22,7 @@ from ._sixdof import (
     TrimPoint,
 )
 from ._results import Handling, History, Linearization, LinearModel, Mode, Modes, Report
+from ._montecarlo import montecarlo
 from ._sweep import sweep
 
 __all__ = [
@@ -36,6 +37,7 @@ __all__ = [
     "Handling",
     "History",
     "sweep",
+    "montecarlo",
     "SixdofError",
     "FileError",
     "InputError",

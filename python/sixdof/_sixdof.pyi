@@ -77,3 +77,11 @@ def sweep(aircraft: Aircraft, axes: Sequence[tuple[str, float, float, int]],
 def sweep_size(aircraft: Aircraft, axes: Sequence[tuple[str, float, float, int]],
                fixed: Sequence[tuple[str, float]]) -> tuple[int, int]: ...
 def rust_trim_seconds(aircraft: Aircraft, altitude: float, speed: float, repeat: int) -> float: ...
+def montecarlo(aircraft: Aircraft, runs: int, seed: int, disperse: Sequence[str],
+               altitude: Optional[float] = None, speed: Optional[float] = None,
+               mach: Optional[float] = None, gamma: float = 0.0,
+               aircraft_class: Optional[str] = None, category: str = "B",
+               duration: Optional[float] = None, dt: float = 0.01, inputs: Sequence[str] = (),
+               turbulence: Union[None, Literal["light", "moderate", "severe"], float] = None,
+               turbulence_model: Literal["dryden", "von-karman"] = "dryden",
+               range: Optional[tuple[int, int]] = None) -> dict[str, Any]: ...

@@ -9,6 +9,7 @@ mod modes_report;
 mod output;
 mod plot;
 mod report;
+mod scenario;
 
 use std::io::Write;
 
@@ -47,6 +48,9 @@ enum Command {
     Tf(commands::tf::TfArgs),
     /// Trim and analyse every point of a grid over the flight envelope, in parallel.
     Sweep(commands::sweep::SweepArgs),
+    /// A Monte Carlo study: mass, CG, inertias, coefficients and the start dispersed; each
+    /// run trimmed, analysed and, with --simulate, flown.
+    Montecarlo(commands::montecarlo::MontecarloArgs),
 }
 
 /// Writes to stdout; a closed pipe (`sixdof ... | head`) ends the output quietly.
@@ -64,7 +68,14 @@ pub fn emit_json(value: &serde_json::Value) -> anyhow::Result<()> {
 }
 
 fn main() -> std::process::ExitCode {
-    let cli = Cli::parse();
+    let argv = match scenario::expand(std::env::args_os().collect()) {
+        Ok(argv) => argv,
+        Err(error) => {
+            eprintln!("error: {}", error_text(&error));
+            return std::process::ExitCode::FAILURE;
+        }
+    };
+    let cli = Cli::parse_from(argv);
     let result = match cli.command {
         Command::Aircraft(c) => commands::aircraft::run(c),
         Command::Simulate(a) => commands::simulate::run(a),
@@ -75,6 +86,7 @@ fn main() -> std::process::ExitCode {
         Command::Response(a) => commands::response::run(a),
         Command::Tf(a) => commands::tf::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
+        Command::Montecarlo(a) => commands::montecarlo::run(a),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

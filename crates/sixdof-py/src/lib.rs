@@ -6,6 +6,7 @@
 mod aircraft;
 mod convert;
 mod errors;
+mod montecarlo;
 mod simulate;
 mod sweep;
 mod trim;
@@ -21,6 +22,7 @@ fn sixdof_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<aircraft::PyAircraft>()?;
     m.add_class::<trim::PyTrimPoint>()?;
     m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(montecarlo::montecarlo, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_size, m)?)?;
     m.add_function(wrap_pyfunction!(trim::rust_trim_seconds, m)?)?;
     m.add("SixdofError", py.get_type::<errors::SixdofError>())?;

@@ -160,9 +160,9 @@ fn values(text: &str, kind: Option<Kind>, name: &str) -> Result<Given> {
 }
 
 /// What is kept of an analysed point: the [`COLUMNS`] and the handling level.
-struct Analysed {
-    columns: Vec<Option<f64>>,
-    level: Option<Level>,
+pub(crate) struct Analysed {
+    pub(crate) columns: Vec<Option<f64>>,
+    pub(crate) level: Option<Level>,
 }
 
 /// A point as the sweep hands it on.

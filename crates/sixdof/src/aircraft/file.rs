@@ -761,6 +761,7 @@ impl RawAircraft {
             environment,
             reference,
             class,
+            adjustment: Default::default(),
         })
     }
 
@@ -802,6 +803,7 @@ impl RawAircraft {
             environment: Environment::default(),
             reference,
             class,
+            adjustment: Default::default(),
         })
     }
 }
