@@ -109,7 +109,7 @@ fn malformed_studies_are_refused_naming_the_option() {
         ),
         (
             vec!["--disperse", "mass:normal"],
-            "--disperse takes QUANTITY:normal|uniform:SIZE",
+            "--disperse a dispersion is QUANTITY:normal|uniform:SIZE",
         ),
         (
             vec!["--disperse", "span:normal:1"],

@@ -242,6 +242,56 @@ pub struct Dispersion {
     pub spread: Spread,
 }
 
+impl Dispersion {
+    /// A dispersion as the program and the Python package take it,
+    /// `QUANTITY:normal|uniform:SIZE`: SIZE a percentage (`5%`) or a value in the
+    /// quantity's unit (`50kg`, `0.05m`, `1deg/s`; a bare number SI, or degrees for an
+    /// angle, [`crate::units::parse`]).
+    pub fn parse(text: &str, aircraft: &Aircraft) -> Result<Self, String> {
+        use crate::units::{parse, Kind};
+        let fields: Vec<&str> = text.split(':').collect();
+        let [name, distribution, size] = fields.as_slice() else {
+            return Err(format!(
+                "a dispersion is QUANTITY:normal|uniform:SIZE, e.g. mass:normal:5%; got '{text}'"
+            ));
+        };
+        let quantity = Quantity::parse(name, aircraft).map_err(|e| format!("{text}: {e}"))?;
+        let distribution = match *distribution {
+            "normal" => Distribution::Normal,
+            "uniform" => Distribution::Uniform,
+            other => return Err(format!("{text}: '{other}' is not normal or uniform")),
+        };
+        let number = |s: &str| match s.trim().parse::<f64>() {
+            Ok(x) if x.is_finite() => Ok(x),
+            _ => Err(format!("{text}: '{s}' is not a finite number")),
+        };
+        let spread = match size.strip_suffix('%') {
+            Some(p) => Spread::Percent(number(p)?),
+            None => {
+                let kind = match &quantity {
+                    Quantity::Mass => Some(Kind::Mass),
+                    Quantity::Cg(_) => Some(Kind::Length),
+                    Quantity::Initial(Initial::Speed) => Some(Kind::Speed),
+                    Quantity::Initial(Initial::P | Initial::Q | Initial::R) => {
+                        Some(Kind::AngularRate)
+                    }
+                    Quantity::Initial(_) => Some(Kind::Angle),
+                    _ => None,
+                };
+                Spread::Absolute(match kind {
+                    Some(kind) => parse(size, kind).map_err(|e| format!("{text}: {e}"))?,
+                    None => number(size)?,
+                })
+            }
+        };
+        Ok(Self {
+            quantity,
+            distribution,
+            spread,
+        })
+    }
+}
+
 /// Where the runs are simulated: for how long, with which inputs, in which world.
 #[derive(Debug, Clone)]
 pub struct Flight {
@@ -629,4 +679,79 @@ impl Statistics {
             max: v[n - 1],
         })
     }
+}
+
+/// The columns of a simulated run's flight ([`FlightSummary`]), SI and radians.
+pub const FLIGHT_COLUMNS: [&str; 9] = [
+    "flight_time",
+    "alpha_max",
+    "alpha_min",
+    "beta_max",
+    "load_factor_max",
+    "load_factor_min",
+    "phi_max",
+    "altitude_min",
+    "airspeed_final",
+];
+
+/// The number columns of a study's table, after the run's index and turbulence seed:
+/// the dispersed quantities, the sweep's [`crate::sweep::COLUMNS`] and, where the runs
+/// are simulated, [`FLIGHT_COLUMNS`]; `status` and `reason` follow them.
+pub fn columns(study: &Study) -> Vec<String> {
+    let mut names: Vec<String> = study
+        .dispersions
+        .iter()
+        .map(|d| d.quantity.name())
+        .collect();
+    names.extend(crate::sweep::COLUMNS.iter().map(|c| c.to_string()));
+    if study.flight.is_some() {
+        names.extend(FLIGHT_COLUMNS.iter().map(|c| c.to_string()));
+    }
+    names
+}
+
+/// A run as a row of its study's table: the numbers of [`columns`] (none where a value
+/// is not there), its status and the reason. The status is `ok`, `stopped` (the flight
+/// ended early, the reason says how), the sweep's for a failed trim ([`crate::sweep::status`]),
+/// `invalid_aircraft` or `simulation_failed`.
+pub fn row(study: &Study, run: &Run) -> (Vec<Option<f64>>, &'static str, String) {
+    let mut numbers: Vec<Option<f64>> = run.values.iter().map(|v| Some(*v)).collect();
+    let blank = |n: usize| std::iter::repeat_n(None, n);
+    let (status, reason) = match &run.outcome {
+        Ok(result) => {
+            numbers.extend(crate::sweep::columns(&result.point));
+            if let Some(f) = &result.flight {
+                numbers.extend(
+                    [
+                        f.time,
+                        f.alpha_max,
+                        f.alpha_min,
+                        f.beta_max,
+                        f.load_factor_max,
+                        f.load_factor_min,
+                        f.phi_max,
+                        f.altitude_min,
+                        f.airspeed_final,
+                    ]
+                    .map(Some),
+                );
+            }
+            match result.flight.as_ref().and_then(|f| f.stop.clone()) {
+                Some(stop) => ("stopped", stop),
+                None => ("ok", String::new()),
+            }
+        }
+        Err(e) => {
+            numbers.extend(blank(crate::sweep::COLUMNS.len()));
+            match e {
+                RunError::Trim(e) => crate::sweep::status(&Err::<(), _>(e.clone())),
+                RunError::Aircraft(_) => ("invalid_aircraft", e.to_string()),
+                RunError::Simulation(_) => ("simulation_failed", e.to_string()),
+            }
+        }
+    };
+    if study.flight.is_some() && numbers.len() < columns(study).len() {
+        numbers.extend(blank(FLIGHT_COLUMNS.len()));
+    }
+    (numbers, status, reason)
 }

@@ -11,16 +11,14 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use serde_json::{json, Map, Value};
 use sixdof::montecarlo::{
-    runs, Dispersion, Distribution, Flight, Initial, Quantity, Run, RunError, Spread, Statistics,
-    Study,
+    columns, row, runs, Dispersion, Distribution, Flight, Run, Spread, Statistics, Study,
+    FLIGHT_COLUMNS,
 };
 use sixdof::simulate::{Method, Options};
-use sixdof::units::{parse, Kind};
 use sixdof::world::{Turbulence, TurbulenceModel};
 use sixdof::Aircraft;
 
 use super::simulate::{intensity_arg, resolve_inputs, InputArg, TurbulenceModelArg};
-use super::sweep::{analysed, status, Analysed, COLUMNS};
 use crate::args::{time, AircraftArgs, ConditionArgs, HandlingArgs};
 
 #[derive(Args, Debug)]
@@ -75,42 +73,7 @@ pub struct MontecarloArgs {
 
 /// A `--disperse` of the command line.
 fn dispersion(text: &str, aircraft: &Aircraft) -> Result<Dispersion> {
-    let fields: Vec<&str> = text.split(':').collect();
-    let [name, distribution, size] = fields.as_slice() else {
-        bail!("--disperse takes QUANTITY:normal|uniform:SIZE, e.g. mass:normal:5%; got '{text}'");
-    };
-    let quantity =
-        Quantity::parse(name, aircraft).map_err(|e| anyhow::anyhow!("--disperse {text}: {e}"))?;
-    let distribution = match *distribution {
-        "normal" => Distribution::Normal,
-        "uniform" => Distribution::Uniform,
-        other => bail!("--disperse {text}: '{other}' is not normal or uniform"),
-    };
-    let spread = match size.strip_suffix('%') {
-        Some(p) => Spread::Percent(
-            crate::args::number(p).map_err(|e| anyhow::anyhow!("--disperse {text}: {e}"))?,
-        ),
-        None => {
-            let kind = match &quantity {
-                Quantity::Mass => Some(Kind::Mass),
-                Quantity::Cg(_) => Some(Kind::Length),
-                Quantity::Initial(Initial::Speed) => Some(Kind::Speed),
-                Quantity::Initial(Initial::P | Initial::Q | Initial::R) => Some(Kind::AngularRate),
-                Quantity::Initial(_) => Some(Kind::Angle),
-                _ => None,
-            };
-            let value = match kind {
-                Some(kind) => parse(size, kind).map_err(|e| e.to_string()),
-                None => crate::args::number(size),
-            };
-            Spread::Absolute(value.map_err(|e| anyhow::anyhow!("--disperse {text}: {e}"))?)
-        }
-    };
-    Ok(Dispersion {
-        quantity,
-        distribution,
-        spread,
-    })
+    Dispersion::parse(text, aircraft).map_err(|e| anyhow::anyhow!("--disperse {e}"))
 }
 
 pub fn run(args: MontecarloArgs) -> Result<()> {
@@ -207,21 +170,8 @@ fn out_format(path: &Path) -> Result<Format> {
     }
 }
 
-/// The columns of a simulated run's flight, SI and radians.
-const FLIGHT_COLUMNS: [&str; 9] = [
-    "flight_time",
-    "alpha_max",
-    "alpha_min",
-    "beta_max",
-    "load_factor_max",
-    "load_factor_min",
-    "phi_max",
-    "altitude_min",
-    "airspeed_final",
-];
-
 /// One row a run: its index, turbulence seed, dispersed values, status and reason, the
-/// sweep's columns and the flight's.
+/// sweep's columns and the flight's ([`sixdof::montecarlo::columns`]).
 struct Table {
     /// The names of the number columns.
     names: Vec<String>,
@@ -229,91 +179,34 @@ struct Table {
     turbulence_seed: Vec<Option<u64>>,
     status: Vec<String>,
     reason: Vec<String>,
-    /// Column-major numbers: the dispersed values, [`COLUMNS`], [`FLIGHT_COLUMNS`].
+    /// Column-major numbers.
     numbers: Vec<Vec<Option<f64>>>,
-    /// Whether each run trimmed, and its handling level.
+    /// The handling level of each run that trimmed.
     levels: Vec<Option<u8>>,
 }
 
 impl Table {
     fn of(study: &Study, results: &[Run]) -> Self {
-        let mut names: Vec<String> = study
-            .dispersions
-            .iter()
-            .map(|d| d.quantity.name())
-            .collect();
-        names.extend(COLUMNS.iter().map(|c| c.to_string()));
-        if study.flight.is_some() {
-            names.extend(FLIGHT_COLUMNS.iter().map(|c| c.to_string()));
-        }
-        let width = study.dispersions.len()
-            + COLUMNS.len()
-            + if study.flight.is_some() {
-                FLIGHT_COLUMNS.len()
-            } else {
-                0
-            };
+        let names = columns(study);
+        let level = names.iter().position(|c| c == "handling_level");
         let mut t = Table {
+            numbers: vec![Vec::with_capacity(results.len()); names.len()],
             names,
             index: Vec::new(),
             turbulence_seed: Vec::new(),
             status: Vec::new(),
             reason: Vec::new(),
-            numbers: vec![Vec::with_capacity(results.len()); width],
             levels: Vec::new(),
         };
         for r in results {
+            let (numbers, status, reason) = row(study, r);
             t.index.push(r.index as u64);
             t.turbulence_seed.push(r.turbulence_seed);
-            let (status, reason, analysed, flight) = match &r.outcome {
-                Ok(result) => {
-                    let a = analysed(&result.point);
-                    let (status, reason) = match result.flight.as_ref().and_then(|f| f.stop.clone())
-                    {
-                        Some(stop) => ("stopped", stop),
-                        None => ("ok", String::new()),
-                    };
-                    (status, reason, Some(a), result.flight.clone())
-                }
-                Err(RunError::Trim(e)) => {
-                    let (status, reason) = status(&Err::<Analysed, _>(e.clone()));
-                    (status, reason, None, None)
-                }
-                Err(e @ RunError::Aircraft(_)) => ("invalid_aircraft", e.to_string(), None, None),
-                Err(e) => ("simulation_failed", e.to_string(), None, None),
-            };
             t.status.push(status.to_string());
             t.reason.push(reason);
-            t.levels.push(
-                analysed
-                    .as_ref()
-                    .and_then(|a| a.level.and_then(|l| l.number())),
-            );
-            let mut row: Vec<Option<f64>> = r.values.iter().map(|v| Some(*v)).collect();
-            match &analysed {
-                Some(a) => row.extend(a.columns.iter().copied()),
-                None => row.extend(std::iter::repeat_n(None, COLUMNS.len())),
-            }
-            if study.flight.is_some() {
-                match &flight {
-                    Some(f) => row.extend(
-                        [
-                            f.time,
-                            f.alpha_max,
-                            f.alpha_min,
-                            f.beta_max,
-                            f.load_factor_max,
-                            f.load_factor_min,
-                            f.phi_max,
-                            f.altitude_min,
-                            f.airspeed_final,
-                        ]
-                        .map(Some),
-                    ),
-                    None => row.extend(std::iter::repeat_n(None, FLIGHT_COLUMNS.len())),
-                }
-            }
-            for (column, value) in t.numbers.iter_mut().zip(row) {
+            t.levels
+                .push(level.and_then(|i| numbers[i]).map(|l| l as u8));
+            for (column, value) in t.numbers.iter_mut().zip(numbers) {
                 column.push(value);
             }
         }

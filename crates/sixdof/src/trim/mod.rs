@@ -27,7 +27,9 @@ pub mod limits;
 mod problem;
 mod solver;
 
-pub use condition::{Condition, PullUpBy, Sideslip, TrimSpec, TurnBy, MIN_TRIM_AIRSPEED};
+pub use condition::{
+    Condition, PullUpBy, Request, RequestError, Sideslip, TrimSpec, TurnBy, MIN_TRIM_AIRSPEED,
+};
 pub use earth::EarthFrame;
 pub use limits::{LimitedQuantity, Side, Violation};
 
