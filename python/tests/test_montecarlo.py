@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import sixdof
+import sixdof.dask
 
 DISPERSE = ["mass:normal:5%", "Cm:uniform:20%", "cg_x:normal:0.05m"]
 
