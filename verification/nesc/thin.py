@@ -20,6 +20,12 @@ CASES = {
     "08": "Atmos_08_DroppedSphere2DWindShear",
     "09": "Atmos_09_EastwardCannonball",
     "10": "Atmos_10_NorthwardCannonball",
+    "11": "Atmos_11_TrimCheckSubsonicF16",
+    "12": "Atmos_12_TrimCheckSupersonicF16",
+    "13p1": "Atmos_13p1_SubsonicAltitudeChangeF16",
+    "13p2": "Atmos_13p2_SubsonicAirspeedChangeF16",
+    "13p4": "Atmos_13p4_SubsonicLateralSideStepF16",
+    "15": "Atmos_15_CircleNorthPole",
 }
 COLUMNS = [
     "time",

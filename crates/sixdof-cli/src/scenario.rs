@@ -70,6 +70,7 @@ pub const SECTIONS: [(&str, &[&str]); 6] = [
             "latitude",
             "longitude",
             "rates-relative-to",
+            "longitudinal-trim",
             "throttle",
             "elevator",
         ],

@@ -240,3 +240,77 @@ fn the_flat_earth_run_is_the_default_one_whatever_the_rates_frame() {
     assert!(a.lines().count() > 200);
     assert_eq!(a, b);
 }
+
+#[test]
+fn a_round_earth_trim_refuses_what_it_cannot_hold() {
+    let flat = stderr_of_failure(&["simulate", "--longitudinal-trim", "--duration", "1s"]);
+    assert!(
+        flat.contains("--longitudinal-trim is a trim over a round Earth"),
+        "{flat}"
+    );
+    let throttle = stderr_of_failure(&[
+        "simulate",
+        "--earth",
+        "wgs84",
+        "--throttle",
+        "0.3",
+        "--duration",
+        "1s",
+    ]);
+    assert!(
+        throttle.contains("over a round Earth the trim solves the throttle"),
+        "{throttle}"
+    );
+}
+
+#[test]
+fn a_round_earth_trim_holds_its_attitude_in_the_local_frame() {
+    // The Navion trimmed over the rotating WGS-84 Earth flies 10 s with its pitch
+    // attitude and airspeed as trimmed (to the slow drift of a curved, turning Earth),
+    // and the summary says the start was trimmed there.
+    let out = json_of(&[
+        "simulate",
+        "--earth",
+        "wgs84",
+        "--latitude",
+        "45deg",
+        "--psi",
+        "30deg",
+        "--altitude",
+        "1000m",
+        "--duration",
+        "10s",
+        "--json",
+    ]);
+    let model = out["earth"]["model"].as_str().unwrap();
+    assert!(
+        model.contains("trimmed, its attitude held in the local frame"),
+        "{model}"
+    );
+    let f = &out["final"];
+    let start = json_of(&[
+        "simulate",
+        "--earth",
+        "wgs84",
+        "--latitude",
+        "45deg",
+        "--psi",
+        "30deg",
+        "--altitude",
+        "1000m",
+        "--duration",
+        "0.01s",
+        "--dt",
+        "0.01s",
+        "--json",
+    ]);
+    let s = &start["final"];
+    for (key, tolerance) in [("theta", 1e-6), ("airspeed", 1e-4), ("phi", 1e-6)] {
+        let (a, b) = (f[key].as_f64().unwrap(), s[key].as_f64().unwrap());
+        assert!(
+            (a - b).abs() < tolerance,
+            "{key}: {a} after 10 s, {b} at the start"
+        );
+    }
+    assert!((f["psi"].as_f64().unwrap() - 30f64.to_radians()).abs() < 1e-4);
+}

@@ -1,4 +1,4 @@
-//! NASA's 6-DOF check cases 1 and 3 to 10 (NASA/TM-2015-218675), run from their
+//! NASA's 6-DOF check cases 1, 3 to 10, 11 and 12 (NASA/TM-2015-218675), run from their
 //! scenario files in `verification/nesc/` on the real program and compared with NASA's
 //! simulations by the spread rule of `nesc/mod.rs`, at the final time and every 0.5 s
 //! along the run.
@@ -11,7 +11,7 @@ use nesc::{compare, misses, verification_dir, Check, Reference, Table};
 
 /// The consensus simulations of each case (NESC README, section 6): all but those it
 /// leaves out, and why.
-pub const CASES: [(&str, &[&str]); 9] = [
+pub const CASES: [(&str, &[&str]); 11] = [
     (
         "01",
         &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"],
@@ -41,6 +41,9 @@ pub const CASES: [(&str, &[&str]); 9] = [
         "10",
         &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"],
     ),
+    // sim_02 trimmed with a 0.17 deg bank (and its F-16 rates are not inertial).
+    ("11", &["sim_04", "sim_05"]),
+    ("12", &["sim_04", "sim_05"]),
 ];
 
 /// sixdof's time history of a case, from its scenario file.
@@ -122,4 +125,14 @@ fn case_09_cannonball_eastward_along_the_equator() {
 #[test]
 fn case_10_cannonball_northward_along_the_prime_meridian() {
     assert_case("10");
+}
+
+#[test]
+fn case_11_subsonic_f16_trimmed_across_the_earth() {
+    assert_case("11");
+}
+
+#[test]
+fn case_12_supersonic_f16_trimmed_across_the_earth() {
+    assert_case("12");
 }

@@ -1,5 +1,5 @@
-//! The figures and tables of docs/verification.md: for each of NASA's check cases 1 and
-//! 3 to 10, sixdof's time history (line) over NASA's simulations (markers every 1 s),
+//! The figures and tables of docs/verification.md: for each of NASA's check cases 1,
+//! 3 to 10, 11 and 12, sixdof's time history (line) over NASA's simulations (markers every 1 s),
 //! and at the final time sixdof's difference to each simulation beside their spread.
 //! Ignored in the suite; remake them with
 //!
@@ -23,7 +23,7 @@ use plotters::style::{register_font, FontStyle};
 static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 
 /// Each case: its number, title, consensus and the fourth panel's quantity.
-const CASES: [(&str, &str, &[&str], &str); 9] = [
+const CASES: [(&str, &str, &[&str], &str); 11] = [
     (
         "01",
         "dropped sphere, no drag, WGS-84",
@@ -73,7 +73,21 @@ const CASES: [(&str, &str, &[&str], &str); 9] = [
         ALL,
         "eulerAngle_deg_Pitch",
     ),
+    (
+        "11",
+        "subsonic F-16 trimmed across the Earth",
+        F16,
+        "eulerAngle_deg_Yaw",
+    ),
+    (
+        "12",
+        "supersonic F-16 trimmed across the Earth",
+        F16,
+        "eulerAngle_deg_Yaw",
+    ),
 ];
+/// The F-16 cases' consensus: sim_02 trimmed with a bank and writes non-inertial rates.
+const F16: &[&str] = &["sim_04", "sim_05"];
 const ALL: &[&str] = &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"];
 
 const COLOURS: [RGBColor; 6] = [

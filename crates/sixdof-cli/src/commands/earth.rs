@@ -32,6 +32,12 @@ pub struct EarthArgs {
     /// turns as the vehicle moves over the Earth).
     #[arg(long, value_enum, default_value_t = RatesArg::Earth)]
     pub rates_relative_to: RatesArg,
+    /// Over a round Earth, trim the longitudinal axis only, as NASA's check cases do:
+    /// sideslip, aileron and rudder 0, pitch attitude, elevator and throttle solving
+    /// u' = w' = q' = 0, the small lateral accelerations of the Earth's turning left as
+    /// they come. Without it a round-Earth trim solves all six.
+    #[arg(long)]
+    pub longitudinal_trim: bool,
     /// The columns of --csv: sixdof's (SI units, radians) or nesc, the names and units of
     /// NASA's 6-DOF check cases (ft, deg, slug; a round Earth only).
     #[arg(long, value_enum, default_value_t = CsvColumns::Sixdof, requires = "csv")]
@@ -129,21 +135,26 @@ impl EarthArgs {
         }
     }
 
-    /// The Earth and the start on it, in words; none on the flat Earth.
-    pub fn text(&self) -> Option<String> {
+    /// The Earth and the start on it, in words; none on the flat Earth. A trimmed start's
+    /// rates are the trim's (`trimmed`), the others' relative to --rates-relative-to.
+    pub fn text(&self, trimmed: bool) -> Option<String> {
         let name = match self.planet() {
             Planet::Flat => return None,
             Planet::Round { rotating: false } => "a round, non-rotating Earth",
             Planet::Round { rotating: true } => "a round, rotating Earth",
             _ => "the rotating WGS-84 Earth with J2 gravitation",
         };
-        let frame = match self.rates_relative_to {
-            RatesArg::Inertial => "inertial space",
-            RatesArg::Earth => "the Earth",
-            RatesArg::Ned => "the local north-east-down frame",
+        let rates = match (trimmed, self.rates_relative_to) {
+            (true, _) if self.longitudinal_trim => {
+                "trimmed longitudinally, its attitude held in the local frame"
+            }
+            (true, _) => "trimmed, its attitude held in the local frame",
+            (false, RatesArg::Inertial) => "start rates relative to inertial space",
+            (false, RatesArg::Earth) => "start rates relative to the Earth",
+            (false, RatesArg::Ned) => "start rates relative to the local north-east-down frame",
         };
         Some(format!(
-            "over {name}, from latitude {:.6} deg, longitude {:.6} deg, start rates relative to {frame}",
+            "over {name}, from latitude {:.6} deg, longitude {:.6} deg, {rates}",
             self.latitude.unwrap_or(0.0).to_degrees(),
             self.longitude.unwrap_or(0.0).to_degrees()
         ))
@@ -151,8 +162,8 @@ impl EarthArgs {
 }
 
 /// The aircraft with the gravity a body at rest feels at the start of a round Earth,
-/// `|g(r) - Omega x (Omega x r)|`, in place of its own: a trim on a round Earth is the
-/// flat-Earth trim in that gravity. Unchanged on the flat Earth.
+/// `|g(r) - Omega x (Omega x r)|`, in place of its own: the flat-Earth checks of a start
+/// (RK4's step, an unstable trim's warning) see that gravity. Unchanged on the flat Earth.
 pub fn with_local_gravity(aircraft: Aircraft, world: &World, altitude: f64) -> Aircraft {
     let Some(ellipsoid) = world.planet.ellipsoid() else {
         return aircraft;

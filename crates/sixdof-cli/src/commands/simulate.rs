@@ -16,7 +16,7 @@ use sixdof::simulate::{
     default_ground, simulate_in, Control, Input, Method, Options, Sample, TimeHistory, Tolerances,
 };
 use sixdof::state::{CONTROL_NAMES, STATE_NAMES};
-use sixdof::trim::{TrimPoint, TrimSpec};
+use sixdof::trim::{EarthFrame, TrimPoint, TrimSpec};
 use sixdof::world::{
     Gust, GustAxis, Intensity, Turbulence, TurbulenceModel, Wind, WindProfile, World,
 };
@@ -405,7 +405,7 @@ pub enum MethodArg {
 
 pub fn run(args: SimulateArgs) -> Result<()> {
     let aircraft = args.aircraft.load()?;
-    // On a round Earth the start (a trim) is flown in the gravity felt at it.
+    // On a round Earth the flat-Earth checks of the start see the gravity felt at it.
     let planet = args.earth.world(World::default(), args.north, args.east)?;
     let altitude = args
         .condition
@@ -418,7 +418,8 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         controls,
         text: start,
         trim: trimmed,
-    } = initial_state(&aircraft, &args)?;
+        inertial_rates,
+    } = initial_state(&aircraft, &args, &planet)?;
     let ground = match args.ground_elevation.as_deref() {
         None => default_ground(initial.altitude),
         Some("none") => None,
@@ -450,7 +451,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     };
     let (world, world_texts) = world_of(&aircraft, &args, ground)?;
     let world = args.earth.world(world, args.north, args.east)?;
-    let earth_text = args.earth.text();
+    let earth_text = args.earth.text(inertial_rates);
     if let (Method::Rk4, Some(turbulence)) = (method, &world.turbulence) {
         let (airspeed, _, _) = air_angles(initial.u, initial.v, initial.w);
         let fastest = turbulence.fastest_rate(airspeed, initial.altitude);
@@ -468,7 +469,13 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     // The start is relative to the air; the simulation's state is relative to the Earth,
     // over a round one its rates relative to inertial space.
     let initial = world.earth_relative(0.0, &initial);
-    let initial = earth::inertial_start(&world, &initial, args.earth.rates_frame())?;
+    // A round-Earth trim's rates are inertial already (a perturbation is the same in any
+    // frame).
+    let initial = if inertial_rates {
+        initial
+    } else {
+        earth::inertial_start(&world, &initial, args.earth.rates_frame())?
+    };
     let history = simulate_in(&aircraft, &world, &initial, &controls, &options, ground)?;
     match (&args.csv, args.earth.csv_columns) {
         (Some(path), CsvColumns::Nesc) => earth::write_nesc_csv(&world, &history, path)?,
@@ -489,6 +496,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
             ground,
             &tables,
             &world_texts,
+            earth_text.as_deref(),
         ))?;
     } else {
         let notes: Vec<String> = earth_text
@@ -563,9 +571,14 @@ struct Start {
     text: String,
     /// The trim point of a trimmed start.
     trim: Option<TrimPoint>,
+    /// Whether the rates are relative to inertial space already: those of a trim over a
+    /// round Earth (the rates that hold its attitude in the local frame).
+    inertial_rates: bool,
 }
 
-fn initial_state(aircraft: &Aircraft, args: &SimulateArgs) -> Result<Start> {
+/// The start of a run: a trim (over the round Earth of `planet`, at its start, where it
+/// is one), perturbed by the start options, or the untrimmed state they give.
+fn initial_state(aircraft: &Aircraft, args: &SimulateArgs, planet: &World) -> Result<Start> {
     let spec = args.condition.spec(aircraft)?;
     let untrimmed_options = args.alpha.is_some()
         || args.theta.is_some()
@@ -586,7 +599,7 @@ fn initial_state(aircraft: &Aircraft, args: &SimulateArgs) -> Result<Start> {
     }
     let trimmed = args.trim || !(args.untrimmed || untrimmed_options || at_rest || no_aerodynamics);
     if trimmed {
-        return trimmed_start(aircraft, args, &spec);
+        return trimmed_start(aircraft, args, &spec, planet);
     }
     if args.speed_offset.is_some() {
         bail!("--speed-offset is added to a trim's airspeed: an untrimmed start takes --speed");
@@ -676,17 +689,36 @@ fn initial_state(aircraft: &Aircraft, args: &SimulateArgs) -> Result<Start> {
         controls,
         text: start,
         trim: None,
+        inertial_rates: false,
     })
 }
 
 /// The start from the trim of the condition options, with each start option given
 /// added to the trimmed state: p, q, r, alpha, beta, the airspeed (--speed-offset),
 /// theta, phi, psi, north and east.
-fn trimmed_start(aircraft: &Aircraft, args: &SimulateArgs, spec: &TrimSpec) -> Result<Start> {
-    let point = match args.throttle {
-        Some(throttle) => sixdof::trim::trim_at_throttle(aircraft, spec, throttle, None)
+fn trimmed_start(
+    aircraft: &Aircraft,
+    args: &SimulateArgs,
+    spec: &TrimSpec,
+    planet: &World,
+) -> Result<Start> {
+    let frame = EarthFrame::of(planet, spec.altitude, args.psi).map(|frame| EarthFrame {
+        longitudinal_only: args.earth.longitudinal_trim,
+        ..frame
+    });
+    if frame.is_none() && args.earth.longitudinal_trim {
+        bail!("--longitudinal-trim is a trim over a round Earth: give --earth round, round-rotating or wgs84");
+    }
+    let point = match (args.throttle, &frame) {
+        (Some(_), Some(_)) => {
+            bail!("over a round Earth the trim solves the throttle: leave out --throttle")
+        }
+        (Some(throttle), None) => sixdof::trim::trim_at_throttle(aircraft, spec, throttle, None)
             .context("cannot trim at the --throttle given")?,
-        None => sixdof::trim::trim(aircraft, spec)
+        (None, Some(frame)) => sixdof::trim::trim_over(aircraft, spec, frame).context(
+            "cannot trim the start over the round Earth (--untrimmed starts without a trim)",
+        )?,
+        (None, None) => sixdof::trim::trim(aircraft, spec)
             .context("cannot trim the start (--untrimmed starts without a trim)")?,
     };
     let trim = &point.state;
@@ -715,7 +747,12 @@ fn trimmed_start(aircraft: &Aircraft, args: &SimulateArgs, spec: &TrimSpec) -> R
         r: trim.r + args.r.unwrap_or(0.0),
         phi: trim.phi + args.phi.unwrap_or(0.0),
         theta: trim.theta + args.theta.unwrap_or(0.0),
-        psi: trim.psi + args.psi,
+        // A round-Earth trim is at the heading already.
+        psi: if frame.is_some() {
+            trim.psi
+        } else {
+            trim.psi + args.psi
+        },
         north: trim.north + args.north,
         east: trim.east + args.east,
         ..*trim
@@ -744,6 +781,7 @@ fn trimmed_start(aircraft: &Aircraft, args: &SimulateArgs, spec: &TrimSpec) -> R
         controls: point.controls,
         text: start,
         trim: Some(point),
+        inertial_rates: frame.is_some(),
     })
 }
 
@@ -938,6 +976,7 @@ fn summary_table(
     s
 }
 
+#[allow(clippy::too_many_arguments)]
 fn summary_json(
     aircraft: &Aircraft,
     history: &TimeHistory,
@@ -946,6 +985,7 @@ fn summary_json(
     ground: Option<f64>,
     tables: &[String],
     world: &[String],
+    earth: Option<&str>,
 ) -> serde_json::Value {
     let last = history
         .samples
@@ -973,7 +1013,7 @@ fn summary_json(
         "wind": world,
         "final": final_values,
     });
-    if let (Some(text), Some(last)) = (args.earth.text(), history.earth.last()) {
+    if let (Some(text), Some(last)) = (earth, history.earth.last()) {
         summary["earth"] = json!({ "model": text, "final": last });
     }
     summary

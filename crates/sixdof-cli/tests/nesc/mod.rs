@@ -7,10 +7,13 @@
 //! `S = max v_i - min v_i` (angles unwrapped to +-180 deg around the first): how far
 //! NASA's own simulations are apart. sixdof's value `x` passes where its distance to the
 //! consensus, `d = max(0, min v_i - x, x - max v_i)` (0 inside their range), is within
-//! that spread, `d <= S + 10 R`; `R = 1e-9 max(|v_i|, unit)` (`unit` 1 ft, ft/s, deg or
-//! deg/s) is the rounding of the data's ten-odd digits, so where the simulations agree to
-//! rounding the tolerance is ten times it. [`Check::inside`] says whether `x` lies inside
-//! the range itself (`d <= 10 R`), the stricter target NASA's README sets.
+//! their spread, `d <= S* + 10 R`: at the final time `S* = S`, along the run `S*` the
+//! largest spread so far (two simulations whose curves cross have no spread at the
+//! crossing, which says nothing of how well they agree); `R = 1e-9 max(|v_i|, unit)` (`unit`
+//! 1 ft, ft/s, deg or deg/s) is the rounding of the data's ten-odd digits, so where the
+//! simulations agree to rounding the tolerance is ten times it. [`Check::inside`] says
+//! whether `x` lies inside the range itself (`d <= 10 R`), the stricter target NASA's
+//! README sets.
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
@@ -144,6 +147,8 @@ pub struct Check {
     /// `(simulation, value)` of the consensus simulations with the quantity.
     pub nasa: Vec<(String, f64)>,
     pub spread: f64,
+    /// The largest spread of the quantity up to this time.
+    pub spread_so_far: f64,
     pub tolerance: f64,
     /// The rounding `10 R` of the data (module docs).
     pub rounding: f64,
@@ -188,8 +193,9 @@ pub fn compare(reference: &Reference, consensus: &[&str], ours: &Table) -> Vec<C
     );
     let times = sims[0].1.times();
     let mut checks = Vec::new();
+    let mut so_far = [0.0f64; COMPARED.len()];
     for &time in times.iter().filter(|&&t| t <= final_time + 1e-9) {
-        for (quantity, angle) in COMPARED {
+        for (k, (quantity, angle)) in COMPARED.into_iter().enumerate() {
             let nasa: Vec<(String, f64)> = sims
                 .iter()
                 .filter_map(|(n, t)| t.at(quantity, time).map(|v| (n.clone(), v)))
@@ -208,6 +214,12 @@ pub fn compare(reference: &Reference, consensus: &[&str], ours: &Table) -> Vec<C
             let hi = offsets.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             let lo = offsets.iter().copied().fold(f64::INFINITY, f64::min);
             let spread = hi - lo;
+            so_far[k] = so_far[k].max(spread);
+            let allowed = if (time - final_time).abs() < 1e-9 {
+                spread
+            } else {
+                so_far[k]
+            };
             let scale = nasa.iter().map(|(_, v)| v.abs()).fold(1.0, f64::max);
             let rounding = 10.0 * 1e-9 * scale;
             let offset = difference(x, first, angle);
@@ -218,7 +230,8 @@ pub fn compare(reference: &Reference, consensus: &[&str], ours: &Table) -> Vec<C
                 sixdof: x,
                 nasa,
                 spread,
-                tolerance: spread + rounding,
+                spread_so_far: so_far[k],
+                tolerance: allowed + rounding,
                 rounding,
                 outside,
             });
