@@ -112,7 +112,7 @@ fn check_memory(axes: &[Axis]) -> PyResult<()> {
     let row = 8.0 * (1 + axes.len() + COLUMNS.len()) as f64 + 16.0 + 24.0 + 120.0;
     let point = std::mem::size_of::<sixdof::trim::TrimPoint>() as f64 + 512.0;
     let bytes = total * row + held * point;
-    let available = available_memory();
+    let available = sixdof::io::available_memory();
     if bytes > available {
         return Err(input(format!(
             "this sweep of {total} points would hold about {:.1} GB in memory, and {:.1} GB \
@@ -122,19 +122,6 @@ fn check_memory(axes: &[Axis]) -> PyResult<()> {
         )));
     }
     Ok(())
-}
-
-/// The memory available, bytes: `MemAvailable` of `/proc/meminfo` where there is one,
-/// else 4 GiB.
-fn available_memory() -> f64 {
-    std::fs::read_to_string("/proc/meminfo")
-        .ok()
-        .and_then(|text| {
-            text.lines()
-                .find_map(|l| l.strip_prefix("MemAvailable:"))
-                .and_then(|l| l.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
-        })
-        .map_or(4.0 * 1024f64.powi(3), |kb| kb * 1024.0)
 }
 
 /// The table of a sweep, a column at a time.

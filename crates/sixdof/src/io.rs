@@ -1,6 +1,6 @@
 //! Reading the user's files (aircraft, derivatives and input tables) with a size cap, so
 //! that a wrong path (`/dev/zero`, a named pipe, a huge log) gives an error instead of
-//! exhausting memory or waiting forever.
+//! exhausting memory or waiting forever; and the memory a large sweep may take.
 
 use std::io::{Error, ErrorKind, Read};
 use std::path::Path;
@@ -8,6 +8,19 @@ use std::path::Path;
 /// The largest file read, bytes (16 MiB): the largest aircraft file or input table a
 /// person writes is a few hundred kilobytes.
 pub const MAX_FILE_SIZE: u64 = 16 * 1024 * 1024;
+
+/// The memory available to the program, bytes: `MemAvailable` of `/proc/meminfo` where
+/// there is one, else 4 GiB. What a sweep checks its table against before it starts.
+pub fn available_memory() -> f64 {
+    std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|text| {
+            text.lines()
+                .find_map(|l| l.strip_prefix("MemAvailable:"))
+                .and_then(|l| l.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
+        })
+        .map_or(4.0 * 1024f64.powi(3), |kb| kb * 1024.0)
+}
 
 /// The text of a regular file of at most [`MAX_FILE_SIZE`] bytes. A device, a pipe or
 /// a directory is refused before it is opened (opening a named pipe waits for a

@@ -346,7 +346,7 @@ fn check_memory(spec: &SweepSpec, plot: bool) -> Result<()> {
     if plot {
         bytes += total as f64 * cell_bytes() as f64;
     }
-    let available = available_memory();
+    let available = sixdof::io::available_memory();
     if bytes > available {
         let why = if plot {
             "--plot keeps every point of the grid"
@@ -364,19 +364,6 @@ fn check_memory(spec: &SweepSpec, plot: bool) -> Result<()> {
         );
     }
     Ok(())
-}
-
-/// The memory available to the program, bytes: `MemAvailable` of `/proc/meminfo` where
-/// there is one, else 4 GiB.
-fn available_memory() -> f64 {
-    std::fs::read_to_string("/proc/meminfo")
-        .ok()
-        .and_then(|text| {
-            text.lines()
-                .find_map(|l| l.strip_prefix("MemAvailable:"))
-                .and_then(|l| l.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
-        })
-        .map_or(4.0 * 1024f64.powi(3), |kb| kb * 1024.0)
 }
 
 /// `4.3 GB`.
