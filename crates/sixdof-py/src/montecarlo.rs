@@ -4,7 +4,7 @@
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use sixdof::montecarlo::{columns, row, Dispersion, Flight, Study};
+use sixdof::montecarlo::{check_memory, columns, rows, Dispersion, Flight, Study};
 use sixdof::simulate::{default_ground, Input, Method, Options};
 use sixdof::trim::Request;
 use sixdof::world::{Intensity, Turbulence, TurbulenceModel};
@@ -177,24 +177,23 @@ pub fn montecarlo<'py>(
         )));
     }
     let names = columns(&study);
+    check_memory(&study, end - start).map_err(input)?;
     let (index, seeds, numbers, status, reason) = py.detach(|| {
-        let results = sixdof::montecarlo::runs(&study, start..end);
-        let mut numbers = vec![Vec::with_capacity(results.len()); names.len()];
-        let mut status = Vec::with_capacity(results.len());
-        let mut reason = Vec::with_capacity(results.len());
-        for r in &results {
-            let (values, s, why) = row(&study, r);
+        let count = end - start;
+        let mut numbers = vec![Vec::with_capacity(count); names.len()];
+        let mut status = Vec::with_capacity(count);
+        let mut reason = Vec::with_capacity(count);
+        let mut index: Vec<u64> = Vec::with_capacity(count);
+        let mut seeds: Vec<i128> = Vec::with_capacity(count);
+        rows(&study, start..end, |r, values, s, why| {
             for (column, v) in numbers.iter_mut().zip(values) {
                 column.push(v.unwrap_or(f64::NAN));
             }
             status.push(s);
             reason.push(why);
-        }
-        let index: Vec<u64> = results.iter().map(|r| r.index as u64).collect();
-        let seeds: Vec<i128> = results
-            .iter()
-            .map(|r| r.turbulence_seed.map_or(-1, i128::from))
-            .collect();
+            index.push(r.index as u64);
+            seeds.push(r.turbulence_seed.map_or(-1, i128::from));
+        });
         (index, seeds, numbers, status, reason)
     });
     let d = PyDict::new(py);

@@ -755,3 +755,42 @@ pub fn row(study: &Study, run: &Run) -> (Vec<Option<f64>>, &'static str, String)
     }
     (numbers, status, reason)
 }
+
+/// How many runs are held at once while [`rows`] makes a study's rows.
+const CHUNK: usize = 4096;
+
+/// The rows of runs `range` of a study ([`row`]), in index order, handed to `each` with
+/// their run: made a chunk of runs at a time (in parallel within a chunk), so that only
+/// the rows are held, not every run's analysis.
+pub fn rows(
+    study: &Study,
+    range: std::ops::Range<usize>,
+    mut each: impl FnMut(&Run, Vec<Option<f64>>, &'static str, String),
+) {
+    let mut start = range.start;
+    while start < range.end {
+        let end = (start + CHUNK).min(range.end);
+        for r in runs(study, start..end) {
+            let (numbers, status, reason) = row(study, &r);
+            each(&r, numbers, status, reason);
+        }
+        start = end;
+    }
+}
+
+/// Why the table of `count` runs of a study would not fit in the memory available, if it
+/// would not: its numbers, the status and the reason of each run.
+pub fn check_memory(study: &Study, count: usize) -> Result<(), String> {
+    let row = 8.0 * (2 + columns(study).len()) as f64 + 160.0;
+    let bytes = count as f64 * row;
+    let available = crate::io::available_memory();
+    if bytes > available {
+        return Err(format!(
+            "the table of {count} runs would hold about {:.1} GB in memory, and {:.1} GB is \
+             available: run fewer, or split them (a range of runs, a Dask study)",
+            bytes / 1e9,
+            available / 1e9
+        ));
+    }
+    Ok(())
+}

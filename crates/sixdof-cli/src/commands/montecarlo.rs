@@ -11,7 +11,7 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use serde_json::{json, Map, Value};
 use sixdof::montecarlo::{
-    columns, row, runs, Dispersion, Distribution, Flight, Run, Spread, Statistics, Study,
+    check_memory, columns, rows, Dispersion, Distribution, Flight, Spread, Statistics, Study,
     FLIGHT_COLUMNS,
 };
 use sixdof::simulate::{Method, Options};
@@ -126,10 +126,10 @@ pub fn run(args: MontecarloArgs) -> Result<()> {
     };
     study.check().map_err(anyhow::Error::msg)?;
     let format = args.out.as_deref().map(out_format).transpose()?;
+    check_memory(&study, study.runs).map_err(anyhow::Error::msg)?;
     let began = Instant::now();
-    let results = runs(&study, 0..study.runs);
+    let table = Table::of(&study);
     let elapsed = began.elapsed();
-    let table = Table::of(&study, &results);
     if let (Some(path), Some(format)) = (&args.out, format) {
         match format {
             Format::Csv => table.write_csv(path)?,
@@ -186,11 +186,12 @@ struct Table {
 }
 
 impl Table {
-    fn of(study: &Study, results: &[Run]) -> Self {
+    /// The table of every run of a study, made a chunk of runs at a time.
+    fn of(study: &Study) -> Self {
         let names = columns(study);
         let level = names.iter().position(|c| c == "handling_level");
         let mut t = Table {
-            numbers: vec![Vec::with_capacity(results.len()); names.len()],
+            numbers: vec![Vec::with_capacity(study.runs); names.len()],
             names,
             index: Vec::new(),
             turbulence_seed: Vec::new(),
@@ -198,8 +199,7 @@ impl Table {
             reason: Vec::new(),
             levels: Vec::new(),
         };
-        for r in results {
-            let (numbers, status, reason) = row(study, r);
+        rows(study, 0..study.runs, |r, numbers, status, reason| {
             t.index.push(r.index as u64);
             t.turbulence_seed.push(r.turbulence_seed);
             t.status.push(status.to_string());
@@ -209,7 +209,7 @@ impl Table {
             for (column, value) in t.numbers.iter_mut().zip(numbers) {
                 column.push(value);
             }
-        }
+        });
         t
     }
 

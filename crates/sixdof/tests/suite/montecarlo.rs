@@ -236,6 +236,37 @@ fn what_cannot_run_is_refused() {
         "{refused:?}"
     );
     assert!(results.iter().any(|r| r.outcome.is_ok()));
+    // A table no machine holds is refused before a run starts; a small one is not.
+    let s = study(vec![], 10);
+    let huge = sixdof::montecarlo::check_memory(&s, 1 << 56).unwrap_err();
+    assert!(
+        huge.contains("would hold about") && huge.contains("run fewer"),
+        "{huge}"
+    );
+    assert!(sixdof::montecarlo::check_memory(&s, 10).is_ok());
+}
+
+#[test]
+fn rows_are_made_a_chunk_at_a_time_in_index_order() {
+    // 5000 runs span two chunks: the rows come in index order, each that of its run.
+    let s = study(
+        vec![disperse(
+            Quantity::Mass,
+            Distribution::Normal,
+            Spread::Percent(1.0),
+        )],
+        5000,
+    );
+    let mut seen = Vec::new();
+    sixdof::montecarlo::rows(&s, 4090..4100, |r, numbers, status, _| {
+        seen.push((r.index, numbers[0], status));
+    });
+    let indices: Vec<usize> = seen.iter().map(|x| x.0).collect();
+    assert_eq!(indices, (4090..4100).collect::<Vec<_>>());
+    for (index, mass, status) in seen {
+        assert_eq!(mass, Some(run(&s, index).values[0]));
+        assert_eq!(status, "ok");
+    }
 }
 
 #[test]
