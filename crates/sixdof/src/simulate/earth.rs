@@ -28,7 +28,7 @@
 //! at sea level (m).
 
 use crate::frames::{cross, dcm_to_euler, matmul, mul, mul_transpose, transpose, Mat3, Vec3};
-use crate::state::{State, MAX_INTERNAL_STATES};
+use crate::state::State;
 use crate::world::earth::{ned_from_ecef, ned_from_trig, quaternion_of};
 use crate::world::{Ellipsoid, Geodetic, Planet, Position, Wind, World};
 
@@ -166,22 +166,15 @@ pub fn unpack_in(world: &World, y: &IntegratorState) -> State<f64> {
         Some(e) => tangent_position(world, &e, &[y[10], y[11], y[12]], k.altitude),
         None => k.position,
     };
-    let mut internal = [0.0; MAX_INTERNAL_STATES];
-    internal.copy_from_slice(&y[13..]);
+    // The velocity, rates and internal states are in the same slots on either Earth.
     State {
-        u: y[0],
-        v: y[1],
-        w: y[2],
-        p: y[3],
-        q: y[4],
-        r: y[5],
         phi,
         theta,
         psi,
         north: position.north,
         east: position.east,
         altitude: k.altitude,
-        internal,
+        ..super::unpack(y)
     }
 }
 
