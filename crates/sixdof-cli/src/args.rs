@@ -3,7 +3,7 @@
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use sixdof::aircraft::{builtin, ControlUnit};
+use sixdof::aircraft::builtin;
 use sixdof::atmosphere::Atmosphere;
 use sixdof::trim::{Request, Sideslip, TrimSpec};
 use sixdof::units::{parse, Kind};
@@ -170,9 +170,9 @@ fn setting(aircraft: &Aircraft, text: &str) -> Result<(String, f64)> {
     if let Some(error) = aircraft.unknown_setting(name) {
         bail!("--set {text}: {error}");
     }
-    let parsed = match aircraft.controls.get(name) {
-        Ok(def) if def.unit == ControlUnit::Angle => angle(value),
-        _ => number(value),
+    let parsed = match aircraft.controls.get(name).ok().and_then(|d| d.unit.kind()) {
+        Some(kind) => sixdof::units::parse(value, kind).map_err(|e| e.to_string()),
+        None => number(value),
     };
     let value = parsed
         .map_err(anyhow::Error::msg)

@@ -188,6 +188,8 @@ pub fn trim_table(aircraft: &Aircraft, point: &TrimPoint) -> String {
         line(match d.unit {
             ControlUnit::Angle => format!("    {} {:.4} deg (held)", d.name, value.to_degrees()),
             ControlUnit::Fraction => format!("    {} {value:.4} (held)", d.name),
+            ControlUnit::Length => format!("    {} {value:.2} m (held)", d.name),
+            ControlUnit::Speed => format!("    {} {value:.4} m/s (held)", d.name),
         });
     }
     line(String::new());

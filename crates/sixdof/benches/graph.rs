@@ -26,6 +26,7 @@ fn condition<T: Scalar>(seed: impl Fn(usize, f64) -> T) -> (FlightState<T>, Cont
         speed_of_sound: T::cst(328.6),
         dynamic_pressure: density * airspeed * airspeed * 0.5,
         attitude: [T::zero(); 3],
+        place: sixdof::aircraft::Place::zero(),
     };
     let controls = Controls::new(seed(6, -0.05), seed(7, 0.04), seed(8, -0.07), T::cst(0.5));
     (flight, controls)

@@ -26,7 +26,7 @@
 //! Earth; its air data come from its motion relative to the air mass of the
 //! [`World`] (`crate::world`).
 
-use crate::aircraft::{Aircraft, FlightState, Loads, RATE_TERMS_MIN_AIRSPEED};
+use crate::aircraft::{Aircraft, FlightState, Loads, Place, RATE_TERMS_MIN_AIRSPEED};
 use crate::atmosphere::Atmosphere;
 use crate::frames::{
     air_angles, body_to_wind_dcm, dcm_to_euler, euler_to_dcm, mul_transpose, Mat3, Vec3,
@@ -93,6 +93,7 @@ pub fn air_data<T: Scalar>(
         speed_of_sound: air.speed_of_sound,
         dynamic_pressure: air.density * airspeed * airspeed * 0.5,
         attitude: *attitude,
+        place: Place::zero(),
     }
 }
 
@@ -111,6 +112,9 @@ pub struct Motion<T> {
     pub altitude: T,
     /// Euler angles `[phi, theta, psi]`, rad.
     pub attitude: Vec3<T>,
+    /// Where the vehicle is, for a force model that reads it ([`Aircraft::reads_place`]);
+    /// zero elsewhere.
+    pub place: Place<T>,
 }
 
 impl<T: Scalar> Motion<T> {
@@ -133,6 +137,7 @@ impl<T: Scalar> Motion<T> {
             },
             gravity,
             altitude,
+            place: Place::zero(),
         }
     }
 }
@@ -161,13 +166,16 @@ pub fn dynamics<T: Scalar>(
     controls: &Controls<T>,
 ) -> Dynamics<T> {
     let air = &motion.air;
-    let flight = air_data(
-        atmosphere,
-        &air.velocity,
-        &air.omega,
-        motion.altitude,
-        &motion.attitude,
-    );
+    let flight = FlightState {
+        place: motion.place,
+        ..air_data(
+            atmosphere,
+            &air.velocity,
+            &air.omega,
+            motion.altitude,
+            &motion.attitude,
+        )
+    };
     let loads = aircraft.loads(&flight, controls, internal);
     let internal_dot = aircraft.internal_derivatives(&flight, controls, internal);
     let inv_mass = 1.0 / aircraft.mass.mass;
@@ -319,6 +327,12 @@ pub fn rhs_and_dynamics<T: Scalar>(
         gravity: gravity_body(&dcm, world.gravity),
         altitude: x.altitude,
         attitude: [x.phi, x.theta, x.psi],
+        place: Place {
+            north: x.north,
+            east: x.east,
+            latitude: T::cst(world.latitude),
+            longitude: T::cst(world.longitude),
+        },
     };
     let d = dynamics(aircraft, &world.atmosphere, &motion, &x.internal, controls);
     let [phi_dot, theta_dot, psi_dot] = euler_rates(x.phi, x.theta, &omega);

@@ -76,6 +76,29 @@ impl Kind {
         }
     }
 
+    /// The units it may be given in (`deg`, `rad`).
+    pub fn unit_names(self) -> Vec<&'static str> {
+        self.units().iter().map(|(u, _)| *u).collect()
+    }
+
+    /// The unit whose factor to SI is `factor` (`deg` of `pi / 180`), else the SI unit's.
+    pub fn unit_of(self, factor: f64) -> &'static str {
+        let units = self.units();
+        units
+            .iter()
+            .find(|(_, f)| (f - factor).abs() <= 1e-15 * f.abs())
+            .unwrap_or(&units[0])
+            .0
+    }
+
+    /// Its name with an article: `an angle`, `a length`.
+    pub fn article_name(self) -> String {
+        match self {
+            Kind::Angle | Kind::AngularRate => format!("an {}", self.name()),
+            _ => format!("a {}", self.name()),
+        }
+    }
+
     fn name(self) -> &'static str {
         match self {
             Kind::Length => "length",

@@ -358,10 +358,14 @@ fn show(a: &sixdof::Aircraft) -> String {
         let x_of = |x: f64| match d.unit {
             ControlUnit::Angle => format!("{:+.2} deg", x / DEGREE),
             ControlUnit::Fraction => format!("{x:.2}"),
+            ControlUnit::Length => format!("{x:.1} m"),
+            ControlUnit::Speed => format!("{x:.2} m/s"),
         };
         let range = match d.unit {
             ControlUnit::Angle => format!("{:+.2} to {:+.2} deg", lo / DEGREE, hi / DEGREE),
             ControlUnit::Fraction => format!("{lo:.2} to {hi:.2}"),
+            ControlUnit::Length => format!("{lo:.1} to {hi:.1} m"),
+            ControlUnit::Speed => format!("{lo:.2} to {hi:.2} m/s"),
         };
         line(match d.role {
             None => format!(

@@ -6,14 +6,14 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use serde_json::json;
-use sixdof::aircraft::{Aerodynamics, ControlRole, ControlUnit};
+use sixdof::aircraft::{Aerodynamics, ControlRole};
 use sixdof::frames::{air_angles, wind_to_body};
 use sixdof::simulate::inputs::{table_unit, InputError, UnitSource};
 use sixdof::simulate::stiffness::{
     fastest_rate, rk4_step_refusal, unstable_roots, RK4_STABILITY_LIMIT,
 };
 use sixdof::simulate::{
-    default_ground, simulate_in, Control, Input, Method, Options, Sample, TimeHistory, Tolerances,
+    default_ground, simulate_in, Input, Method, Options, Sample, TimeHistory, Tolerances,
 };
 use sixdof::state::{CONTROL_NAMES, STATE_NAMES};
 use sixdof::trim::{EarthFrame, TrimPoint, TrimSpec};
@@ -533,15 +533,10 @@ fn table_units(args: &[InputArg], inputs: &[Input]) -> Result<Vec<String>> {
     let mut out = Vec::new();
     for (arg, input) in args.iter().zip(inputs) {
         let parts: Vec<&str> = arg.text.split(':').map(str::trim).collect();
-        let fraction = matches!(
-            input.control,
-            Control::Throttle
-                | Control::Other {
-                    unit: ControlUnit::Fraction,
-                    ..
-                }
-        );
-        if parts.get(1) != Some(&"table") || fraction {
+        let Some(kind) = input.control.unit().kind() else {
+            continue;
+        };
+        if parts.get(1) != Some(&"table") {
             continue;
         }
         let (scale, source) = table_unit(
@@ -550,7 +545,7 @@ fn table_units(args: &[InputArg], inputs: &[Input]) -> Result<Vec<String>> {
             parts.get(3).copied(),
         )
         .map_err(anyhow::Error::msg)?;
-        let unit = if scale == 1.0 { "rad" } else { "deg" };
+        let unit = kind.unit_of(scale);
         let why = match source {
             UnitSource::Given => "as the input gives",
             UnitSource::Header => "as the file's header names",

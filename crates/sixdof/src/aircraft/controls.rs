@@ -10,6 +10,7 @@
 use std::fmt;
 
 use crate::state::{Controls, CONTROLS, MAX_OTHER_CONTROLS};
+use crate::units::Kind;
 
 /// The part a control plays in the seed's models.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -56,20 +57,48 @@ impl fmt::Display for ControlRole {
 }
 
 /// The unit of a control's position.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ControlUnit {
     /// A deflection, rad.
     Angle,
-    /// A fraction of travel, 0..1 (throttle, speed brake, gear).
+    /// A fraction of travel, 0..1 (throttle, speed brake, gear), or a switch (0 off, 1 on).
     Fraction,
+    /// A length, m (a control law's altitude or cross-track command).
+    Length,
+    /// A speed, m/s (a control law's airspeed command).
+    Speed,
 }
 
 impl ControlUnit {
-    /// The SI unit's symbol: `rad` or `1`.
+    /// The SI unit's symbol: `rad`, `1`, `m` or `m/s`.
     pub fn symbol(self) -> &'static str {
         match self {
             ControlUnit::Angle => "rad",
             ControlUnit::Fraction => "1",
+            ControlUnit::Length => "m",
+            ControlUnit::Speed => "m/s",
+        }
+    }
+
+    /// The kind of quantity a position is read as on the command line (an angle's bare
+    /// number is degrees); `None` for a fraction, a plain number.
+    pub fn kind(self) -> Option<Kind> {
+        match self {
+            ControlUnit::Angle => Some(Kind::Angle),
+            ControlUnit::Fraction => None,
+            ControlUnit::Length => Some(Kind::Length),
+            ControlUnit::Speed => Some(Kind::Speed),
+        }
+    }
+
+    /// A position for people: degrees for an angle, else in the SI unit.
+    pub fn show(self, x: f64) -> String {
+        match self {
+            ControlUnit::Angle => format!("{:.2} deg", x.to_degrees()),
+            ControlUnit::Fraction => format!("{x:.3}"),
+            ControlUnit::Length => format!("{x:.2} m"),
+            ControlUnit::Speed => format!("{x:.3} m/s"),
         }
     }
 }
@@ -140,7 +169,7 @@ pub enum ControlError {
     #[error("the {0} is solved for by trim; only controls without a role are held at a setting")]
     Solved(ControlRole),
     /// A setting outside the control's limits.
-    #[error("{name} = {} is outside its limits {} to {}", show(*.unit, *.value), show(*.unit, *.lo), show(*.unit, *.hi))]
+    #[error("{name} = {} is outside its limits {} to {}", .unit.show(*.value), .unit.show(*.lo), .unit.show(*.hi))]
     OutsideLimits {
         /// The control.
         name: String,
@@ -153,14 +182,6 @@ pub enum ControlError {
         /// Upper limit.
         hi: f64,
     },
-}
-
-/// A control position for people: degrees for an angle.
-fn show(unit: ControlUnit, x: f64) -> String {
-    match unit {
-        ControlUnit::Angle => format!("{:.2} deg", x.to_degrees()),
-        ControlUnit::Fraction => format!("{x:.3}"),
-    }
 }
 
 /// The controls of an aircraft, in declared order. The default is the empty set, of a

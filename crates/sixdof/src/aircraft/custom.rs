@@ -109,6 +109,7 @@ fn unpack<T: Scalar>(x: &[T; INPUTS]) -> (FlightState<T>, Controls<T>, [T; MAX_I
         speed_of_sound: x[8],
         dynamic_pressure: x[9],
         attitude: [x[10], x[11], x[12]],
+        place: super::Place::zero(),
     };
     let controls = Controls::from_slots(&std::array::from_fn(|i| x[CONTROL_INPUTS + i]));
     (

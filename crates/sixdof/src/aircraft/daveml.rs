@@ -104,12 +104,11 @@ struct RawScaled {
 fn flight_quantity(name: &str) -> Option<(Dimension, Expr)> {
     let input = || Expr::var(name);
     Some(match name {
-        "alpha" | "beta" | "elevator" | "aileron" | "rudder" | "phi" | "theta" | "psi" => {
-            (units::ANGLE, input())
-        }
+        "alpha" | "beta" | "elevator" | "aileron" | "rudder" | "phi" | "theta" | "psi"
+        | "latitude" | "longitude" => (units::ANGLE, input()),
         "p" | "q" | "r" | "alpha_dot" => (units::ANGULAR_RATE, input()),
         "airspeed" | "speed_of_sound" => (units::SPEED, input()),
-        "altitude" | "span" | "chord" => (units::LENGTH, input()),
+        "altitude" | "span" | "chord" | "north" | "east" => (units::LENGTH, input()),
         "mach" | "p_hat" | "q_hat" | "r_hat" | "throttle" => (units::NUMBER, input()),
         "qbar" => (units::PRESSURE, input()),
         "density" => (units::DENSITY, input()),
@@ -597,6 +596,8 @@ fn quantity(
         let d = match def.unit {
             ControlUnit::Angle => units::ANGLE,
             ControlUnit::Fraction => units::NUMBER,
+            ControlUnit::Length => units::LENGTH,
+            ControlUnit::Speed => units::SPEED,
         };
         Ok((d, Expr::var(source), vec![source.to_string()]))
     } else if parameters.iter().any(|(p, _, _)| p == source) {

@@ -676,6 +676,7 @@ mod tests {
             speed_of_sound: 340.0,
             dynamic_pressure: 0.5 * 1.225 * 150.0 * 150.0,
             attitude: [0.0; 3],
+            place: crate::aircraft::Place::zero(),
         };
         assert!(F16Engine::new().internal_equilibrium(&Geometry::default(), &flight, &c, &mut out));
         assert_eq!(out[0], commanded_power(0.9));

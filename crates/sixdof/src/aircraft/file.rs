@@ -505,6 +505,10 @@ enum RawControlUnit {
     Rad,
     #[serde(rename = "1")]
     Fraction,
+    #[serde(rename = "m")]
+    Length,
+    #[serde(rename = "m/s")]
+    Speed,
 }
 
 pub(super) type RawControls = Ordered<Spanned<RawControl>>;
@@ -520,6 +524,9 @@ const DEFAULT_SURFACE_LIMIT: f64 = 20.0 * crate::units::DEGREE;
 /// Largest control-surface deflection a file may give, rad (90 deg): beyond it a
 /// surface points forward, and a limit in degrees given by mistake is caught.
 const MAX_SURFACE_LIMIT: f64 = std::f64::consts::FRAC_PI_2;
+/// Largest limit of an angle declared with its unit (`{ limits, unit = "rad" }`, a
+/// control law's course command), rad (360 deg).
+const MAX_ANGLE_LIMIT: f64 = std::f64::consts::TAU;
 /// Alpha range of a derivative model whose file gives none: -10 to +20 deg.
 const DEFAULT_ALPHA_RANGE: [f64; 2] = [-10.0 * crate::units::DEGREE, 20.0 * crate::units::DEGREE];
 
@@ -560,9 +567,9 @@ pub(super) fn control_set(raw: Option<&RawControls>) -> Result<ControlSet, SpanE
     let mut further = Vec::new();
     for (key, value) in raw.map_or(&[][..], |r| &r.0[..]) {
         let name = key.get_ref().as_str();
-        let (limits, unit) = match value.get_ref() {
-            RawControl::Limits(l) => (l.0, RawControlUnit::Rad),
-            RawControl::Declared(t) => (t.limits.0, t.unit),
+        let (limits, unit, max_angle) = match value.get_ref() {
+            RawControl::Limits(l) => (l.0, RawControlUnit::Rad, MAX_SURFACE_LIMIT),
+            RawControl::Declared(t) => (t.limits.0, t.unit, MAX_ANGLE_LIMIT),
         };
         let [lo, hi] = limits;
         let role = ["elevator", "aileron", "rudder", "throttle"]
@@ -582,11 +589,16 @@ pub(super) fn control_set(raw: Option<&RawControls>) -> Result<ControlSet, SpanE
                 return Err((value.span(), format!("{what}, got [{lo}, {hi}]")));
             }
             (Some(3), _) | (_, RawControlUnit::Fraction) => {}
-            (_, RawControlUnit::Rad) if lo < -MAX_SURFACE_LIMIT || hi > MAX_SURFACE_LIMIT => {
+            (_, RawControlUnit::Rad) if lo < -max_angle || hi > max_angle => {
+                let within = if max_angle == MAX_SURFACE_LIMIT {
+                    "+-pi/2 (90 deg)"
+                } else {
+                    "+-2 pi (360 deg)"
+                };
                 return Err((
                     value.span(),
                     format!(
-                        "{name} limits [{lo}, {hi}] rad must lie within +-pi/2 (90 deg): give radians"
+                        "{name} limits [{lo}, {hi}] rad must lie within {within}: give radians"
                     ),
                 ));
             }
@@ -627,6 +639,8 @@ pub(super) fn control_set(raw: Option<&RawControls>) -> Result<ControlSet, SpanE
         let unit = match unit {
             RawControlUnit::Rad => ControlUnit::Angle,
             RawControlUnit::Fraction => ControlUnit::Fraction,
+            RawControlUnit::Length => ControlUnit::Length,
+            RawControlUnit::Speed => ControlUnit::Speed,
         };
         set.declare(key.get_ref(), unit, limits, None)
             .map_err(|e| (key.span(), e.to_string()))?;

@@ -11,6 +11,7 @@
 //! speed_of_sound           m/s          p, q, r                  rad/s (body)
 //! p_hat = p b/2V, q_hat = q c/2V, r_hat = r b/2V                 1
 //! phi, theta, psi          rad (Euler angles of the body relative to north-east-down)
+//! north, east              m (from the origin)   latitude, longitude  rad (geodetic)
 //! alpha_dot                rad/s        elevator, aileron, rudder  rad
 //! throttle                 0..1         wing_area m^2, span m, chord m (geometry)
 //! ```
@@ -75,10 +76,14 @@ enum Flight {
     Phi,
     Theta,
     Psi,
+    North,
+    East,
+    Latitude,
+    Longitude,
 }
 
 /// The standard input names (module docs).
-const FLIGHT_INPUTS: [(&str, Flight); 25] = [
+const FLIGHT_INPUTS: [(&str, Flight); 29] = [
     ("alpha", Flight::Alpha),
     ("beta", Flight::Beta),
     ("mach", Flight::Mach),
@@ -104,6 +109,10 @@ const FLIGHT_INPUTS: [(&str, Flight); 25] = [
     ("phi", Flight::Phi),
     ("theta", Flight::Theta),
     ("psi", Flight::Psi),
+    ("north", Flight::North),
+    ("east", Flight::East),
+    ("latitude", Flight::Latitude),
+    ("longitude", Flight::Longitude),
 ];
 
 /// Where a graph input's value comes from.
@@ -161,6 +170,8 @@ pub struct GraphAerodynamics {
     alpha_dot: Option<usize>,
     /// Whether an input is an Euler angle (a control law's feedback).
     reads_attitude: bool,
+    /// Whether an input is where the vehicle is (a control law that navigates).
+    reads_place: bool,
     data_range: DataRange,
     /// Lines for people that replace the generic description, where given.
     description: Vec<String>,
@@ -254,12 +265,19 @@ impl GraphAerodynamics {
         let reads_attitude = sources
             .iter()
             .any(|s| matches!(s, Source::Flight(Flight::Phi | Flight::Theta | Flight::Psi)));
+        let reads_place = sources.iter().any(|s| {
+            matches!(
+                s,
+                Source::Flight(Flight::North | Flight::East | Flight::Latitude | Flight::Longitude)
+            )
+        });
         Ok(Self {
             graph,
             sources,
             outputs,
             output_slots,
             reads_attitude,
+            reads_place,
             alpha_dot,
             data_range,
             description: Vec::new(),
@@ -286,6 +304,12 @@ impl GraphAerodynamics {
     /// Whether the model reads the attitude (`phi`, `theta` or `psi`).
     pub fn reads_attitude(&self) -> bool {
         self.reads_attitude
+    }
+
+    /// Whether the model reads where the vehicle is (`north`, `east`, `latitude`,
+    /// `longitude`).
+    pub fn reads_place(&self) -> bool {
+        self.reads_place
     }
 
     /// The graph.
@@ -394,6 +418,10 @@ impl GraphAerodynamics {
                     Flight::Phi => flight.attitude[0],
                     Flight::Theta => flight.attitude[1],
                     Flight::Psi => flight.attitude[2],
+                    Flight::North => flight.place.north,
+                    Flight::East => flight.place.east,
+                    Flight::Latitude => flight.place.latitude,
+                    Flight::Longitude => flight.place.longitude,
                 },
             }
         }

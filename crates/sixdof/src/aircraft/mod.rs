@@ -225,6 +225,37 @@ pub struct FlightState<T> {
     /// simulation fills them only for an aircraft that reads them
     /// ([`Aircraft::reads_attitude`]); elsewhere they may be zero.
     pub attitude: Vec3<T>,
+    /// Where the vehicle is (control laws that navigate read it). The simulation and the
+    /// trims fill it only for an aircraft that reads it ([`Aircraft::reads_place`]);
+    /// elsewhere it is zero.
+    pub place: Place<T>,
+}
+
+/// Where a vehicle is, as a control law that navigates reads it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Place<T> {
+    /// Position north of the origin, m: over the flat Earth the state's `north`; over a
+    /// round Earth the position along the north axis of the NED frame at sea level below
+    /// the start ([`crate::simulate::earth`]).
+    pub north: T,
+    /// Position east of the origin, m, as `north`.
+    pub east: T,
+    /// Geodetic latitude, rad; over the flat Earth its origin's ([`crate::World::latitude`]).
+    pub latitude: T,
+    /// Longitude, rad, positive east; over the flat Earth its origin's.
+    pub longitude: T,
+}
+
+impl<T: Scalar> Place<T> {
+    /// All zero: the origin of a flat Earth at latitude and longitude 0.
+    pub fn zero() -> Self {
+        Self {
+            north: T::zero(),
+            east: T::zero(),
+            latitude: T::zero(),
+            longitude: T::zero(),
+        }
+    }
 }
 
 impl<T: Scalar> FlightState<T> {
@@ -952,6 +983,12 @@ impl Aircraft {
         matches!(self.aerodynamics, Aerodynamics::Custom(_))
             || matches!(self.propulsion, Propulsion::Custom(_))
             || matches!(&self.aerodynamics, Aerodynamics::Graph(g) if g.reads_attitude())
+    }
+
+    /// Whether a force model reads where the vehicle is ([`FlightState::place`]): a graph
+    /// with a `north`, `east`, `latitude` or `longitude` input.
+    pub fn reads_place(&self) -> bool {
+        matches!(&self.aerodynamics, Aerodynamics::Graph(g) if g.reads_place())
     }
 
     /// Weight `m g`, N.

@@ -27,6 +27,7 @@
 //! along the north and east axes of the NED frame at the start's latitude and longitude
 //! at sea level (m).
 
+use crate::aircraft::Place;
 use crate::frames::{cross, dcm_to_euler, matmul, mul, mul_transpose, transpose, Mat3, Vec3};
 use crate::state::State;
 use crate::world::earth::{ned_from_ecef, ned_from_trig, quaternion_of};
@@ -55,6 +56,8 @@ pub(super) struct Kinematics {
     pub omega_earth: Vec3<f64>,
     /// The rates of slots 10-12: `[north', east', altitude']` or `r'`.
     pub navigation_rate: Vec3<f64>,
+    /// Geodetic latitude and longitude, rad (over the flat Earth, its origin's).
+    pub latitude_longitude: [f64; 2],
 }
 
 /// The quaternion of the integrator's slots 6-9.
@@ -79,6 +82,7 @@ pub(super) fn kinematics(world: &World, y: &IntegratorState) -> Kinematics {
             gravity: gravity_body(&dcm, world.gravity),
             omega_earth: omega,
             navigation_rate: position_rate,
+            latitude_longitude: [world.latitude, world.longitude],
         };
     };
     let c_be = dcm;
@@ -111,6 +115,26 @@ pub(super) fn kinematics(world: &World, y: &IntegratorState) -> Kinematics {
         gravity: std::array::from_fn(|i| apparent_body[i] - coriolis[i]),
         omega_earth: std::array::from_fn(|i| omega[i] - earth_rate[i]),
         navigation_rate: mul_transpose(&c_be, &velocity),
+        latitude_longitude: [point.latitude, point.longitude],
+    }
+}
+
+/// Where the vehicle of integrator state `y` (of kinematics `k`) is, as the force models
+/// read it ([`Place`]).
+pub(super) fn place(world: &World, y: &IntegratorState, k: &Kinematics) -> Place<f64> {
+    let [latitude, longitude] = k.latitude_longitude;
+    let (north, east) = match world.planet.ellipsoid() {
+        None => (y[10], y[11]),
+        Some(e) => {
+            let p = tangent_position(world, &e, &[y[10], y[11], y[12]], k.altitude);
+            (p.north, p.east)
+        }
+    };
+    Place {
+        north,
+        east,
+        latitude,
+        longitude,
     }
 }
 

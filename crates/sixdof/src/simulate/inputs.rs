@@ -98,15 +98,17 @@ impl Control {
         }
     }
 
-    fn amplitude_kind(&self) -> Option<Kind> {
+    /// The unit of its position.
+    pub fn unit(&self) -> ControlUnit {
         match self {
-            Control::Throttle
-            | Control::Other {
-                unit: ControlUnit::Fraction,
-                ..
-            } => None,
-            _ => Some(Kind::Angle),
+            Control::Throttle => ControlUnit::Fraction,
+            Control::Other { unit, .. } => *unit,
+            _ => ControlUnit::Angle,
         }
+    }
+
+    fn amplitude_kind(&self) -> Option<Kind> {
+        self.unit().kind()
     }
 }
 
@@ -409,16 +411,14 @@ pub fn table_unit(
         };
     };
     let factor = |unit: &str| parse(&format!("1{unit}"), kind).ok();
+    let units = kind.unit_names().join(", ");
+    let what = format!("{} unit ({units})", kind.article_name());
     let given = given
-        .map(|unit| {
-            factor(unit).ok_or_else(|| format!("'{unit}' is not an angle unit (deg or rad)"))
-        })
+        .map(|unit| factor(unit).ok_or_else(|| format!("'{unit}' is not {what}")))
         .transpose()?;
     let header = header_unit(path)?
         .map(|unit| {
-            factor(&unit).ok_or_else(|| {
-                format!("{name}: the header's unit '{unit}' is not an angle unit (deg or rad)")
-            })
+            factor(&unit).ok_or_else(|| format!("{name}: the header's unit '{unit}' is not {what}"))
         })
         .transpose()?;
     match (given, header) {

@@ -25,7 +25,7 @@ pub mod stiffness;
 
 use std::fmt;
 
-use crate::aircraft::Aircraft;
+use crate::aircraft::{Aircraft, Place};
 use crate::atmosphere::{MAX_ALTITUDE, MIN_ALTITUDE};
 use crate::eom::{dynamics, outputs, Dynamics, Motion, Outputs};
 use crate::frames::Quaternion;
@@ -227,19 +227,13 @@ pub struct Clip {
     pub last: f64,
     /// Largest amount past the limit (rad, or throttle units).
     pub excess: f64,
-    /// Whether the control is a fraction (throttle units) rather than an angle.
-    pub fraction: bool,
+    /// The unit of the control's position.
+    pub unit: crate::aircraft::ControlUnit,
 }
 
 impl fmt::Display for Clip {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let show = |x: f64| {
-            if self.fraction {
-                format!("{x:.3}")
-            } else {
-                format!("{:.2} deg", x.to_degrees())
-            }
-        };
+        let show = |x: f64| self.unit.show(x);
         write!(
             f,
             "the {} input was clipped at its {} {} from t = {:.3} s to t = {:.3} s, by up to {}",
@@ -290,7 +284,7 @@ pub fn clipped_controls(
                     first: t,
                     last: t,
                     excess,
-                    fraction: def.unit == crate::aircraft::ControlUnit::Fraction,
+                    unit: def.unit,
                 }),
             }
         }
@@ -391,6 +385,11 @@ fn evaluate(
             crate::frames::dcm_to_euler(dcm).into()
         } else {
             [0.0; 3]
+        },
+        place: if aircraft.reads_place() {
+            earth::place(world, y, k)
+        } else {
+            Place::zero()
         },
     };
     let mut internal = [0.0; MAX_INTERNAL_STATES];

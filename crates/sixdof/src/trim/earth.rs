@@ -18,6 +18,7 @@
 //! the rates relative to the Earth (and the still air), `w_bi - C_bn omega_ie`. NASA's
 //! cases trim the longitudinal axis alone ([`EarthFrame::longitudinal_only`]).
 
+use crate::aircraft::Place;
 use crate::eom::{dynamics, Motion};
 use crate::frames::{cross, euler_to_dcm, mul, mul_transpose, Vec3};
 use crate::scalar::Scalar;
@@ -33,6 +34,8 @@ pub struct EarthFrame {
     pub heading: f64,
     /// Geodetic latitude, rad.
     pub latitude: f64,
+    /// Longitude, rad, positive east.
+    pub longitude: f64,
     /// Gravitation plus the centrifugal acceleration of the Earth's turning, NED, m/s^2.
     pub gravity: Vec3<f64>,
     /// The Earth's rate relative to inertial space, NED, rad/s.
@@ -68,6 +71,7 @@ impl EarthFrame {
         Some(Self {
             heading,
             latitude,
+            longitude,
             gravity: mul(&c_ne, &apparent),
             earth_rate: mul(&c_ne, &[0.0, 0.0, omega]),
             radii: [
@@ -114,6 +118,12 @@ impl EarthFrame {
             gravity: std::array::from_fn(|i| gravity[i] - coriolis[i]),
             altitude: x.altitude,
             attitude: [x.phi, x.theta, x.psi],
+            place: Place {
+                north: T::zero(),
+                east: T::zero(),
+                latitude: T::cst(self.latitude),
+                longitude: T::cst(self.longitude),
+            },
         };
         dynamics(
             aircraft,

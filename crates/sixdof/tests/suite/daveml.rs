@@ -394,6 +394,7 @@ mod two_f16s {
             speed_of_sound: 340.0,
             dynamic_pressure: 0.5 * density * v * v,
             attitude: [0.0; 3],
+            place: sixdof::aircraft::Place::zero(),
         }
     }
 

@@ -35,6 +35,7 @@ fn condition<T: Scalar>(z: [T; 9]) -> (FlightState<T>, Controls<T>) {
         speed_of_sound: T::cst(328.6),
         dynamic_pressure: density * airspeed * airspeed * 0.5,
         attitude: [T::zero(); 3],
+        place: sixdof::aircraft::Place::zero(),
     };
     let controls = Controls::new(elevator, aileron, rudder, T::cst(0.5));
     (flight, controls)
