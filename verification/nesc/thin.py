@@ -2,7 +2,9 @@
 
 Reads the unchanged CSVs of the NESC data set (the `cases/` folder of the shared data,
 see README.md) and writes, per case and simulation, the compared columns every 0.5 s
-to data/<case>/sim_NN.csv. Run from this folder:
+to data/<case>/sim_NN.csv (the autopilot cases every 0.1 s, their output interval:
+their manoeuvres' transients last tenths of a second, and the spread between NASA's
+simulations within them is part of the comparison). Run from this folder:
 
     python3 thin.py /path/to/nesc/cases
 """
@@ -43,12 +45,15 @@ COLUMNS = [
     "bodyAngularRateWrtEi_deg_s_Yaw",
 ]
 STEP = 0.5
+# The cases whose time histories are kept at every output, 0.1 s.
+EVERY_OUTPUT = {"13p1": 0.1, "13p2": 0.1, "13p4": 0.1, "15": 0.1}
 
 
 def main(source):
     for case, folder in CASES.items():
         out_dir = os.path.join("data", "case" + case)
         os.makedirs(out_dir, exist_ok=True)
+        step = EVERY_OUTPUT.get(case, STEP)
         for name in sorted(os.listdir(os.path.join(source, folder))):
             sim = name.split("_sim_")[1].split(".")[0]
             with open(os.path.join(source, folder, name), newline="") as f:
@@ -59,10 +64,10 @@ def main(source):
                 w.writerow(kept)
                 for row in rows:
                     t = float(row["time"])
-                    k = round(t / STEP)
-                    if abs(t - k * STEP) > 1e-6:
+                    k = round(t / step)
+                    if abs(t - k * step) > 1e-5:  # sim_05 writes single-precision times
                         continue
-                    w.writerow([repr(k * STEP)] + [row[c].strip() for c in kept[1:]])
+                    w.writerow([repr(round(k * step, 6))] + [row[c].strip() for c in kept[1:]])
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
-//! NASA's 6-DOF check cases 1, 3 to 10, 11 and 12 (NASA/TM-2015-218675), run from their
-//! scenario files in `verification/nesc/` on the real program and compared with NASA's
-//! simulations by the spread rule of `nesc/mod.rs`, at the final time and every 0.5 s
-//! along the run.
+//! NASA's 6-DOF check cases 1, 3 to 10, 11, 12, 13.1, 13.2, 13.4 and 15
+//! (NASA/TM-2015-218675), run from their scenario files in `verification/nesc/` on the
+//! real program and compared with NASA's simulations by the spread rule of `nesc/mod.rs`,
+//! at the final time and at every time of the thinned data along the run (0.5 s; 0.1 s
+//! for the autopilot cases 13.x and 15).
 
 mod common;
 mod nesc;
@@ -11,7 +12,7 @@ use nesc::{compare, misses, verification_dir, Check, Reference, Table};
 
 /// The consensus simulations of each case (NESC README, section 6): all but those it
 /// leaves out, and why.
-pub const CASES: [(&str, &[&str]); 11] = [
+pub const CASES: [(&str, &[&str]); 15] = [
     (
         "01",
         &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"],
@@ -44,6 +45,11 @@ pub const CASES: [(&str, &[&str]); 11] = [
     // sim_02 trimmed with a 0.17 deg bank (and its F-16 rates are not inertial).
     ("11", &["sim_04", "sim_05"]),
     ("12", &["sim_04", "sim_05"]),
+    // sim_02 has no inertial rates and trims with a bank; in 13.2 it drops 11 kt, not 5.
+    ("13p1", &["sim_04", "sim_05"]),
+    ("13p2", &["sim_04", "sim_05"]),
+    ("13p4", &["sim_04", "sim_05"]),
+    ("15", &["sim_04", "sim_05"]),
 ];
 
 /// sixdof's time history of a case, from its scenario file.
@@ -66,7 +72,28 @@ fn checks(case: &str) -> Vec<Check> {
 }
 
 fn assert_case(case: &str) {
+    assert_case_with_known_misses(case, &[]);
+}
+
+/// [`assert_case`] for a case with misses that are known and reported in
+/// docs/verification.md, `(quantity, time)`: exactly those miss, so a new miss fails and
+/// so does a known one that no longer does (the list is then to be shortened).
+fn assert_case_with_known_misses(case: &str, known: &[(&str, f64)]) {
     let checks = checks(case);
+    let is_known = |c: &Check| {
+        known
+            .iter()
+            .any(|(q, t)| *q == c.quantity && (c.time - t).abs() < 1e-9)
+    };
+    for (q, t) in known {
+        assert!(
+            checks
+                .iter()
+                .any(|c| c.quantity == *q && (c.time - t).abs() < 1e-9 && !c.pass()),
+            "case {case}: the known miss of {q} at {t} s no longer misses"
+        );
+    }
+    let checks: Vec<Check> = checks.into_iter().filter(|c| !is_known(c)).collect();
     assert!(
         checks.len() > 300,
         "case {case}: only {} checks",
@@ -135,4 +162,30 @@ fn case_11_subsonic_f16_trimmed_across_the_earth() {
 #[test]
 fn case_12_supersonic_f16_trimmed_across_the_earth() {
     assert_case("12");
+}
+
+#[test]
+fn case_13p1_subsonic_f16_altitude_change_under_its_autopilot() {
+    assert_case("13p1");
+}
+
+#[test]
+fn case_13p2_subsonic_f16_airspeed_change_under_its_autopilot() {
+    assert_case("13p2");
+}
+
+/// The roll rate 0.3 s into the roll-in to 30 deg of bank, 98.8 deg/s, lies 3.9 deg/s
+/// below NASA's two simulations, which are 0.7 deg/s apart there and up to 18 deg/s apart
+/// within the roll-in (their transients are slightly out of step in time).
+#[test]
+fn case_13p4_subsonic_f16_lateral_side_step_under_its_autopilot() {
+    assert_case_with_known_misses("13p4", &[("bodyAngularRateWrtEi_deg_s_Roll", 20.3)]);
+}
+
+/// The vertical velocity at 180 s, 1.37e-7 ft/s, lies 3e-8 ft/s below NASA's two
+/// simulations, which happen to be 1.7e-9 ft/s apart at that instant (and up to 0.06
+/// ft/s apart along the run).
+#[test]
+fn case_15_f16_circling_the_north_pole_under_its_guidance_law() {
+    assert_case_with_known_misses("15", &[("feVelocity_ft_s_Z", 180.0)]);
 }
