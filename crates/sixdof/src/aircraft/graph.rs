@@ -172,6 +172,8 @@ pub struct GraphAerodynamics {
     reads_attitude: bool,
     /// Whether an input is where the vehicle is (a control law that navigates).
     reads_place: bool,
+    /// Whether an input is the latitude or longitude.
+    reads_geodetic: bool,
     data_range: DataRange,
     /// Lines for people that replace the generic description, where given.
     description: Vec<String>,
@@ -271,6 +273,9 @@ impl GraphAerodynamics {
                 Source::Flight(Flight::North | Flight::East | Flight::Latitude | Flight::Longitude)
             )
         });
+        let reads_geodetic = sources
+            .iter()
+            .any(|s| matches!(s, Source::Flight(Flight::Latitude | Flight::Longitude)));
         Ok(Self {
             graph,
             sources,
@@ -278,6 +283,7 @@ impl GraphAerodynamics {
             output_slots,
             reads_attitude,
             reads_place,
+            reads_geodetic,
             alpha_dot,
             data_range,
             description: Vec::new(),
@@ -310,6 +316,11 @@ impl GraphAerodynamics {
     /// `longitude`).
     pub fn reads_place(&self) -> bool {
         self.reads_place
+    }
+
+    /// Whether the model reads the latitude or longitude.
+    pub fn reads_geodetic(&self) -> bool {
+        self.reads_geodetic
     }
 
     /// The graph.

@@ -240,9 +240,9 @@ pub struct Place<T> {
     pub north: T,
     /// Position east of the origin, m, as `north`.
     pub east: T,
-    /// Geodetic latitude, rad; over the flat Earth its origin's ([`crate::World::latitude`]).
+    /// Geodetic latitude, rad; 0 over the flat Earth, which has none.
     pub latitude: T,
-    /// Longitude, rad, positive east; over the flat Earth its origin's.
+    /// Longitude, rad, positive east; 0 over the flat Earth.
     pub longitude: T,
 }
 
@@ -989,6 +989,19 @@ impl Aircraft {
     /// with a `north`, `east`, `latitude` or `longitude` input.
     pub fn reads_place(&self) -> bool {
         matches!(&self.aerodynamics, Aerodynamics::Graph(g) if g.reads_place())
+    }
+
+    /// Refuses a flight over the flat Earth for an aircraft that reads the latitude or
+    /// longitude (a navigator), which the flat Earth has not: it would read 0 there.
+    pub fn check_round_earth_needs(&self, planet: crate::world::Planet) -> Result<(), String> {
+        let reads = matches!(&self.aerodynamics, Aerodynamics::Graph(g) if g.reads_geodetic());
+        if reads && planet == crate::world::Planet::Flat {
+            return Err(format!(
+                "{} reads the latitude and longitude, which the flat Earth has not: fly it over a round Earth",
+                self.name
+            ));
+        }
+        Ok(())
     }
 
     /// Weight `m g`, N.

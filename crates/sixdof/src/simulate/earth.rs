@@ -56,7 +56,7 @@ pub(super) struct Kinematics {
     pub omega_earth: Vec3<f64>,
     /// The rates of slots 10-12: `[north', east', altitude']` or `r'`.
     pub navigation_rate: Vec3<f64>,
-    /// Geodetic latitude and longitude, rad (over the flat Earth, its origin's).
+    /// Geodetic latitude and longitude, rad (0 over the flat Earth, which has none).
     pub latitude_longitude: [f64; 2],
 }
 

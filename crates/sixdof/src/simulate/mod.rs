@@ -522,6 +522,9 @@ pub fn simulate_in(
     ground: Option<f64>,
 ) -> Result<TimeHistory, SimulationError> {
     aircraft.check_shape().map_err(SimulationError::Options)?;
+    aircraft
+        .check_round_earth_needs(world.planet)
+        .map_err(SimulationError::Options)?;
     if !(options.dt > 0.0 && options.dt.is_finite()) {
         return Err(SimulationError::Options(format!(
             "the time step must be positive, got {} s",

@@ -283,6 +283,11 @@ fn trim_solve(
     if let Err(message) = aircraft.check_shape() {
         return Err(TrimError::Condition(message));
     }
+    if earth.is_none() {
+        aircraft
+            .check_round_earth_needs(crate::world::Planet::Flat)
+            .map_err(TrimError::Condition)?;
+    }
     let mut problem = Problem::new(
         aircraft,
         TrimSpec {

@@ -290,3 +290,118 @@ fn the_check_case_spheres_drag_opposes_the_air_relative_velocity() {
         loads.moment
     );
 }
+
+/// The sphere with a body force that reads where it is: `X = 10 north + 20 east` (N, m),
+/// `Y = 1000 latitude + 2000 longitude` (N, rad).
+fn navigating_sphere() -> Aircraft {
+    use sixdof::aircraft::graph::{GraphAerodynamics, GraphOutputs};
+    use sixdof::aircraft::{Aerodynamics, DataRange};
+    use sixdof::graph::{Expr, GraphBuilder};
+    let v = Expr::var;
+    let mut g = GraphBuilder::new();
+    g.input("north")
+        .input("east")
+        .input("latitude")
+        .input("longitude")
+        .define("X", v("north") * 10.0.into() + v("east") * 20.0.into())
+        .define(
+            "Y",
+            v("latitude") * 1000.0.into() + v("longitude") * 2000.0.into(),
+        )
+        .define("Z", 0.0.into())
+        .define("L", 0.0.into())
+        .define("M", 0.0.into())
+        .define("N", 0.0.into());
+    let range = DataRange {
+        alpha: [-1.0, 1.0],
+        beta: [-1.0, 1.0],
+        mach: [0.0, 1.0],
+        alpha_extrapolation: 0.0,
+    };
+    let model =
+        GraphAerodynamics::new(g.compile().unwrap(), GraphOutputs::BodyLoads, &[], range).unwrap();
+    let aircraft = Aircraft {
+        aerodynamics: Aerodynamics::Graph(model),
+        ..sphere()
+    };
+    assert!(aircraft.reads_place());
+    aircraft
+}
+
+#[test]
+fn a_force_model_reads_the_position_north_and_east_of_the_start_and_the_latitude_and_longitude() {
+    // The body level and heading north (body x north, y east) at rest relative to the
+    // Earth: the place's force is the difference of u' and v' with and without it, times
+    // the mass (the sphere's 1 slug).
+    let (lat, lon) = (0.6, -1.3);
+    let aircraft = navigating_sphere();
+    let m = aircraft.mass.mass;
+    // The flat Earth has no latitude or longitude: they read 0 there.
+    for (w, place) in [
+        (World::default(), 0.0),
+        (
+            World::default().on(Planet::Wgs84, lat, lon).unwrap(),
+            1000.0 * lat + 2000.0 * lon,
+        ),
+    ] {
+        let start = State {
+            altitude: 3000.0,
+            ..State::zero()
+        };
+        let y = pack_in(&w, &start);
+        let with = quaternion_derivative(&aircraft, &w, 0.0, &y, &Controls::zero());
+        let without = quaternion_derivative(&sphere(), &w, 0.0, &y, &Controls::zero());
+        // At the start north = east = 0; latitude and longitude are the start's.
+        // To the rounding of ECEF coordinates of 6e6 m (1e-9 m, 10 N/m).
+        assert!(((with[0] - without[0]) * m).abs() < 1e-7);
+        assert!(((with[1] - without[1]) * m - place).abs() < 1e-7);
+    }
+    // Over the flat Earth, 100 m north and 50 m east of the origin: X = 1000 + 1000 N.
+    let flat = World::default();
+    let moved = State {
+        north: 100.0,
+        east: 50.0,
+        altitude: 3000.0,
+        ..State::zero()
+    };
+    let y = pack_in(&flat, &moved);
+    let with = quaternion_derivative(&aircraft, &flat, 0.0, &y, &Controls::zero());
+    let without = quaternion_derivative(&sphere(), &flat, 0.0, &y, &Controls::zero());
+    assert!(((with[0] - without[0]) * m - 2000.0).abs() < 1e-9);
+    // Over the ellipsoid, 0.001 rad of latitude further north at the start's longitude,
+    // the body's attitude kept relative to ECEF (its x and y axes the start's north and
+    // east): north is the distance along the start's sea-level north axis
+    // (-sin(lat0) cos(lon0), -sin(lat0) sin(lon0), cos(lat0)), in the meridian plane
+    // -sin(lat0) (rho - rho0) + cos(lat0) (z - z0), with rho = (N + h) cos(lat),
+    // z = (N (1 - e^2) + h) sin(lat), N = a / sqrt(1 - e^2 sin^2(lat)); east is 0.
+    let round = World::default().on(Planet::Wgs84, lat, lon).unwrap();
+    let e2 = Ellipsoid::WGS84.e2();
+    let meridian = |phi: f64, h: f64| {
+        let n = WGS84_A / (1.0 - e2 * phi.sin().powi(2)).sqrt();
+        ((n + h) * phi.cos(), (n * (1.0 - e2) + h) * phi.sin())
+    };
+    let (rho0, z0) = meridian(lat, 0.0);
+    let (rho, z) = meridian(lat + 0.001, 3000.0);
+    let north = -lat.sin() * (rho - rho0) + lat.cos() * (z - z0);
+    let r = Ellipsoid::WGS84.ecef(&sixdof::world::Geodetic {
+        latitude: lat + 0.001,
+        longitude: lon,
+        height: 3000.0,
+    });
+    let start = State {
+        altitude: 3000.0,
+        ..State::zero()
+    };
+    let mut y = pack_in(&round, &start);
+    y[10..13].copy_from_slice(&r);
+    let with = quaternion_derivative(&aircraft, &round, 0.0, &y, &Controls::zero());
+    let without = quaternion_derivative(&sphere(), &round, 0.0, &y, &Controls::zero());
+    let x_force = (with[0] - without[0]) * m;
+    let y_force = (with[1] - without[1]) * m;
+    assert!(
+        (6350.0..6380.0).contains(&north),
+        "about (M + h) 0.001 rad: {north}"
+    );
+    assert!((x_force - 10.0 * north).abs() < 1e-6, "{x_force} {north}");
+    assert!((y_force - (1000.0 * (lat + 0.001) + 2000.0 * lon)).abs() < 1e-6);
+}
