@@ -8,49 +8,7 @@ mod common;
 mod nesc;
 
 use common::{sixdof, temp};
-use nesc::{compare, misses, verification_dir, Check, Reference, Table};
-
-/// The consensus simulations of each case (NESC README, section 6): all but those it
-/// leaves out, and why.
-pub const CASES: [(&str, &[&str]); 15] = [
-    (
-        "01",
-        &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"],
-    ),
-    // sim_02's attitude propagation differs from all others from the first step.
-    ("03", &["sim_01", "sim_04", "sim_05", "sim_06"]),
-    // sim_02 uses 32.174 ft/s^2 (R/r)^2 gravitation and starts with V_N = 0.01 ft/s.
-    ("04", &["sim_04", "sim_05", "sim_06"]),
-    ("05", &["sim_04", "sim_05", "sim_06"]),
-    (
-        "06",
-        &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"],
-    ),
-    (
-        "07",
-        &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"],
-    ),
-    (
-        "08",
-        &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"],
-    ),
-    (
-        "09",
-        &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"],
-    ),
-    (
-        "10",
-        &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"],
-    ),
-    // sim_02 trimmed with a 0.17 deg bank (and its F-16 rates are not inertial).
-    ("11", &["sim_04", "sim_05"]),
-    ("12", &["sim_04", "sim_05"]),
-    // sim_02 has no inertial rates and trims with a bank; in 13.2 it drops 11 kt, not 5.
-    ("13p1", &["sim_04", "sim_05"]),
-    ("13p2", &["sim_04", "sim_05"]),
-    ("13p4", &["sim_04", "sim_05"]),
-    ("15", &["sim_04", "sim_05"]),
-];
+use nesc::{compare, consensus, misses, verification_dir, Check, Reference, Table};
 
 /// sixdof's time history of a case, from its scenario file.
 fn run(case: &str) -> Table {
@@ -67,8 +25,7 @@ fn run(case: &str) -> Table {
 }
 
 fn checks(case: &str) -> Vec<Check> {
-    let consensus = CASES.iter().find(|(c, _)| *c == case).unwrap().1;
-    compare(&Reference::of_case(case), consensus, &run(case))
+    compare(&Reference::of_case(case), consensus(case), &run(case))
 }
 
 fn assert_case(case: &str) {

@@ -1,5 +1,5 @@
 //! The figures and tables of docs/verification.md: for each of NASA's check cases 1,
-//! 3 to 10, 11 and 12, sixdof's time history (line) over NASA's simulations (markers every 1 s),
+//! 3 to 10, 11, 12, 13.1, 13.2, 13.4 and 15, sixdof's time history (line) over NASA's simulations (markers every 1 s),
 //! and at the final time sixdof's difference to each simulation beside their spread.
 //! Ignored in the suite; remake them with
 //!
@@ -16,79 +16,74 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use common::{sixdof, temp};
-use nesc::{compare, verification_dir, Reference, Table, COMPARED};
+use nesc::{compare, consensus, verification_dir, Reference, Table, COMPARED};
 use plotters::prelude::*;
 use plotters::style::{register_font, FontStyle};
 
 static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 
-/// Each case: its number, title, consensus and the fourth panel's quantity.
-const CASES: [(&str, &str, &[&str], &str); 11] = [
+/// Each case: its number, title and the fourth panel's quantity.
+const CASES: [(&str, &str, &str); 15] = [
     (
         "01",
         "dropped sphere, no drag, WGS-84",
-        ALL,
         "eulerAngle_deg_Roll",
     ),
-    (
-        "03",
-        "tumbling brick, rate damping",
-        &["sim_01", "sim_04", "sim_05", "sim_06"],
-        "eulerAngle_deg_Yaw",
-    ),
+    ("03", "tumbling brick, rate damping", "eulerAngle_deg_Yaw"),
     (
         "04",
         "dropped sphere, round non-rotating Earth",
-        &["sim_04", "sim_05", "sim_06"],
         "eulerAngle_deg_Pitch",
     ),
     (
         "05",
         "dropped sphere, round rotating Earth",
-        &["sim_04", "sim_05", "sim_06"],
         "eulerAngle_deg_Pitch",
     ),
-    ("06", "dropped sphere, WGS-84", ALL, "eulerAngle_deg_Roll"),
-    (
-        "07",
-        "dropped sphere, steady wind",
-        ALL,
-        "eulerAngle_deg_Roll",
-    ),
-    (
-        "08",
-        "dropped sphere, wind shear",
-        ALL,
-        "eulerAngle_deg_Roll",
-    ),
+    ("06", "dropped sphere, WGS-84", "eulerAngle_deg_Roll"),
+    ("07", "dropped sphere, steady wind", "eulerAngle_deg_Roll"),
+    ("08", "dropped sphere, wind shear", "eulerAngle_deg_Roll"),
     (
         "09",
         "cannonball eastward along the equator",
-        ALL,
         "eulerAngle_deg_Pitch",
     ),
     (
         "10",
         "cannonball northward along the prime meridian",
-        ALL,
         "eulerAngle_deg_Pitch",
     ),
     (
         "11",
         "subsonic F-16 trimmed across the Earth",
-        F16,
         "eulerAngle_deg_Yaw",
     ),
     (
         "12",
         "supersonic F-16 trimmed across the Earth",
-        F16,
         "eulerAngle_deg_Yaw",
     ),
+    (
+        "13p1",
+        "subsonic F-16 altitude change under its autopilot",
+        "eulerAngle_deg_Pitch",
+    ),
+    (
+        "13p2",
+        "subsonic F-16 airspeed change under its autopilot",
+        "eulerAngle_deg_Pitch",
+    ),
+    (
+        "13p4",
+        "subsonic F-16 lateral side step under its autopilot",
+        "eulerAngle_deg_Roll",
+    ),
+    (
+        "15",
+        "F-16 circling the North Pole under its guidance law",
+        "eulerAngle_deg_Roll",
+    ),
 ];
-/// The F-16 cases' consensus: sim_02 trimmed with a bank and writes non-inertial rates.
-const F16: &[&str] = &["sim_04", "sim_05"];
-const ALL: &[&str] = &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"];
 
 const COLOURS: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
@@ -134,10 +129,17 @@ fn figure(path: &Path, title: &str, ours: &Table, reference: &Reference, fourth:
             .into_iter()
             .filter(|p| ((p.0 / 0.05).round() * 0.05 - p.0).abs() < 1e-6)
             .collect();
+        let t_end = mine.last().map_or(30.0, |p| p.0);
         let theirs: Vec<(String, Vec<(f64, f64)>)> = reference
             .sims
             .iter()
-            .map(|(n, t)| (n.clone(), series(t, quantity)))
+            .map(|(n, t)| {
+                let every_second = series(t, quantity)
+                    .into_iter()
+                    .filter(|p| (p.0.round() - p.0).abs() < 1e-6 && p.0 <= t_end + 1e-6)
+                    .collect::<Vec<_>>();
+                (n.clone(), every_second)
+            })
             .filter(|(_, s)| !s.is_empty())
             .collect();
         let all = mine.iter().chain(theirs.iter().flat_map(|(_, s)| s.iter()));
@@ -145,7 +147,6 @@ fn figure(path: &Path, title: &str, ours: &Table, reference: &Reference, fourth:
             (lo.min(p.1), hi.max(p.1))
         });
         let pad = ((hi - lo) * 0.05).max(1e-9 * hi.abs().max(1.0));
-        let t_end = mine.last().map_or(30.0, |p| p.0);
         let mut chart = ChartBuilder::on(area)
             .margin(12)
             .x_label_area_size(36)
@@ -197,25 +198,28 @@ fn nesc_figures_and_tables() {
     let mut md = String::from(
         "<!-- Written by `cargo test -p sixdof-cli --test nesc_figures -- --ignored`. -->\n",
     );
-    for (case, title, consensus, fourth) in CASES {
+    for (case, title, fourth) in CASES {
+        let consensus = consensus(case);
         let ours = run(case);
         let reference = Reference::of_case(case);
         figure(
             &dir.join(format!("case{case}.svg")),
-            &format!("NASA check case {}: {title}", case.trim_start_matches('0')),
+            &format!("NASA check case {}: {title}", case_name(case)),
             &ours,
             &reference,
             fourth,
         );
         let t_f = reference.final_time();
+        let times = reference.sims[0].1.times();
+        let step = times[1] - times[0];
         let checks = compare(&reference, consensus, &ours);
         let along = checks.iter().filter(|c| c.pass()).count();
         let inside = checks.iter().filter(|c| c.inside()).count();
         let sims: Vec<&str> = reference.sims.iter().map(|(n, _)| n.as_str()).collect();
         let _ = writeln!(
             md,
-            "\n### Case {}: {title}\n\nConsensus: {}. Along the run (every 0.5 s, {} checks): {} within the spread, {} inside NASA's range.\nAt t = {t_f} s, sixdof's value and its difference to each NASA simulation (sixdof - NASA), beside NASA's consensus spread:\n",
-            case.trim_start_matches('0'),
+            "\n### Case {}: {title}\n\nConsensus: {}. Along the run (every {step} s, {} checks): {} within the spread, {} inside NASA's range.\nAt t = {t_f} s, sixdof's value and its difference to each NASA simulation (sixdof - NASA), beside NASA's consensus spread:\n",
+            case_name(case),
             consensus.join(", "),
             checks.len(),
             along,
@@ -274,4 +278,9 @@ fn nesc_figures_and_tables() {
         }
     }
     std::fs::write(dir.join("final-differences.md"), md).unwrap();
+}
+
+/// The case's number as NASA writes it: `1`, `13.1`.
+fn case_name(case: &str) -> String {
+    case.trim_start_matches('0').replace('p', ".")
 }

@@ -34,6 +34,57 @@ pub const COMPARED: [(&str, bool); 12] = [
     ("bodyAngularRateWrtEi_deg_s_Yaw", false),
 ];
 
+/// The consensus simulations of each case (NESC README, section 6): all but those it
+/// leaves out, and why.
+pub const CONSENSUS: [(&str, &[&str]); 15] = [
+    (
+        "01",
+        &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"],
+    ),
+    // sim_02's attitude propagation differs from all others from the first step.
+    ("03", &["sim_01", "sim_04", "sim_05", "sim_06"]),
+    // sim_02 uses 32.174 ft/s^2 (R/r)^2 gravitation and starts with V_N = 0.01 ft/s.
+    ("04", &["sim_04", "sim_05", "sim_06"]),
+    ("05", &["sim_04", "sim_05", "sim_06"]),
+    (
+        "06",
+        &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"],
+    ),
+    (
+        "07",
+        &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"],
+    ),
+    (
+        "08",
+        &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"],
+    ),
+    (
+        "09",
+        &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"],
+    ),
+    (
+        "10",
+        &["sim_01", "sim_02", "sim_03", "sim_04", "sim_05", "sim_06"],
+    ),
+    // sim_02 trimmed with a 0.17 deg bank (and its F-16 rates are not inertial).
+    ("11", &["sim_04", "sim_05"]),
+    ("12", &["sim_04", "sim_05"]),
+    // sim_02 has no inertial rates and trims with a bank; in 13.2 it drops 11 kt, not 5.
+    ("13p1", &["sim_04", "sim_05"]),
+    ("13p2", &["sim_04", "sim_05"]),
+    ("13p4", &["sim_04", "sim_05"]),
+    ("15", &["sim_04", "sim_05"]),
+];
+
+/// The consensus simulations of `case` ([`CONSENSUS`]).
+pub fn consensus(case: &str) -> &'static [&'static str] {
+    CONSENSUS
+        .iter()
+        .find(|(c, _)| *c == case)
+        .unwrap_or_else(|| panic!("no consensus for case {case}"))
+        .1
+}
+
 /// A time history: column names and rows.
 #[derive(Debug, Clone)]
 pub struct Table {
