@@ -54,8 +54,9 @@ pub const INPUT_HELP: &str = "\
 A control input added to the initial controls, CONTROL:SHAPE:ARGS; may be given more than \
 once. CONTROL is elevator, aileron, rudder or throttle (de, da, dr, dt), or a further \
 control the aircraft declares (flaps). Amplitudes are angles (bare numbers are degrees) \
-or, for the throttle and other fractions, a fraction; times take a unit (bare numbers \
-are seconds).
+or, for the throttle and other fractions, a fraction; for a length or a speed (a control \
+law's command) a length (100ft) or a speed (5kt); times take a unit (bare numbers are \
+seconds).
   step:AMPLITUDE:START            AMPLITUDE from START on
   pulse:AMPLITUDE:START:WIDTH     AMPLITUDE for WIDTH
   doublet:AMPLITUDE:START:WIDTH   +AMPLITUDE for WIDTH, then -AMPLITUDE for WIDTH
@@ -105,7 +106,8 @@ pub struct AircraftArgs {
     pub atmosphere: Option<AtmosphereArg>,
     /// NAME=VALUE: a parameter of the aircraft's model (`xcg=0.3`), or where trim holds a
     /// control without a role (`flaps=20deg`: angles with a unit or in degrees, fractions
-    /// as numbers); may be given more than once. `sixdof aircraft show` lists both.
+    /// as numbers, lengths and speeds with a unit or in m and m/s); may be given more than
+    /// once. `sixdof aircraft show` lists both.
     #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
     pub set: Vec<String>,
 }
@@ -161,7 +163,8 @@ impl AircraftArgs {
 }
 
 /// `NAME=VALUE` read for the aircraft: a control's position in its unit (an angle with
-/// any angle unit, bare degrees; a fraction as a number), a parameter as a number.
+/// any angle unit, bare degrees; a length or speed with its unit, bare SI; a fraction as a
+/// number), a parameter as a number.
 fn setting(aircraft: &Aircraft, text: &str) -> Result<(String, f64)> {
     let Some((name, value)) = text.split_once('=') else {
         bail!("--set {text}: give NAME=VALUE, such as flaps=20deg or xcg=0.3");

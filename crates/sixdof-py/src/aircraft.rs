@@ -243,7 +243,8 @@ impl PyAircraft {
             .collect()
     }
 
-    /// The unit of each control: `rad` for a surface, `1` for a fraction.
+    /// The unit of each control: `rad` for a surface, `1` for a fraction or a switch, `m`
+    /// or `m/s` for a control law's length or speed command.
     #[getter]
     fn control_units(&self) -> Vec<(String, String)> {
         self.aircraft
