@@ -3,7 +3,7 @@
 //! data; the flat Earth refused for a vehicle that navigates by latitude and longitude.
 
 mod common;
-use common::{sixdof, stderr_of_failure, stdout_of, temp};
+use common::{last_value, sixdof, stderr_of_failure, stdout_of, temp};
 
 const AUTOPILOT: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -75,17 +75,7 @@ fn the_autopilot_climbs_to_the_commanded_altitude_in_the_units_given() {
         csv.to_str().unwrap(),
     ]);
     sixdof().args(&args).assert().success();
-    let text = std::fs::read_to_string(&csv).unwrap();
-    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
-    let last: Vec<f64> = text
-        .lines()
-        .last()
-        .unwrap()
-        .split(',')
-        .map(|x| x.parse().unwrap())
-        .collect();
-    let altitude = last[header.iter().position(|h| *h == "altitude").unwrap()];
-    let feet = altitude / 0.3048;
+    let feet = last_value(&csv, "altitude") / 0.3048;
     assert!((feet - 10113.0).abs() < 1.0, "{feet} ft");
 }
 

@@ -4,7 +4,7 @@ use predicates::prelude::*;
 use serde_json::Value;
 
 mod common;
-use common::{json_of, sixdof, temp};
+use common::{json_of, last_value, sixdof, temp};
 
 #[test]
 fn aircraft_list_names_every_builtin() {
@@ -563,17 +563,7 @@ fn a_declared_control_is_linearized_moved_and_held() {
         .args(["--duration", "2s", "--csv", csv.to_str().unwrap()])
         .assert()
         .success();
-    let text = std::fs::read_to_string(&csv).unwrap();
-    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
-    let column = header.iter().position(|c| *c == "flaps").unwrap();
-    let last: Vec<f64> = text
-        .lines()
-        .last()
-        .unwrap()
-        .split(',')
-        .map(|x| x.parse().unwrap())
-        .collect();
-    assert!((last[column] - 10f64.to_radians()).abs() < 1e-12);
+    assert!((last_value(&csv, "flaps") - 10f64.to_radians()).abs() < 1e-12);
     // trim --set flaps=20deg trims with them held.
     let t = json_of(&[
         "trim",

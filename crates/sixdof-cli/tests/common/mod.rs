@@ -41,3 +41,21 @@ pub fn stderr_of_failure(args: &[&str]) -> String {
     let out = sixdof().args(args).assert().failure();
     String::from_utf8(out.get_output().stderr.clone()).unwrap()
 }
+
+/// The value of `column` in the last row of a CSV the program wrote.
+pub fn last_value(csv: &std::path::Path, column: &str) -> f64 {
+    let text = std::fs::read_to_string(csv).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let index = header
+        .iter()
+        .position(|c| *c == column)
+        .unwrap_or_else(|| panic!("no column {column} in {}", csv.display()));
+    text.lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .nth(index)
+        .unwrap()
+        .parse()
+        .unwrap()
+}
