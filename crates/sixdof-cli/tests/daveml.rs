@@ -162,3 +162,85 @@ fn every_command_runs_on_the_daveml_f16() {
     // The CG further forward needs more trailing-edge-up (negative) elevator.
     assert!(el(&fwd) < el(&aft), "forward {} aft {}", el(&fwd), el(&aft));
 }
+
+const ACTUATED: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../aircraft/examples/f16-nesc-actuator.toml"
+);
+
+/// The full model's eigenvalues `(re, im)` of `modes --json`.
+fn full_roots(aircraft: &str) -> Vec<(f64, f64)> {
+    let doc = json_of(&["modes", "--aircraft", aircraft, "--json"]);
+    doc["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|m| m["model"] == "full")
+        .map(|m| {
+            let e = m["eigenvalue"].as_array().unwrap();
+            (e[0].as_f64().unwrap(), e[1].as_f64().unwrap())
+        })
+        .collect()
+}
+
+#[test]
+fn a_component_state_is_an_internal_state_trimmed_steady_and_a_root_of_the_full_model() {
+    // An elevator actuator x' = (e - x) / tau between the elevator and NASA's F-16: at
+    // the trim x = e, so the trim is the bare f16-nesc's; the airframe does not feed the
+    // actuator, so the full model's A is block triangular: its roots are the airframe's
+    // and -1/tau = -20.2 1/s.
+    let trim = |aircraft: &str| json_of(&["trim", "--aircraft", aircraft, "--json"]);
+    let (bare, actuated) = (trim("f16-nesc"), trim(ACTUATED));
+    let (a, b) = (
+        bare["alpha"].as_f64().unwrap(),
+        actuated["alpha"].as_f64().unwrap(),
+    );
+    assert!((a - b).abs() < 1e-10, "alpha {a} {b}");
+    let (a, b) = (
+        bare["state"]["theta"].as_f64().unwrap(),
+        actuated["state"]["theta"].as_f64().unwrap(),
+    );
+    assert!((a - b).abs() < 1e-10, "theta {a} {b}");
+    // The position in the actuator's own unit, deg.
+    let elevator = actuated["controls"]["elevator"].as_f64().unwrap();
+    let position = actuated["state"]["actuator.position"].as_f64().unwrap();
+    assert!(
+        (elevator.to_degrees() - position).abs() < 1e-9,
+        "{elevator} {position}"
+    );
+    let roots = full_roots(ACTUATED);
+    assert!(roots
+        .iter()
+        .any(|&(re, im)| (re + 20.2).abs() < 1e-9 && im == 0.0));
+    for (re, im) in full_roots("f16-nesc") {
+        assert!(
+            roots
+                .iter()
+                .any(|&(r, i)| (r - re).abs() < 1e-7 * re.abs().max(1e-3)
+                    && (i - im).abs() < 1e-7 * im.abs().max(1e-3)),
+            "the airframe's root {re} {im}i is not the actuated aircraft's: {roots:?}"
+        );
+    }
+    let text = stdout_of(&["modes", "--aircraft", ACTUATED]);
+    assert!(text.contains("actuator.position"), "{text}");
+}
+
+#[test]
+fn a_component_state_needs_a_rate_of_its_own_unit() {
+    let dir = std::path::Path::new(ACTUATED).parent().unwrap();
+    let text = std::fs::read_to_string(ACTUATED)
+        .unwrap()
+        .replace("file = \"", &format!("file = \"{}/", dir.display()))
+        .replace(
+            r#"states = { position = "rate" }"#,
+            r#"states = { position = "command" }"#,
+        );
+    let path = temp("actuator-without-a-rate.toml");
+    std::fs::write(&path, text).unwrap();
+    let err = stderr_of_failure(&["aircraft", "show", path.to_str().unwrap()]);
+    assert!(err.contains("actuator-without-a-rate.toml:"), "{err}");
+    assert!(
+        err.contains("command is in deg, which is not a rate of position's deg (per second)"),
+        "{err}"
+    );
+}

@@ -26,7 +26,7 @@ use super::file::{
     aircraft_class, control_set, invalid, reference_condition, FileError, Interval, Line, Ordered,
     RawControls, RawGeometry, RawHandling, RawReference, SpanError,
 };
-use super::graph::{GraphAerodynamics, GraphOutputs};
+use super::graph::{GraphAerodynamics, GraphOutputs, GraphState};
 use super::{
     Aerodynamics, Aircraft, ControlSet, ControlUnit, DataRange, Environment, Geometry,
     MassProperties, Propulsion,
@@ -76,6 +76,10 @@ struct RawComponent {
     inputs: Ordered<Spanned<RawInput>>,
     #[serde(default)]
     outputs: Ordered<Spanned<String>>,
+    /// The component's states the vehicle integrates: a state variable's varID (an
+    /// `isState` input) and the varID of its time derivative.
+    #[serde(default)]
+    states: Ordered<Spanned<String>>,
 }
 
 /// Where a component input takes its value: a quantity (in the variable's declared
@@ -261,8 +265,19 @@ fn build(raw: &RawVehicle, resolve: &Resolver) -> Result<Aircraft, Failure> {
         }
     };
     let mut held = Vec::new();
+    let mut states: Vec<GraphState> = Vec::new();
+    let mut rates: Vec<String> = Vec::new();
     for ((_, raw_c), c) in raw.daveml.0.iter().zip(&components) {
         let mapping = &raw_c.get_ref().inputs.0;
+        let integrated = &raw_c.get_ref().states.0;
+        for (var, derivative) in integrated {
+            let (state, scale) = state_of(var, derivative, mapping, c)?;
+            let rate = Expr::var(&format!("{}.{}", c.name, derivative.get_ref()));
+            builder.define(&state.derivative, rate * Expr::Const(scale));
+            use_input(&state.input, &mut graph_inputs);
+            states.push(state);
+            rates.push(format!("{}.{}", c.name, derivative.get_ref()));
+        }
         for (var, _) in mapping {
             match c.model.variable(var.get_ref()) {
                 Some(v) if v.is_input => {}
@@ -279,14 +294,18 @@ fn build(raw: &RawVehicle, resolve: &Resolver) -> Result<Aircraft, Failure> {
         let prefix = format!("{}.", c.name);
         let mut input = |v: &crate::daveml::Variable| -> Option<Expr> {
             let Some((_, source)) = mapping.iter().find(|(k, _)| k.get_ref() == &v.id) else {
+                if integrated.iter().any(|(k, _)| k.get_ref() == &v.id) {
+                    return Some(Expr::var(&state_input(&c.name, &v.id)));
+                }
                 if v.is_state {
                     error.get_or_insert_with(|| {
                         Failure::Span(
                             whole.clone(),
                             format!(
-                                "{}.{} is a state of its model (isState): map it to the \
-                                 quantity it is, as this vehicle does not integrate it",
-                                c.name, v.id
+                                "{}.{} is a state of its model (isState): integrate it \
+                                 (states = {{ {} = \"DERIVATIVE\" }}) or map it to the \
+                                 quantity it is",
+                                c.name, v.id, v.id
                             ),
                         )
                     });
@@ -525,12 +544,19 @@ fn build(raw: &RawVehicle, resolve: &Resolver) -> Result<Aircraft, Failure> {
     for h in &held {
         lines.push(format!("  input held at its initial value: {h}"));
     }
-    let aero = GraphAerodynamics::with_controls(
+    for (s, rate) in states.iter().zip(&rates) {
+        lines.push(format!(
+            "  internal state {} ({}), the integral of {rate}, from {}",
+            s.name, s.unit, s.initial
+        ));
+    }
+    let aero = GraphAerodynamics::with_states(
         graph,
         GraphOutputs::BodyLoads,
         &parameter_values,
         data_range,
         Some(&controls),
+        &states,
     )
     .map_err(|e| Failure::Span(whole.clone(), e.to_string()))?
     .described(
@@ -555,6 +581,71 @@ fn build(raw: &RawVehicle, resolve: &Resolver) -> Result<Aircraft, Failure> {
         class: aircraft_class(raw.handling.as_ref())?,
         adjustment: Default::default(),
     })
+}
+
+/// The graph input that holds a component's integrated state.
+fn state_input(component: &str, var: &str) -> String {
+    format!("{component}.{var}.state")
+}
+
+/// The internal state of a component's variable `var` whose time derivative is the
+/// variable `derivative`, and the factor that takes the derivative's value to the state's
+/// unit per second: the state is kept in the variable's own unit (`deg` and `deg_s`, or
+/// `ft` and `ft_s`, whose factor is 1).
+fn state_of(
+    var: &Spanned<String>,
+    derivative: &Spanned<String>,
+    mapping: &[(Spanned<String>, Spanned<RawInput>)],
+    c: &Component,
+) -> Result<(GraphState, f64), Failure> {
+    let model = &c.model;
+    let Some(v) = model.variable(var.get_ref()) else {
+        return Err(no_variable(var, model));
+    };
+    if !v.is_input {
+        return Err(at(
+            var,
+            format!(
+                "'{}' is not an input of {}: a state is one",
+                v.id, model.file
+            ),
+        ));
+    }
+    if mapping.iter().any(|(k, _)| k.get_ref() == var.get_ref()) {
+        return Err(at(
+            var,
+            format!(
+                "{} is mapped to an input too: a state takes its value from its rate",
+                v.id
+            ),
+        ));
+    }
+    let Some(d) = model.variable(derivative.get_ref()) else {
+        return Err(no_variable(derivative, model));
+    };
+    let unit = |v: &crate::daveml::Variable, place: &Spanned<String>| {
+        units::parse(&v.units).map_err(|e| at(place, format!("{}: {e}", v.id)))
+    };
+    let (x, dx) = (unit(v, var)?, unit(d, derivative)?);
+    let mut per_second = x.dimension;
+    per_second[2] -= 1;
+    if dx.dimension != per_second {
+        return Err(at(
+            derivative,
+            format!(
+                "{} is in {}, which is not a rate of {}'s {} (per second)",
+                d.id, d.units, v.id, v.units
+            ),
+        ));
+    }
+    let state = GraphState {
+        name: format!("{}.{}", c.name, v.id),
+        input: state_input(&c.name, &v.id),
+        unit: v.units.clone(),
+        initial: v.initial.unwrap_or(0.0),
+        derivative: format!("{}.{}.rate", c.name, v.id),
+    };
+    Ok((state, dx.factor / x.factor))
 }
 
 /// The expression of a scaled input: the quantity in `unit`, times `scale`.

@@ -23,7 +23,7 @@
 //! then `F = F(alpha' = 0) + (F(alpha' = 1) - F(alpha' = 0)) alpha'`, which the equations
 //! of motion solve for `alpha'` exactly.
 
-use super::{ControlSet, DataRange, FlightState, ForceModel, Geometry, Loads};
+use super::{ControlSet, DataRange, FlightState, ForceModel, Geometry, InternalState, Loads};
 use crate::graph::{Graph, GraphError};
 use crate::scalar::Scalar;
 use crate::state::Controls;
@@ -122,6 +122,26 @@ enum Source {
     Parameter(f64),
     /// A control without a role, by its slot in [`Controls`].
     Control(usize),
+    /// One of the model's own internal states, by its index.
+    Internal(usize),
+}
+
+/// An internal state of a graph model (a filter's or an actuator's output, an engine's
+/// spool speed): the graph input that reads it and the graph value that is its time
+/// derivative, `x' = f(x, flight, controls)`. The simulation integrates it; trim solves
+/// it for a zero rate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GraphState {
+    /// Its name as an internal state (`actuator.position`).
+    pub name: String,
+    /// The graph input holding it.
+    pub input: String,
+    /// Its unit, for people (`rad`, `1`).
+    pub unit: String,
+    /// Where a simulation starts it where no trim gives one.
+    pub initial: f64,
+    /// The graph value that is its time derivative (unit per second).
+    pub derivative: String,
 }
 
 /// Why a graph cannot be a force model.
@@ -149,6 +169,14 @@ pub enum GraphAerodynamicsError {
         /// What is wrong.
         reason: String,
     },
+    /// An internal state that cannot be one.
+    #[error("internal state '{name}' {reason}")]
+    State {
+        /// The state's name.
+        name: String,
+        /// What is wrong.
+        reason: String,
+    },
     /// An output in which `alpha_dot` does not enter affinely.
     #[error("output '{output}' is not affine in alpha_dot (it may enter only through sums, products with factors free of it, and quotients by terms free of it)")]
     NotAffine {
@@ -168,6 +196,9 @@ pub struct GraphAerodynamics {
     output_slots: [usize; 6],
     /// Input slot of `alpha_dot`, if the graph has it.
     alpha_dot: Option<usize>,
+    /// The internal states, and the value slot of each one's derivative.
+    states: Vec<InternalState>,
+    derivative_slots: Vec<usize>,
     /// Whether an input is an Euler angle (a control law's feedback).
     reads_attitude: bool,
     /// Whether an input is where the vehicle is (a control law that navigates).
@@ -202,6 +233,19 @@ impl GraphAerodynamics {
         data_range: DataRange,
         controls: Option<&ControlSet>,
     ) -> Result<Self, GraphAerodynamicsError> {
+        Self::with_states(graph, outputs, parameters, data_range, controls, &[])
+    }
+
+    /// [`GraphAerodynamics::with_controls`] for a model with internal states of its own
+    /// ([`GraphState`]; at most [`crate::state::MAX_INTERNAL_STATES`] over the aircraft).
+    pub fn with_states(
+        graph: Graph,
+        outputs: GraphOutputs,
+        parameters: &[(&str, f64)],
+        data_range: DataRange,
+        controls: Option<&ControlSet>,
+        states: &[GraphState],
+    ) -> Result<Self, GraphAerodynamicsError> {
         let parameter_error = |name: &str, reason: String| GraphAerodynamicsError::Parameter {
             name: name.to_string(),
             reason,
@@ -230,7 +274,9 @@ impl GraphAerodynamics {
             .inputs()
             .iter()
             .map(|name| {
-                if let Some((_, f)) = FLIGHT_INPUTS.iter().find(|(n, _)| n == name) {
+                if let Some(k) = states.iter().position(|s| &s.input == name) {
+                    Ok(Source::Internal(k))
+                } else if let Some((_, f)) = FLIGHT_INPUTS.iter().find(|(n, _)| n == name) {
                     Ok(Source::Flight(*f))
                 } else if let Some((_, v)) = parameters.iter().find(|(n, _)| n == name) {
                     Ok(Source::Parameter(*v))
@@ -261,9 +307,48 @@ impl GraphAerodynamics {
                 }
             }
         }
-        // Only what the six outputs need is evaluated with every load.
-        let (graph, kept) = graph.pruned(&output_slots);
+        let state_error = |name: &str, reason: &str| GraphAerodynamicsError::State {
+            name: name.to_string(),
+            reason: reason.to_string(),
+        };
+        let mut derivative_slots = Vec::with_capacity(states.len());
+        for (k, s) in states.iter().enumerate() {
+            if states[..k]
+                .iter()
+                .any(|o| o.name == s.name || o.input == s.input)
+            {
+                return Err(state_error(&s.name, "is declared twice"));
+            }
+            if !s.initial.is_finite() {
+                return Err(state_error(&s.name, "needs a finite initial value"));
+            }
+            if graph.input(&s.input).is_err() {
+                return Err(state_error(
+                    &s.name,
+                    &format!("reads '{}', no input of the graph", s.input),
+                ));
+            }
+            let slot = graph.index(&s.derivative).map_err(|_| {
+                state_error(
+                    &s.name,
+                    &format!("its derivative '{}' is no value of the graph", s.derivative),
+                )
+            })?;
+            // The rates are taken with alpha_dot at 0: they must not read it.
+            if alpha_dot.is_some_and(|a| graph.depends_on(a, slot)) {
+                return Err(state_error(&s.name, "its derivative reads alpha_dot"));
+            }
+            derivative_slots.push(slot);
+        }
+        // Only what the six outputs and the states' rates need is evaluated.
+        let keep: Vec<usize> = output_slots
+            .iter()
+            .chain(&derivative_slots)
+            .copied()
+            .collect();
+        let (graph, kept) = graph.pruned(&keep);
         let output_slots = std::array::from_fn(|k| kept[k]);
+        let derivative_slots = kept[6..].to_vec();
         let reads_attitude = sources
             .iter()
             .any(|s| matches!(s, Source::Flight(Flight::Phi | Flight::Theta | Flight::Psi)));
@@ -285,6 +370,15 @@ impl GraphAerodynamics {
             reads_place,
             reads_geodetic,
             alpha_dot,
+            states: states
+                .iter()
+                .map(|s| InternalState {
+                    name: s.name.clone().into(),
+                    unit: s.unit.clone().into(),
+                    initial: s.initial,
+                })
+                .collect(),
+            derivative_slots,
             data_range,
             description: Vec::new(),
             parameter_descriptions: Vec::new(),
@@ -362,7 +456,7 @@ impl GraphAerodynamics {
             .zip(&self.sources)
             .filter_map(|(name, s)| match s {
                 Source::Parameter(v) => Some((name.as_str(), *v)),
-                Source::Flight(_) | Source::Control(_) => None,
+                Source::Flight(_) | Source::Control(_) | Source::Internal(_) => None,
             })
     }
 
@@ -396,6 +490,7 @@ impl GraphAerodynamics {
         geometry: &Geometry,
         flight: &FlightState<T>,
         controls: &Controls<T>,
+        internal: &[T],
     ) {
         let [p, q, r] = flight.omega;
         let half_over_v = flight.half_over_airspeed();
@@ -403,6 +498,7 @@ impl GraphAerodynamics {
             *value = match source {
                 Source::Parameter(v) => T::cst(*v),
                 Source::Control(slot) => controls.slot(*slot),
+                Source::Internal(k) => internal[*k],
                 Source::Flight(f) => match f {
                     Flight::Alpha => flight.alpha,
                     Flight::Beta => flight.beta,
@@ -479,16 +575,20 @@ fn with_workspace<T: Scalar, R>(
 }
 
 impl ForceModel for GraphAerodynamics {
+    fn internal_states(&self) -> &[InternalState] {
+        &self.states
+    }
+
     fn loads<T: Scalar>(
         &self,
         geometry: &Geometry,
         flight: &FlightState<T>,
         controls: &Controls<T>,
-        _internal: &[T],
+        internal: &[T],
     ) -> Loads<T> {
         let g = &self.graph;
         with_workspace(g.value_count(), g.cell_count(), |values, cells| {
-            self.fill(values, geometry, flight, controls);
+            self.fill(values, geometry, flight, controls, internal);
             g.eval_in(values, cells);
             let out = self.output_slots.map(|s| values[s]);
             let (force, moment) = self.loads_of(geometry, flight.dynamic_pressure, out);
@@ -507,5 +607,37 @@ impl ForceModel for GraphAerodynamics {
             }
             loads
         })
+    }
+
+    fn internal_derivatives<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T],
+        out: &mut [T],
+    ) {
+        if self.states.is_empty() {
+            return;
+        }
+        let g = &self.graph;
+        with_workspace(g.value_count(), g.cell_count(), |values, cells| {
+            self.fill(values, geometry, flight, controls, internal);
+            g.eval_in(values, cells);
+            for (o, &slot) in out.iter_mut().zip(&self.derivative_slots) {
+                *o = values[slot];
+            }
+        })
+    }
+
+    /// The states are unknowns of trim (solved for a zero rate).
+    fn internal_equilibrium<T: Scalar>(
+        &self,
+        _geometry: &Geometry,
+        _flight: &FlightState<T>,
+        _controls: &Controls<T>,
+        _out: &mut [T],
+    ) -> bool {
+        self.states.is_empty()
     }
 }

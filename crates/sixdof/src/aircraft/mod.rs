@@ -510,6 +510,7 @@ impl ForceModel for Aerodynamics {
     fn internal_states(&self) -> &[InternalState] {
         match self {
             Aerodynamics::Custom(a) => a.internal_states(),
+            Aerodynamics::Graph(a) => a.internal_states(),
             _ => &[],
         }
     }
@@ -538,8 +539,14 @@ impl ForceModel for Aerodynamics {
         internal: &[T],
         out: &mut [T],
     ) {
-        if let Aerodynamics::Custom(a) = self {
-            a.internal_derivatives(geometry, flight, controls, internal, out);
+        match self {
+            Aerodynamics::Custom(a) => {
+                a.internal_derivatives(geometry, flight, controls, internal, out)
+            }
+            Aerodynamics::Graph(a) => {
+                a.internal_derivatives(geometry, flight, controls, internal, out)
+            }
+            _ => {}
         }
     }
 
@@ -552,6 +559,7 @@ impl ForceModel for Aerodynamics {
     ) -> bool {
         match self {
             Aerodynamics::Custom(a) => a.internal_equilibrium(geometry, flight, controls, out),
+            Aerodynamics::Graph(a) => a.internal_equilibrium(geometry, flight, controls, out),
             _ => true,
         }
     }

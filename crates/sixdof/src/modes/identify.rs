@@ -26,7 +26,7 @@
 //! | `v`/`beta`, `p`, `r`, `phi` | `dutch_roll` (2) | `v`/`beta` |
 //! | | `roll` (1) | `p` |
 //! | | `spiral` (1) | `r` (a slow turn: yaw rate, little roll rate) |
-//! | each internal state (beside rigid-body states) | `engine` (1), or `engine_<state>` for several | that state |
+//! | each internal state (beside rigid-body states) | `engine` (1), or `engine_<state>` for several; a component's state (`actuator.position`, a DAVE-ML vehicle's) by its name | that state |
 //!
 //! `phi` and `theta`'s share in the lateral and longitudinal modes respectively is common
 //! to all of them and marks none but the phugoid. A root's *affinity* for a mode is the
@@ -210,10 +210,18 @@ fn slots(states: &[String], ignorable: &[bool]) -> Vec<Slot> {
             !slots.is_empty() && !ignorable[i] && !RIGID_BODY.contains(&states[i].as_str())
         })
         .collect();
+    // The built-in models' internal states are their engines'; a component's state
+    // (`COMPONENT.variable`) is named for itself.
+    let engines = internal
+        .iter()
+        .filter(|&&i| !states[i].contains('.'))
+        .count();
     for &i in &internal {
         slots.push(Slot {
             kind: ModeKind::Engine,
-            name: if internal.len() == 1 {
+            name: if states[i].contains('.') {
+                states[i].clone()
+            } else if engines == 1 {
                 ModeKind::Engine.name().into()
             } else {
                 format!("engine_{}", states[i])

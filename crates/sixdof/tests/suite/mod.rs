@@ -9,6 +9,7 @@ mod f16;
 mod files;
 mod frames;
 mod graph;
+mod graph_states;
 mod linearize;
 mod modes;
 mod montecarlo;

@@ -1,0 +1,155 @@
+//! Internal states of a function-graph model: a first-order lag integrated as its graph
+//! says, feeding the loads, and the states a graph cannot have refused.
+
+use sixdof::simulate::{pack_in, quaternion_derivative, simulate_in, Method, Options};
+use sixdof::world::World;
+use sixdof::{Aircraft, Controls, State};
+
+fn sphere() -> Aircraft {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../aircraft/examples/sphere.toml"
+    );
+    sixdof::aircraft::file::load(std::path::Path::new(path)).unwrap()
+}
+
+/// The sphere with a first-order lag of its own, `x' = (elevator - x) / tau`, that feeds a
+/// body force `X = 100 x` (N): an actuator as a graph's internal state.
+fn sphere_with_a_lag(
+    tau: f64,
+) -> Result<Aircraft, sixdof::aircraft::graph::GraphAerodynamicsError> {
+    use sixdof::aircraft::graph::{GraphAerodynamics, GraphOutputs, GraphState};
+    use sixdof::aircraft::{Aerodynamics, DataRange};
+    use sixdof::graph::{Expr, GraphBuilder};
+    let v = Expr::var;
+    let mut g = GraphBuilder::new();
+    g.input("elevator")
+        .input("x")
+        .define("x_rate", (v("elevator") - v("x")) * (1.0 / tau).into())
+        .define("X", v("x") * 100.0.into())
+        .define("Y", 0.0.into())
+        .define("Z", 0.0.into())
+        .define("L", 0.0.into())
+        .define("M", 0.0.into())
+        .define("N", 0.0.into());
+    let range = DataRange {
+        alpha: [-1.0, 1.0],
+        beta: [-1.0, 1.0],
+        mach: [0.0, 1.0],
+        alpha_extrapolation: 0.0,
+    };
+    let state = GraphState {
+        name: "x".into(),
+        input: "x".into(),
+        unit: "rad".into(),
+        initial: 0.0,
+        derivative: "x_rate".into(),
+    };
+    let model = GraphAerodynamics::with_states(
+        g.compile().unwrap(),
+        GraphOutputs::BodyLoads,
+        &[],
+        range,
+        None,
+        &[state],
+    )?;
+    Ok(Aircraft {
+        aerodynamics: Aerodynamics::Graph(model),
+        ..sphere()
+    })
+}
+
+#[test]
+fn a_graph_state_is_integrated_as_its_derivative_says() {
+    // x(t) = e (1 - exp(-t / tau)) for a held elevator e from x(0) = 0, whatever the body
+    // does; RK4 at h = tau / 50 is good to about (h/tau)^4 / 120 of e.
+    let tau = 0.5;
+    let aircraft = sphere_with_a_lag(tau).unwrap();
+    assert_eq!(aircraft.internal_count(), 1);
+    let controls = Controls {
+        elevator: 0.1,
+        ..Controls::zero()
+    };
+    let start = State {
+        altitude: 3000.0,
+        ..State::zero()
+    };
+    let options = Options {
+        duration: 2.0,
+        dt: tau / 50.0,
+        method: Method::Rk4,
+        inputs: vec![],
+    };
+    let run = simulate_in(
+        &aircraft,
+        &World::default(),
+        &start,
+        &controls,
+        &options,
+        None,
+    )
+    .unwrap();
+    for s in &run.samples {
+        let exact = 0.1 * (1.0 - (-s.time / tau).exp());
+        assert!((s.state.internal[0] - exact).abs() < 1e-9, "t {}", s.time);
+    }
+    // The state reaches the force: u' = X / m = 100 x / m along the level body x axis.
+    let last = run.samples.last().unwrap();
+    let m = aircraft.mass.mass;
+    let y = pack_in(&World::default(), &last.state);
+    let dy = quaternion_derivative(&aircraft, &World::default(), last.time, &y, &controls);
+    let without = quaternion_derivative(&sphere(), &World::default(), last.time, &y, &controls);
+    assert!(((dy[0] - without[0]) * m - 100.0 * last.state.internal[0]).abs() < 1e-9);
+    // ... and its rate is the graph's, (e - x) / tau.
+    assert!((dy[13] - (0.1 - last.state.internal[0]) / tau).abs() < 1e-12);
+}
+
+#[test]
+fn a_graph_state_that_cannot_be_one_is_refused() {
+    use sixdof::aircraft::graph::{GraphAerodynamics, GraphOutputs, GraphState};
+    use sixdof::aircraft::DataRange;
+    use sixdof::graph::{Expr, GraphBuilder};
+    let v = Expr::var;
+    let mut g = GraphBuilder::new();
+    g.input("alpha_dot")
+        .input("x")
+        .define("x_rate", v("alpha_dot") - v("x"))
+        .define("X", v("x"))
+        .define("Y", 0.0.into())
+        .define("Z", 0.0.into())
+        .define("L", 0.0.into())
+        .define("M", 0.0.into())
+        .define("N", 0.0.into());
+    let graph = g.compile().unwrap();
+    let range = DataRange {
+        alpha: [-1.0, 1.0],
+        beta: [-1.0, 1.0],
+        mach: [0.0, 1.0],
+        alpha_extrapolation: 0.0,
+    };
+    let state = |name: &str, derivative: &str| GraphState {
+        name: name.into(),
+        input: name.into(),
+        unit: "1".into(),
+        initial: 0.0,
+        derivative: derivative.into(),
+    };
+    let refuse = |states: &[GraphState]| {
+        GraphAerodynamics::with_states(
+            graph.clone(),
+            GraphOutputs::BodyLoads,
+            &[],
+            range,
+            None,
+            states,
+        )
+        .unwrap_err()
+        .to_string()
+    };
+    assert!(refuse(&[state("x", "x_rate")]).contains("its derivative reads alpha_dot"));
+    assert!(refuse(&[state("x", "y_rate")]).contains("'y_rate' is no value of the graph"));
+    assert!(
+        refuse(&[state("x", "X"), state("y", "X")]).contains("reads 'y', no input of the graph")
+    );
+    assert!(refuse(&[state("x", "X"), state("x", "X")]).contains("is declared twice"));
+}
