@@ -223,6 +223,17 @@ fn a_component_state_is_an_internal_state_trimmed_steady_and_a_root_of_the_full_
     }
     let text = stdout_of(&["modes", "--aircraft", ACTUATED]);
     assert!(text.contains("actuator.position"), "{text}");
+    // The decoupled models take the lag as following the elevator quasi-steadily (its
+    // steady value, -a/b of its affine rate a + b x, is the command): the elevator's
+    // derivatives are the airframe's.
+    let derivatives = |aircraft: &str| {
+        json_of(&["linearize", "--aircraft", aircraft, "--json"])["derivatives"].clone()
+    };
+    let (bare, actuated) = (derivatives("f16-nesc"), derivatives(ACTUATED));
+    for key in ["x_de", "z_de", "m_de", "m_q", "z_w"] {
+        let (a, b) = (bare[key].as_f64().unwrap(), actuated[key].as_f64().unwrap());
+        assert!((a - b).abs() <= 1e-9 * a.abs().max(1e-6), "{key}: {a} {b}");
+    }
 }
 
 #[test]

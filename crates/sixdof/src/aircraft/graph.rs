@@ -199,6 +199,9 @@ pub struct GraphAerodynamics {
     /// The internal states, and the value slot of each one's derivative.
     states: Vec<InternalState>,
     derivative_slots: Vec<usize>,
+    /// Whether each state's rate is affine in it and reads no other state, so its steady
+    /// value has a closed form ([`ForceModel::internal_equilibrium`]).
+    steady_in_closed_form: bool,
     /// Whether an input is an Euler angle (a control law's feedback).
     reads_attitude: bool,
     /// Whether an input is where the vehicle is (a control law that navigates).
@@ -340,6 +343,17 @@ impl GraphAerodynamics {
             }
             derivative_slots.push(slot);
         }
+        let state_inputs: Vec<usize> = states
+            .iter()
+            .map(|s| graph.input(&s.input).expect("checked above"))
+            .collect();
+        let steady_in_closed_form = derivative_slots.iter().enumerate().all(|(k, &slot)| {
+            graph.is_affine_in(state_inputs[k], slot)
+                && state_inputs
+                    .iter()
+                    .enumerate()
+                    .all(|(j, &i)| j == k || !graph.depends_on(i, slot))
+        });
         // Only what the six outputs and the states' rates need is evaluated.
         let keep: Vec<usize> = output_slots
             .iter()
@@ -379,6 +393,7 @@ impl GraphAerodynamics {
                 })
                 .collect(),
             derivative_slots,
+            steady_in_closed_form,
             data_range,
             description: Vec::new(),
             parameter_descriptions: Vec::new(),
@@ -630,14 +645,42 @@ impl ForceModel for GraphAerodynamics {
         })
     }
 
-    /// The states are unknowns of trim (solved for a zero rate).
+    /// Where each state's rate is affine in it, `x' = a + b x`, and reads no other state
+    /// (a first-order lag, an actuator, a spool's time constant), the steady value
+    /// `x = -a / b` from the rates at `x = 0` and `x = 1`; trim then uses it and the
+    /// small-disturbance derivatives take the state as following quasi-steadily (the
+    /// elevator's effect through its actuator). Otherwise, or where `b = 0` (an
+    /// integrator), the states are unknowns of trim, solved for a zero rate.
     fn internal_equilibrium<T: Scalar>(
         &self,
-        _geometry: &Geometry,
-        _flight: &FlightState<T>,
-        _controls: &Controls<T>,
-        _out: &mut [T],
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        out: &mut [T],
     ) -> bool {
-        self.states.is_empty()
+        if self.states.is_empty() {
+            return true;
+        }
+        if !self.steady_in_closed_form {
+            return false;
+        }
+        let g = &self.graph;
+        let n = self.states.len();
+        let rates_at = |x: T| -> Vec<T> {
+            with_workspace(g.value_count(), g.cell_count(), |values, cells| {
+                self.fill(values, geometry, flight, controls, &vec![x; n]);
+                g.eval_in(values, cells);
+                self.derivative_slots.iter().map(|&s| values[s]).collect()
+            })
+        };
+        let (a, at_one) = (rates_at(T::zero()), rates_at(T::one()));
+        let b: Vec<T> = at_one.iter().zip(&a).map(|(r1, r0)| *r1 - *r0).collect();
+        if b.iter().any(|b| b.value() == 0.0 || !b.value().is_finite()) {
+            return false;
+        }
+        for ((o, a), b) in out.iter_mut().zip(&a).zip(&b) {
+            *o = -*a / *b;
+        }
+        true
     }
 }

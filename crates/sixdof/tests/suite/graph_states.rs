@@ -153,3 +153,61 @@ fn a_graph_state_that_cannot_be_one_is_refused() {
     );
     assert!(refuse(&[state("x", "X"), state("x", "X")]).contains("is declared twice"));
 }
+
+#[test]
+fn an_affine_lag_settles_at_its_command_in_closed_form_and_an_integrator_does_not() {
+    let flight =
+        sixdof::eom::flight_state(&sphere(), &[50.0, 0.0, 0.0], &[0.0; 3], 1000.0, &[0.0; 3]);
+    let controls = Controls {
+        elevator: 0.07,
+        ..Controls::zero()
+    };
+    let lag = sphere_with_a_lag(0.5).unwrap();
+    let (steady, known) = lag.internal_equilibrium(&flight, &controls, &lag.initial_internal());
+    assert!(known[0]);
+    assert!((steady[0] - 0.07).abs() < 1e-15);
+    // x' = elevator: no steady value (the rate does not depend on x), so trim solves x.
+    use sixdof::aircraft::graph::{GraphAerodynamics, GraphOutputs, GraphState};
+    use sixdof::aircraft::{Aerodynamics, DataRange};
+    use sixdof::graph::{Expr, GraphBuilder};
+    let mut g = GraphBuilder::new();
+    g.input("elevator")
+        .input("x")
+        .define("x_rate", Expr::var("elevator"))
+        .define("X", Expr::var("x"))
+        .define("Y", 0.0.into())
+        .define("Z", 0.0.into())
+        .define("L", 0.0.into())
+        .define("M", 0.0.into())
+        .define("N", 0.0.into());
+    let range = DataRange {
+        alpha: [-1.0, 1.0],
+        beta: [-1.0, 1.0],
+        mach: [0.0, 1.0],
+        alpha_extrapolation: 0.0,
+    };
+    let integrator = GraphState {
+        name: "x".into(),
+        input: "x".into(),
+        unit: "1".into(),
+        initial: 0.25,
+        derivative: "x_rate".into(),
+    };
+    let model = GraphAerodynamics::with_states(
+        g.compile().unwrap(),
+        GraphOutputs::BodyLoads,
+        &[],
+        range,
+        None,
+        &[integrator],
+    )
+    .unwrap();
+    let aircraft = Aircraft {
+        aerodynamics: Aerodynamics::Graph(model),
+        ..sphere()
+    };
+    let (held, known) =
+        aircraft.internal_equilibrium(&flight, &controls, &aircraft.initial_internal());
+    assert!(!known[0]);
+    assert_eq!(held[0], 0.25);
+}
