@@ -71,6 +71,7 @@ pub mod eom;
 pub mod frames;
 pub mod graph;
 pub mod io;
+pub mod jsbsim;
 pub mod linearize;
 pub mod lti;
 pub mod modes;

@@ -35,6 +35,9 @@ pub enum FileError {
     /// A DAVE-ML file the aircraft file names was refused.
     #[error(transparent)]
     Component(#[from] crate::daveml::DaveError),
+    /// A JSBSim aircraft file (`.xml`) was refused.
+    #[error(transparent)]
+    Jsbsim(#[from] crate::jsbsim::JsbsimError),
     /// The file was read but is wrong at a place.
     #[error("{file}:{line}: {field}: {message}")]
     Invalid {
@@ -51,6 +54,9 @@ pub enum FileError {
 
 /// Reads and validates an aircraft file.
 pub fn load(path: &Path) -> Result<Aircraft, FileError> {
+    if crate::jsbsim::is_jsbsim_file(path) {
+        return Ok(crate::jsbsim::load(path)?);
+    }
     let text = crate::io::read_capped(path).map_err(|reason| FileError::Read {
         path: path.display().to_string(),
         reason,

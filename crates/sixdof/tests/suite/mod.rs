@@ -9,6 +9,7 @@ mod f16;
 mod files;
 mod frames;
 mod graph;
+mod jsbsim;
 mod linearize;
 mod modes;
 mod montecarlo;

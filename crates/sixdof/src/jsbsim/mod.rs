@@ -1,0 +1,600 @@
+//! JSBSim aircraft files (`<fdm_config>`): the reference geometry (`<metrics>`), the
+//! mass properties (`<mass_balance>` and the fuel of `<propulsion>`'s tanks) and the
+//! aerodynamics (`<aerodynamics>`, compiled into a function graph,
+//! [`crate::graph`]), each element named with `file:line` where it is refused.
+//!
+//! [`Airframe::read`] reads these three whatever else the file holds: properties that
+//! the file's flight control system, systems or engines set become graph inputs named
+//! after the property ([`Airframe::external`]), in the property's own unit. An aircraft
+//! ([`load`]) is made only of a file where nothing else changes the flight: no engine,
+//! no property of the aerodynamics set by a `<flight_control>`, `<system>` or
+//! `<propulsion>`; what is refused is named with `file:line`. What cannot change the
+//! flight (the ground reactions, input and output sockets, a flight control system
+//! whose only outputs the aerodynamics read are the surface positions) is reported in
+//! a note ([`Airframe::notes`]).
+//!
+//! Frames: JSBSim's structural frame (inches, x aft, y right, z up) is converted to
+//! body axes about the CG ([`mass::to_body`]); the units of every `unit=` attribute to
+//! SI ([`units`]). `docs/jsbsim.md` describes the reader for users.
+
+pub mod aero;
+pub mod function;
+pub mod mass;
+pub mod metrics;
+pub mod properties;
+pub mod units;
+mod xml;
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use roxmltree::Node;
+
+pub use aero::{Frame, Summary};
+pub use mass::{MassBalance, Total};
+pub use metrics::Metrics;
+pub use properties::{Surface, GROUND_ELEVATION};
+pub use xml::JsbsimError;
+
+use crate::aircraft::graph::{GraphAerodynamics, GraphOutputs};
+use crate::aircraft::{
+    Aerodynamics, Aircraft, ControlRole, ControlSet, ControlUnit, DataRange, Environment, Geometry,
+    MassProperties, Propulsion, ReferenceCondition,
+};
+use crate::graph::{Expr, Graph, GraphBuilder, GraphError};
+use function::Compiler;
+use properties::{Property, Reference};
+use xml::{child, elements, text as text_of, Source};
+
+/// A property of the aerodynamics that another part of the file sets: a graph input
+/// named after the property, in its own unit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct External {
+    /// The property.
+    pub property: String,
+    /// What sets it, in words (`<flight_control name="...">` at `file:line`).
+    pub set_by: String,
+}
+
+/// What a JSBSim file's metrics, mass balance and aerodynamics hold (module docs).
+#[derive(Debug, Clone)]
+pub struct Airframe {
+    /// The file, as given.
+    pub file: String,
+    /// `fdm_config name`.
+    pub name: String,
+    /// The file header's description, whitespace collapsed.
+    pub description: String,
+    /// `<metrics>`.
+    pub metrics: Metrics,
+    /// `<mass_balance>` and the tanks.
+    pub mass_balance: MassBalance,
+    /// The whole aircraft's mass, CG and inertia.
+    pub total: Total,
+    /// The aerodynamics: inputs the standard graph inputs (SI,
+    /// [`crate::aircraft::graph`]), the surface controls, [`GROUND_ELEVATION`] and the
+    /// external properties; outputs `X Y Z` (N, body axes) and `L M N` (N m, about the CG).
+    pub graph: Graph,
+    /// The axis systems and the functions read.
+    pub summary: Summary,
+    /// The surface positions the aerodynamics read, as controls, in first-use order.
+    pub surfaces: Vec<Surface>,
+    /// Properties set elsewhere in the file.
+    pub external: Vec<External>,
+    /// What was left out because it cannot change the flight.
+    pub notes: Vec<String>,
+    /// Why the file is not an aircraft sixdof flies (empty if it is), in file order.
+    pub refusals: Vec<JsbsimError>,
+    aero_line: u32,
+}
+
+/// Whether a file is a JSBSim aircraft file: its name ends in `.xml`.
+pub fn is_jsbsim_file(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("xml"))
+}
+
+/// Reads a JSBSim aircraft file into an aircraft (module docs).
+pub fn load(path: &Path) -> Result<Aircraft, JsbsimError> {
+    Airframe::read(path)?.aircraft()
+}
+
+/// The properties the file's `<flight_control>`, `<system>`s and `<autopilot>` set:
+/// component names and outputs, declared properties; with what sets each.
+fn defined_properties(src: &Source, root: Node) -> HashMap<String, String> {
+    let mut out = HashMap::new();
+    for section in elements(root) {
+        let tag = section.tag_name().name();
+        if !matches!(tag, "flight_control" | "system" | "autopilot") {
+            continue;
+        }
+        let what = format!(
+            "<{tag}{}> at {}",
+            section
+                .attribute("name")
+                .map(|n| format!(" name=\"{n}\""))
+                .unwrap_or_default(),
+            src.place(section)
+        );
+        for n in section.descendants().filter(|n| n.is_element()) {
+            let name = match n.tag_name().name() {
+                "output" | "property" => Some(text_of(n)),
+                "channel" | "sensor" => None,
+                _ if n
+                    .parent_element()
+                    .is_some_and(|p| p.tag_name().name() == "channel") =>
+                {
+                    n.attribute("name").map(|s| {
+                        if s.contains('/') {
+                            s.to_string()
+                        } else {
+                            format!("fcs/{}", s.to_lowercase().replace(' ', "-"))
+                        }
+                    })
+                }
+                _ => None,
+            };
+            if let Some(name) = name.filter(|s| !s.is_empty()) {
+                out.entry(name).or_insert_with(|| what.clone());
+            }
+        }
+    }
+    out
+}
+
+impl Airframe {
+    /// Reads a JSBSim aircraft file (size-capped).
+    pub fn read(path: &Path) -> Result<Self, JsbsimError> {
+        let text = crate::io::read_capped(path).map_err(|e| JsbsimError::Read {
+            path: path.display().to_string(),
+            reason: e.to_string(),
+        })?;
+        Self::parse(&text, &path.display().to_string())
+    }
+
+    /// Parses the text of a JSBSim aircraft file; `file` names it in messages.
+    pub fn parse(text: &str, file: &str) -> Result<Self, JsbsimError> {
+        let doc = xml::parse(text, file)?;
+        let src = Source { file, doc: &doc };
+        let root = doc.root_element();
+        if root.tag_name().name() != "fdm_config" {
+            return Err(src.error(root, "a JSBSim aircraft file's root element is fdm_config"));
+        }
+        let mut notes = Vec::new();
+        let mut refusals = Vec::new();
+        let mut sections: HashMap<&str, Node> = HashMap::new();
+        let mut system_files = Vec::new();
+        let mut engines = false;
+        let mut description = String::new();
+        for c in elements(root) {
+            let tag = c.tag_name().name();
+            match tag {
+                "fileheader" => {
+                    description = child(c, "description")
+                        .map(|d| text_of(d).split_whitespace().collect::<Vec<_>>().join(" "))
+                        .unwrap_or_default();
+                }
+                "metrics" | "mass_balance" | "aerodynamics" | "propulsion" => {
+                    if sections.insert(tag, c).is_some() {
+                        return Err(src.error(c, &format!("<{tag}> is given twice")));
+                    }
+                }
+                "ground_reactions" => notes.push(format!(
+                    "{}: <ground_reactions> not read: the aircraft flies clear of the ground",
+                    src.place(c)
+                )),
+                "input" | "output" => notes.push(format!(
+                    "{}: <{tag}> (a data socket or log) not read: it changes no force",
+                    src.place(c)
+                )),
+                "flight_control" | "system" | "autopilot" => {
+                    if let Some(f) = c.attribute("file") {
+                        system_files.push(format!("<{tag} file=\"{f}\"> at {}", src.place(c)));
+                    }
+                    notes.push(format!(
+                        "{}: <{tag}{}> not read: the surfaces the aerodynamics read are the \
+                         aircraft's controls, positioned directly",
+                        src.place(c),
+                        c.attribute("name")
+                            .or(c.attribute("file"))
+                            .map(|n| format!(" {n}"))
+                            .unwrap_or_default()
+                    ));
+                }
+                _ if xml::is_documentation(c) => {}
+                other => refusals.push(src.error(
+                    c,
+                    &format!("<{other}> is not read, and it may change the flight"),
+                )),
+            }
+        }
+        let section = |name: &str| {
+            sections
+                .get(name)
+                .copied()
+                .ok_or_else(|| src.error(root, &format!("<{name}> is missing")))
+        };
+        let metrics = Metrics::read(&src, section("metrics")?)?;
+        let mut mass_balance = MassBalance::read(&src, section("mass_balance")?)?;
+        if let Some(p) = sections.get("propulsion") {
+            for c in elements(*p) {
+                match c.tag_name().name() {
+                    "tank" => mass_balance.read_tank(&src, c)?,
+                    "engine" => {
+                        engines = true;
+                        refusals.push(src.error(
+                            c,
+                            "engines are not read: only an aircraft without engines (a glider) loads",
+                        ));
+                    }
+                    _ if xml::is_documentation(c) => {}
+                    other => refusals
+                        .push(src.error(c, &format!("<{other}> of <propulsion> is not read"))),
+                }
+            }
+        }
+        let total = mass_balance.total();
+        let aero = section("aerodynamics")?;
+        let rp_body = mass::to_body(metrics.aero_rp, total.cg);
+        let reference = Reference {
+            wing_area: metrics.wing_area,
+            span: metrics.span,
+            chord: metrics.chord,
+            incidence: metrics.wing_incidence,
+            tail: metrics.tail,
+            rp_body,
+        };
+        let defined = defined_properties(&src, root);
+        let named: Vec<(String, Node)> = aero::named_functions(aero);
+        let hysteresis = child(aero, "hysteresis_limits");
+        let mut inputs: Vec<&'static str> = vec!["alpha", "beta", "qbar"];
+        let mut surfaces: Vec<Surface> = Vec::new();
+        let mut external: Vec<External> = Vec::new();
+        let mut ground = false;
+        let mut resolve = |name: &str, node: Node| -> Result<Expr, JsbsimError> {
+            if named.iter().any(|(n, _)| n == name) || name == "aero/cl-squared" {
+                return Ok(Expr::var(name));
+            }
+            let set_by = if name == "aero/stall-hyst-norm" {
+                match hysteresis {
+                    None => return Ok(Expr::Const(0.0)),
+                    Some(h) => Some(format!(
+                        "the stall hysteresis of <hysteresis_limits> at {} (a state of the flight's history)",
+                        src.place(h)
+                    )),
+                }
+            } else {
+                None
+            };
+            let set_by = set_by.or_else(|| defined.get(name).cloned()).or_else(|| {
+                let prefix = name.split('/').next().unwrap_or("");
+                match prefix {
+                    "propulsion" if engines => Some("the engines of <propulsion>".to_string()),
+                    "fcs" | "systems" | "ap" if !system_files.is_empty() => {
+                        Some(system_files.join(", "))
+                    }
+                    _ => None,
+                }
+            });
+            let standard = properties::standard(name, &reference);
+            match (standard, set_by) {
+                (Some(Property::Flight(e, reads)), _) => {
+                    for r in reads {
+                        if r == GROUND_ELEVATION {
+                            ground = true;
+                        } else if !inputs.contains(&r) {
+                            inputs.push(r);
+                        }
+                    }
+                    Ok(e)
+                }
+                (Some(Property::Surface(s, e)), _) => {
+                    if !surfaces.contains(&s) {
+                        surfaces.push(s);
+                    }
+                    Ok(e)
+                }
+                (Some(Property::Refused(why)), _) => {
+                    Err(src.error(node, &format!("{name}: {why}")))
+                }
+                (None, Some(set_by)) => {
+                    if !external.iter().any(|x| x.property == name) {
+                        external.push(External {
+                            property: name.to_string(),
+                            set_by,
+                        });
+                    }
+                    Ok(Expr::var(name))
+                }
+                (None, None) => Err(src.error(
+                    node,
+                    &format!(
+                        "unknown property '{name}': neither a quantity of the flight this reader \
+                         knows (docs/jsbsim.md lists them) nor one that a function of \
+                         <aerodynamics> or another part of the file defines"
+                    ),
+                )),
+            }
+        };
+        let mut builder = GraphBuilder::new();
+        let mut compiler = Compiler::new(&src, &mut resolve);
+        let summary = aero::define(
+            &mut compiler,
+            aero,
+            &mut builder,
+            rp_body,
+            metrics.chord,
+            metrics.wing_area,
+            &mut notes,
+        )?;
+        drop(compiler);
+        for i in &inputs {
+            builder.input(i);
+        }
+        for s in &surfaces {
+            builder.input(s.control);
+        }
+        if ground {
+            builder.input(GROUND_ELEVATION);
+        }
+        for x in &external {
+            builder.input(&x.property);
+        }
+        let graph = builder.compile().map_err(|e| {
+            let at = |name: &str| named.iter().find(|(n, _)| n == name).map(|(_, node)| *node);
+            match &e {
+                GraphError::Cycle { cycle } => {
+                    let node = cycle.iter().find_map(|n| at(n)).unwrap_or(aero);
+                    src.error(
+                        node,
+                        &format!(
+                            "the functions use one another in a circle: {}",
+                            cycle.join(" -> ")
+                        ),
+                    )
+                }
+                other => src.error(aero, &other.to_string()),
+            }
+        })?;
+        for x in &external {
+            refusals.push(src.error(
+                aero,
+                &format!(
+                    "the aerodynamics read {}, which {} sets; that is not read",
+                    x.property, x.set_by
+                ),
+            ));
+        }
+        for s in &surfaces {
+            if let Some(base) = s.control.strip_suffix("_norm") {
+                if surfaces.iter().any(|t| t.control == base) {
+                    refusals.push(src.error(
+                        aero,
+                        &format!(
+                            "the aerodynamics read both the {base} angle and its normalized \
+                             position, which only the flight control system (not read) ties together"
+                        ),
+                    ));
+                }
+            }
+        }
+        refusals.sort_by_key(|e| match e {
+            JsbsimError::Invalid { line, .. } => *line,
+            JsbsimError::Read { .. } => 0,
+        });
+        Ok(Self {
+            file: file.to_string(),
+            name: root.attribute("name").unwrap_or("").to_string(),
+            description,
+            metrics,
+            mass_balance,
+            total,
+            graph,
+            summary,
+            surfaces,
+            external,
+            notes,
+            refusals,
+            aero_line: src.line(aero),
+        })
+    }
+
+    /// The controls: elevator, aileron and rudder (rad) and the further surfaces the
+    /// aerodynamics read. Their limits are the flight control system's, not read here:
+    /// the angles are held within +-90 deg, the fractions within 0..1 (-1..1 for a
+    /// normalized elevator, aileron or rudder).
+    pub fn control_set(&self) -> ControlSet {
+        let right = std::f64::consts::FRAC_PI_2;
+        let mut set = ControlSet::default();
+        for role in [
+            ControlRole::Elevator,
+            ControlRole::Aileron,
+            ControlRole::Rudder,
+        ] {
+            set.declare(role.name(), ControlUnit::Angle, [-right, right], Some(role))
+                .expect("distinct roles");
+        }
+        for s in &self.surfaces {
+            if set.get(s.control).is_ok() {
+                continue;
+            }
+            let limits = match (s.unit, s.control) {
+                (ControlUnit::Angle, _) => [-right, right],
+                (_, "elevator_norm" | "aileron_norm" | "rudder_norm") => [-1.0, 1.0],
+                _ => [0.0, 1.0],
+            };
+            set.declare(s.control, s.unit, limits, None)
+                .expect("at most eight further surfaces, distinct");
+        }
+        set
+    }
+
+    /// The aerodynamics as a force model: the external properties are parameters named
+    /// after them (0 until set), as is [`GROUND_ELEVATION`] (0 m).
+    pub fn aerodynamics(&self) -> Result<GraphAerodynamics, JsbsimError> {
+        let mut parameters: Vec<(&str, f64)> = self
+            .external
+            .iter()
+            .map(|x| (x.property.as_str(), 0.0))
+            .collect();
+        if self.graph.input(GROUND_ELEVATION).is_ok() {
+            parameters.push((GROUND_ELEVATION, 0.0));
+        }
+        let range = |names: &[(&str, f64)], default: [f64; 2]| -> [f64; 2] {
+            let mut found: Option<[f64; 2]> = None;
+            for (var, lo, hi) in &self.summary.spans {
+                if let Some((_, f)) = names.iter().find(|(n, _)| n == var) {
+                    let [a, b] = found.unwrap_or([f64::INFINITY, f64::NEG_INFINITY]);
+                    found = Some([a.min(lo * f), b.max(hi * f)]);
+                }
+            }
+            found.unwrap_or(default)
+        };
+        let deg = crate::units::DEGREE;
+        let right = std::f64::consts::FRAC_PI_2;
+        let data_range = DataRange {
+            alpha: range(
+                &[("aero/alpha-rad", 1.0), ("aero/alpha-deg", deg)],
+                [-right, right],
+            ),
+            beta: range(
+                &[
+                    ("aero/beta-rad", 1.0),
+                    ("aero/beta-deg", deg),
+                    ("aero/mag-beta-rad", 1.0),
+                ],
+                [-right, right],
+            ),
+            mach: range(&[("velocities/mach", 1.0)], [0.0, 10.0]),
+            alpha_extrapolation: 0.0,
+        };
+        let controls = self.control_set();
+        let error = |message: String| JsbsimError::Invalid {
+            file: self.file.clone(),
+            line: self.aero_line,
+            element: "aerodynamics".into(),
+            message,
+        };
+        let model = GraphAerodynamics::with_controls(
+            self.graph.clone(),
+            GraphOutputs::BodyLoads,
+            &parameters,
+            data_range,
+            Some(&controls),
+        )
+        .map_err(|e| error(e.to_string()))?;
+        let total = &self.total;
+        let fuel: f64 = self.mass_balance.tanks.iter().map(|t| t.contents).sum();
+        let frame = |f: Frame| match f {
+            Frame::Body => "body",
+            Frame::Wind => "wind",
+            Frame::Stability => "stability",
+            Frame::AxialNormal => "body (axial, normal)",
+        };
+        let mut lines = vec![
+            format!(
+                "aerodynamics: JSBSim <aerodynamics>, {} functions; forces in {} axes, \
+                 moments in {} axes, taken to the CG",
+                self.summary.functions,
+                frame(self.summary.forces),
+                frame(self.summary.moments)
+            ),
+            format!(
+                "  mass: empty {:.1} kg, {} point masses {:.1} kg, fuel {:.1} kg in {} tanks; \
+                 CG at x {:.4} m aft, z {:.4} m up (structural frame)",
+                self.mass_balance.empty_mass,
+                self.mass_balance.point_masses.len(),
+                self.mass_balance
+                    .point_masses
+                    .iter()
+                    .map(|p| p.mass)
+                    .sum::<f64>(),
+                fuel,
+                self.mass_balance.tanks.len(),
+                total.cg[0],
+                total.cg[2],
+            ),
+        ];
+        for (name, value) in model.parameters() {
+            lines.push(format!("  parameter {name} = {value}"));
+        }
+        lines.extend(self.notes.iter().map(|n| format!("  note: {n}")));
+        Ok(model.described(
+            lines,
+            vec![(
+                GROUND_ELEVATION.to_string(),
+                "the ground's altitude, m: ground effect is taken at the height above it"
+                    .to_string(),
+            )],
+        ))
+    }
+
+    /// The aircraft, where nothing refused stands in the way ([`Airframe::refusals`]).
+    pub fn aircraft(&self) -> Result<Aircraft, JsbsimError> {
+        if let Some(e) = self.refusals.first() {
+            return Err(e.clone());
+        }
+        let j = self.total.inertia;
+        let error = |message: String| JsbsimError::Invalid {
+            file: self.file.clone(),
+            line: 1,
+            element: "mass_balance".into(),
+            message,
+        };
+        let scale = j[0][0].max(j[1][1]).max(j[2][2]);
+        for (name, value) in [("ixy", -j[0][1]), ("iyz", -j[1][2])] {
+            if value.abs() > 1e-9 * scale {
+                return Err(error(format!(
+                    "{name} = {value} kg m^2: the equations of motion take the x-z plane as a \
+                     plane of symmetry (ixy = iyz = 0)"
+                )));
+            }
+        }
+        let mass = MassProperties {
+            mass: self.total.mass,
+            ixx: j[0][0],
+            iyy: j[1][1],
+            izz: j[2][2],
+            ixz: -j[0][2],
+            rotor_momentum: [0.0; 3],
+        };
+        mass.check()
+            .map_err(|(field, message)| error(format!("{field}: {message}")))?;
+        let geometry = Geometry {
+            wing_area: self.metrics.wing_area,
+            span: self.metrics.span,
+            chord: self.metrics.chord,
+        };
+        let environment = Environment::default();
+        // Sea level, at the speed where the weight is a lift coefficient of 0.5.
+        let rho0 = 1.225;
+        let speed =
+            (2.0 * mass.mass * environment.gravity / (rho0 * geometry.wing_area * 0.5)).sqrt();
+        let stem = Path::new(&self.file)
+            .file_stem()
+            .map_or_else(|| self.name.clone(), |s| s.to_string_lossy().into_owned());
+        Ok(Aircraft {
+            name: stem,
+            source: format!("JSBSim aircraft file {}", self.file),
+            description: if self.description.is_empty() {
+                self.name.clone()
+            } else {
+                format!("{}: {}", self.name, self.description)
+            },
+            mass,
+            geometry,
+            aerodynamics: Aerodynamics::Graph(self.aerodynamics()?),
+            propulsion: Propulsion::None,
+            controls: self.control_set(),
+            environment,
+            reference: ReferenceCondition {
+                altitude: 0.0,
+                speed,
+                alpha: None,
+                lift_coefficient: None,
+            },
+            class: None,
+            adjustment: Default::default(),
+        })
+    }
+}

@@ -1,0 +1,289 @@
+//! The JSBSim properties an aircraft's aerodynamics read, as expressions of sixdof's
+//! flight state, controls and geometry (the graph inputs of
+//! [`crate::aircraft::graph`], SI), each in the property's own unit:
+//!
+//! ```text
+//! aero/qbar-psf              qbar / (1 lbf/ft^2)          aero/qbar-area    qbar-psf Sw-sqft
+//! aero/alpha-rad, -deg       alpha                        aero/beta-rad, -deg   beta
+//! aero/mag-beta-rad, -deg    |beta|                       aero/alpha-wing-rad   alpha + incidence
+//! aero/bi2vel, aero/ci2vel   b / 2V, c / 2V (s; 0 at V = 0)
+//! aero/alphadot-rad_sec, -deg_sec   alpha_dot
+//! velocities/p-aero-rad_sec, q-, r-  and  velocities/p-rad_sec ...   p, q, r (no wind)
+//! velocities/mach            mach                         velocities/vt-fps   V
+//! velocities/u-aero-fps, v-, w-   V (cos a cos b, sin b, sin a cos b)  (and u-fps ...)
+//! atmosphere/rho-slugs_ft3   density                      atmosphere/a-fps   speed of sound
+//! metrics/Sw-sqft, bw-ft, cbarw-ft, Sh-sqft, lh-ft, Sv-sqft, lv-ft   the geometry
+//! aero/h_b-cg-ft             h / b, h = altitude - ground_elevation (the CG's height)
+//! aero/h_b-mac-ft            (h - z_rp) / b, z_rp the reference point's depth below
+//!                            the CG: -sin(theta) x + sin(phi) cos(theta) y + cos(phi) cos(theta) z
+//! ```
+//!
+//! The surfaces are controls: `fcs/elevator-pos-rad` (`-deg`, `fcs/mag-elevator-pos-rad`)
+//! the elevator, `fcs/left-aileron-pos-rad` (...) minus the aileron (JSBSim's left
+//! aileron trailing edge down rolls right, sixdof's aileron is the right one's),
+//! `fcs/rudder-pos-rad` (...) the rudder; `fcs/flap-pos-deg` / `-rad` the control
+//! `flap` (rad), `fcs/speedbrake-pos-rad` / `-deg` `speedbrake`, `fcs/spoiler-pos-rad`
+//! / `-deg` `spoiler`; the normalized positions `fcs/flap-pos-norm`,
+//! `fcs/speedbrake-pos-norm`, `fcs/spoiler-pos-norm`, `fcs/elevator-pos-norm` ...
+//! the controls `flap_norm`, `speedbrake_norm` ... (a fraction), and
+//! `gear/gear-pos-norm` the control `gear` (0 up, 1 down). `ground_elevation` (m) is
+//! a parameter, 0 by default: the flight's altitude is its height above the ground.
+
+use crate::aircraft::ControlUnit;
+use crate::graph::{Expr, Unary};
+use crate::units::{DEGREE, FOOT, SLUG};
+
+use super::units::LBF;
+
+/// 1 lbf/ft^2, Pa.
+pub const PSF: f64 = LBF / (FOOT * FOOT);
+
+/// The parameter giving the ground's altitude, m.
+pub const GROUND_ELEVATION: &str = "ground_elevation";
+
+/// A surface position the aerodynamics read: the control it is.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Surface {
+    /// The control's name (`elevator`, `flap`, `gear` ...).
+    pub control: &'static str,
+    /// Its unit.
+    pub unit: ControlUnit,
+}
+
+/// What a property is.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Property {
+    /// An expression of the graph inputs it names, in the property's unit.
+    Flight(Expr, Vec<&'static str>),
+    /// A surface position: `expr` of the control's graph input.
+    Surface(Surface, Expr),
+    /// Sixdof has no such quantity: the reason.
+    Refused(&'static str),
+}
+
+/// The geometry the properties read, SI.
+#[derive(Debug, Clone, Copy)]
+pub struct Reference {
+    /// m^2.
+    pub wing_area: f64,
+    /// m.
+    pub span: f64,
+    /// m.
+    pub chord: f64,
+    /// rad.
+    pub incidence: f64,
+    /// htailarea, htailarm, vtailarea, vtailarm (m^2, m), where given.
+    pub tail: [Option<f64>; 4],
+    /// The aerodynamic reference point from the CG, body axes, m.
+    pub rp_body: [f64; 3],
+}
+
+fn v(name: &'static str) -> Expr {
+    Expr::var(name)
+}
+
+fn c(x: f64) -> Expr {
+    Expr::Const(x)
+}
+
+/// `a / (2 V)`, 0 at rest.
+fn over_two_v(a: f64) -> Expr {
+    Expr::piecewise(
+        vec![(
+            v("airspeed").binary(crate::graph::Binary::Gt, c(0.0)),
+            c(a) / (c(2.0) * v("airspeed")),
+        )],
+        c(0.0),
+    )
+}
+
+fn surface(control: &'static str, unit: ControlUnit, expr: Expr) -> Property {
+    Property::Surface(Surface { control, unit }, expr)
+}
+
+/// The property `name`, or `None` when it is none of these (module docs).
+pub fn standard(name: &str, r: &Reference) -> Option<Property> {
+    use ControlUnit::{Angle, Fraction};
+    let flight = |e: Expr, inputs: &[&'static str]| Some(Property::Flight(e, inputs.to_vec()));
+    let (sa, ca) = (v("alpha").unary(Unary::Sin), v("alpha").unary(Unary::Cos));
+    let (sb, cb) = (v("beta").unary(Unary::Sin), v("beta").unary(Unary::Cos));
+    let fps = |e: Expr| e * c(1.0 / FOOT);
+    let h = || v("altitude") - v(GROUND_ELEVATION);
+    let s_ft2 = r.wing_area / (FOOT * FOOT);
+    let tail = |k: usize, f: f64| r.tail[k].map(|x| Property::Flight(c(x / f), vec![]));
+    let surfaces: [(&str, &'static str, ControlUnit); 8] = [
+        ("elevator", "elevator", Angle),
+        ("left-aileron", "aileron", Angle),
+        ("rudder", "rudder", Angle),
+        ("flap", "flap", Angle),
+        ("speedbrake", "speedbrake", Angle),
+        ("spoiler", "spoiler", Angle),
+        ("right-aileron", "", Angle),
+        ("aileron", "", Angle),
+    ];
+    if let Some(rest) = name.strip_prefix("fcs/") {
+        for (base, control, _) in surfaces {
+            if control.is_empty() {
+                continue;
+            }
+            // JSBSim's left aileron is minus sixdof's aileron (module docs).
+            let sign = if control == "aileron" { -1.0 } else { 1.0 };
+            let angle = || v(control) * c(sign);
+            let norm: &'static str = match control {
+                "elevator" => "elevator_norm",
+                "aileron" => "aileron_norm",
+                "rudder" => "rudder_norm",
+                "flap" => "flap_norm",
+                "speedbrake" => "speedbrake_norm",
+                _ => "spoiler_norm",
+            };
+            if rest == format!("{base}-pos-rad") {
+                return Some(surface(control, Angle, angle()));
+            }
+            if rest == format!("{base}-pos-deg") {
+                return Some(surface(control, Angle, angle() * c(1.0 / DEGREE)));
+            }
+            if rest == format!("mag-{base}-pos-rad") {
+                return Some(surface(control, Angle, angle().abs()));
+            }
+            if rest == format!("{base}-pos-norm") {
+                return Some(surface(norm, Fraction, v(norm) * c(sign)));
+            }
+        }
+        return None;
+    }
+    match name {
+        "gear/gear-pos-norm" => Some(surface("gear", Fraction, v("gear"))),
+        "aero/qbar-psf" => flight(v("qbar") * c(1.0 / PSF), &["qbar"]),
+        "aero/qbar-area" => flight(v("qbar") * c(s_ft2 / PSF), &["qbar"]),
+        "aero/alpha-rad" => flight(v("alpha"), &["alpha"]),
+        "aero/alpha-deg" => flight(v("alpha") * c(1.0 / DEGREE), &["alpha"]),
+        "aero/alpha-wing-rad" => flight(v("alpha") + c(r.incidence), &["alpha"]),
+        "aero/beta-rad" => flight(v("beta"), &["beta"]),
+        "aero/beta-deg" => flight(v("beta") * c(1.0 / DEGREE), &["beta"]),
+        "aero/mag-beta-rad" => flight(v("beta").abs(), &["beta"]),
+        "aero/mag-beta-deg" => flight(v("beta").abs() * c(1.0 / DEGREE), &["beta"]),
+        "aero/bi2vel" => flight(over_two_v(r.span), &["airspeed"]),
+        "aero/ci2vel" => flight(over_two_v(r.chord), &["airspeed"]),
+        "aero/alphadot-rad_sec" => flight(v("alpha_dot"), &["alpha_dot"]),
+        "aero/alphadot-deg_sec" => flight(v("alpha_dot") * c(1.0 / DEGREE), &["alpha_dot"]),
+        "aero/betadot-rad_sec" | "aero/betadot-deg_sec" => Some(Property::Refused(
+            "the rate of change of sideslip is not a quantity of sixdof's force models",
+        )),
+        "velocities/p-aero-rad_sec" | "velocities/p-rad_sec" => flight(v("p"), &["p"]),
+        "velocities/q-aero-rad_sec" | "velocities/q-rad_sec" => flight(v("q"), &["q"]),
+        "velocities/r-aero-rad_sec" | "velocities/r-rad_sec" => flight(v("r"), &["r"]),
+        "velocities/mach" => flight(v("mach"), &["mach"]),
+        "velocities/vt-fps" => flight(fps(v("airspeed")), &["airspeed"]),
+        "velocities/u-aero-fps" | "velocities/u-fps" => {
+            flight(fps(v("airspeed") * ca * cb), &["airspeed", "alpha", "beta"])
+        }
+        "velocities/v-aero-fps" | "velocities/v-fps" => {
+            flight(fps(v("airspeed") * sb), &["airspeed", "beta"])
+        }
+        "velocities/w-aero-fps" | "velocities/w-fps" => {
+            flight(fps(v("airspeed") * sa * cb), &["airspeed", "alpha", "beta"])
+        }
+        "atmosphere/rho-slugs_ft3" => {
+            flight(v("density") * c(FOOT * FOOT * FOOT / SLUG), &["density"])
+        }
+        "atmosphere/a-fps" => flight(fps(v("speed_of_sound")), &["speed_of_sound"]),
+        "metrics/Sw-sqft" => flight(c(s_ft2), &[]),
+        "metrics/bw-ft" => flight(c(r.span / FOOT), &[]),
+        "metrics/cbarw-ft" => flight(c(r.chord / FOOT), &[]),
+        "metrics/iw-rad" => flight(c(r.incidence), &[]),
+        "metrics/Sh-sqft" => tail(0, FOOT * FOOT),
+        "metrics/lh-ft" => tail(1, FOOT),
+        "metrics/Sv-sqft" => tail(2, FOOT * FOOT),
+        "metrics/lv-ft" => tail(3, FOOT),
+        "aero/h_b-cg-ft" => flight(h() * c(1.0 / r.span), &["altitude", GROUND_ELEVATION]),
+        "aero/h_b-mac-ft" => {
+            let [x, y, z] = r.rp_body;
+            let (sp, cp) = (v("phi").unary(Unary::Sin), v("phi").unary(Unary::Cos));
+            let (st, ct) = (v("theta").unary(Unary::Sin), v("theta").unary(Unary::Cos));
+            let depth = -(st * c(x)) + sp * ct.clone() * c(y) + cp * ct * c(z);
+            flight(
+                (h() - depth) * c(1.0 / r.span),
+                &["altitude", GROUND_ELEVATION, "phi", "theta"],
+            )
+        }
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::graph::GraphBuilder;
+
+    fn eval(p: Property, inputs: &[(&str, f64)]) -> f64 {
+        let expr = match p {
+            Property::Flight(e, _) | Property::Surface(_, e) => e,
+            Property::Refused(why) => panic!("{why}"),
+        };
+        let mut b = GraphBuilder::new();
+        for (n, _) in inputs {
+            b.input(n);
+        }
+        b.define("out", expr);
+        let g = b.compile().unwrap();
+        let mut w = g.workspace::<f64>();
+        let x: Vec<f64> = inputs.iter().map(|(_, x)| *x).collect();
+        g.eval(&x, &mut w);
+        w.value(g.index("out").unwrap())
+    }
+
+    const R: Reference = Reference {
+        wing_area: 10.0,
+        span: 10.0,
+        chord: 1.0,
+        incidence: 0.0,
+        tail: [None; 4],
+        rp_body: [1.0, 0.0, 0.0],
+    };
+
+    #[test]
+    fn properties_are_in_jsbsim_units() {
+        // 1 psf = 47.880 Pa.
+        let q = eval(
+            standard("aero/qbar-psf", &R).unwrap(),
+            &[("qbar", 478.80259)],
+        );
+        assert!((q - 10.0).abs() < 1e-6, "{q}");
+        // b / 2V = 10 m / (2 * 50 m/s) = 0.1 s.
+        let b = eval(standard("aero/bi2vel", &R).unwrap(), &[("airspeed", 50.0)]);
+        assert!((b - 0.1).abs() < 1e-15);
+        assert_eq!(
+            eval(standard("aero/bi2vel", &R).unwrap(), &[("airspeed", 0.0)]),
+            0.0
+        );
+        // u = V cos(alpha) cos(beta): 100 m/s at alpha 0.1, beta 0 is 326.5 ft/s.
+        let u = eval(
+            standard("velocities/u-aero-fps", &R).unwrap(),
+            &[("airspeed", 100.0), ("alpha", 0.1), ("beta", 0.0)],
+        );
+        assert!((u - 100.0 * 0.1f64.cos() / 0.3048).abs() < 1e-9);
+        // The left aileron is minus sixdof's (right) aileron.
+        let a = eval(
+            standard("fcs/left-aileron-pos-deg", &R).unwrap(),
+            &[("aileron", 0.1)],
+        );
+        assert!((a + 0.1f64.to_degrees()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_reference_point_ahead_of_the_cg_rises_with_the_nose() {
+        // AERORP 1 m ahead of the CG; pitched up 0.1 rad it is sin(0.1) m higher: h_b-mac
+        // = (h + sin 0.1) / b.
+        let h = eval(
+            standard("aero/h_b-mac-ft", &R).unwrap(),
+            &[
+                ("altitude", 5.0),
+                (GROUND_ELEVATION, 0.0),
+                ("phi", 0.0),
+                ("theta", 0.1),
+            ],
+        );
+        assert!((h - (5.0 + 0.1f64.sin()) / 10.0).abs() < 1e-15, "{h}");
+    }
+}
