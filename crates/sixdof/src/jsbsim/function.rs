@@ -252,18 +252,19 @@ impl<'s, 'a, 'i> Compiler<'s, 'a, 'i> {
         for c in elements(node) {
             match c.tag_name().name() {
                 "independentVar" => {
-                    let k =
-                        match c.attribute("lookup").unwrap_or("row") {
-                            "row" => 0,
-                            "column" => 1,
-                            "table" => 2,
-                            other => return Err(src.error(
+                    let k = match c.attribute("lookup").unwrap_or("row") {
+                        "row" => 0,
+                        "column" => 1,
+                        "table" => 2,
+                        other => {
+                            return Err(src.error(
                                 c,
                                 &format!(
                                     "lookup is \"row\", \"column\" or \"table\", got \"{other}\""
                                 ),
-                            )),
-                        };
+                            ))
+                        }
+                    };
                     if vars[k].is_some() {
                         return Err(
                             src.error(c, "a second independent variable for the same lookup")

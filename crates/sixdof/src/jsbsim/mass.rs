@@ -142,17 +142,18 @@ fn inertia_matrix(src: &Source, node: Node, negated: bool) -> Result<(Matrix, bo
 impl MassBalance {
     /// Reads `<mass_balance>`; the tanks are added by [`MassBalance::read_tank`].
     pub(crate) fn read(src: &Source, node: Node) -> Result<Self, JsbsimError> {
-        let negated =
-            match node.attribute("negated_crossproduct_inertia") {
-                None | Some("true") => true,
-                Some("false") => false,
-                Some(other) => return Err(src.error(
+        let negated = match node.attribute("negated_crossproduct_inertia") {
+            None | Some("true") => true,
+            Some("false") => false,
+            Some(other) => {
+                return Err(src.error(
                     node,
                     &format!(
                         "negated_crossproduct_inertia is \"true\" or \"false\", got \"{other}\""
                     ),
-                )),
-            };
+                ))
+            }
+        };
         let (empty_inertia, _) = inertia_matrix(src, node, negated)?;
         let mut empty_mass = None;
         let mut empty_cg = None;

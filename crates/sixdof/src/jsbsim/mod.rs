@@ -38,7 +38,7 @@ pub use xml::JsbsimError;
 
 use crate::aircraft::graph::{GraphAerodynamics, GraphOutputs};
 use crate::aircraft::{
-    Aerodynamics, Aircraft, ControlRole, ControlSet, ControlUnit, DataRange, Environment, Geometry,
+    Aerodynamics, Aircraft, ControlSet, ControlUnit, DataRange, Environment, Geometry,
     MassProperties, Propulsion, ReferenceCondition,
 };
 use crate::graph::{Expr, Graph, GraphBuilder, GraphError};
@@ -195,10 +195,10 @@ impl Airframe {
                         "{}: <{tag}{}> not read: the surfaces the aerodynamics read are the \
                          aircraft's controls, positioned directly",
                         src.place(c),
-                        c.attribute("name")
-                            .or(c.attribute("file"))
-                            .map(|n| format!(" {n}"))
-                            .unwrap_or_default()
+                        [("name", c.attribute("name")), ("file", c.attribute("file"))]
+                            .iter()
+                            .filter_map(|(k, v)| v.map(|v| format!(" {k}=\"{v}\"")))
+                            .collect::<String>()
                     ));
                 }
                 _ if xml::is_documentation(c) => {}
@@ -399,21 +399,15 @@ impl Airframe {
         })
     }
 
-    /// The controls: elevator, aileron and rudder (rad) and the further surfaces the
-    /// aerodynamics read. Their limits are the flight control system's, not read here:
-    /// the angles are held within +-90 deg, the fractions within 0..1 (-1..1 for a
-    /// normalized elevator, aileron or rudder).
+    /// The controls: elevator, aileron and rudder (rad), the throttle (0..1, which moves
+    /// nothing while no engine is read) and the further surfaces the aerodynamics read.
+    /// Their limits are the flight control system's, not read here: the angles are held
+    /// within +-90 deg, the fractions within 0..1 (-1..1 for a normalized elevator,
+    /// aileron or rudder).
     pub fn control_set(&self) -> ControlSet {
         let right = std::f64::consts::FRAC_PI_2;
-        let mut set = ControlSet::default();
-        for role in [
-            ControlRole::Elevator,
-            ControlRole::Aileron,
-            ControlRole::Rudder,
-        ] {
-            set.declare(role.name(), ControlUnit::Angle, [-right, right], Some(role))
-                .expect("distinct roles");
-        }
+        let surface = [-right, right];
+        let mut set = ControlSet::standard(surface, surface, surface, [0.0, 1.0]);
         for s in &self.surfaces {
             if set.get(s.control).is_ok() {
                 continue;
@@ -484,7 +478,9 @@ impl Airframe {
         )
         .map_err(|e| error(e.to_string()))?;
         let total = &self.total;
-        let fuel: f64 = self.mass_balance.tanks.iter().map(|t| t.contents).sum();
+        let sum = |x: &mut dyn Iterator<Item = f64>| x.fold(0.0, |a, b| a + b);
+        let fuel = sum(&mut self.mass_balance.tanks.iter().map(|t| t.contents));
+        let points = sum(&mut self.mass_balance.point_masses.iter().map(|p| p.mass));
         let frame = |f: Frame| match f {
             Frame::Body => "body",
             Frame::Wind => "wind",
@@ -501,17 +497,14 @@ impl Airframe {
             ),
             format!(
                 "  mass: empty {:.1} kg, {} point masses {:.1} kg, fuel {:.1} kg in {} tanks; \
-                 CG at x {:.4} m aft, z {:.4} m up (structural frame)",
+                 CG at x {:.4} m, y {:.4} m, z {:.4} m (structural frame: x aft, y right, z up)",
                 self.mass_balance.empty_mass,
                 self.mass_balance.point_masses.len(),
-                self.mass_balance
-                    .point_masses
-                    .iter()
-                    .map(|p| p.mass)
-                    .sum::<f64>(),
+                points,
                 fuel,
                 self.mass_balance.tanks.len(),
                 total.cg[0],
+                total.cg[1],
                 total.cg[2],
             ),
         ];
