@@ -221,7 +221,8 @@ pub(crate) fn define(
                 "{}: <alphalimits> sets the stall warning, which changes no force",
                 src.place(c)
             )),
-            "hysteresis_limits" => {}
+            // Declared properties (`<property value="...">`) are the reader's.
+            "hysteresis_limits" | "property" => {}
             _ if is_documentation(c) => {}
             other => {
                 return Err(src.error(

@@ -247,6 +247,21 @@ impl Airframe {
         let defined = defined_properties(&src, root);
         let named: Vec<(String, Node)> = aero::named_functions(aero);
         let hysteresis = child(aero, "hysteresis_limits");
+        // `<property value="x">name</property>` inside <aerodynamics>: a constant, unless
+        // another part of the file sets it.
+        let mut declared: Vec<(String, f64)> = Vec::new();
+        for p in elements(aero).filter(|n| n.tag_name().name() == "property") {
+            let value = match p.attribute("value") {
+                None => 0.0,
+                Some(v) => v
+                    .trim()
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|x| x.is_finite())
+                    .ok_or_else(|| src.error(p, &format!("value '{v}' is not a finite number")))?,
+            };
+            declared.push((text_of(p), value));
+        }
         let mut inputs: Vec<&'static str> = vec!["alpha", "beta", "qbar"];
         let mut surfaces: Vec<Surface> = Vec::new();
         let mut external: Vec<External> = Vec::new();
@@ -276,6 +291,11 @@ impl Airframe {
                     _ => None,
                 }
             });
+            if set_by.is_none() {
+                if let Some((_, value)) = declared.iter().find(|(n, _)| n == name) {
+                    return Ok(Expr::Const(*value));
+                }
+            }
             let standard = properties::standard(name, &reference);
             match (standard, set_by) {
                 (Some(Property::Flight(e, reads)), _) => {

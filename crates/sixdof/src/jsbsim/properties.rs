@@ -13,6 +13,8 @@
 //! velocities/u-aero-fps, v-, w-   V (cos a cos b, sin b, sin a cos b)  (and u-fps ...)
 //! atmosphere/rho-slugs_ft3   density                      atmosphere/a-fps   speed of sound
 //! metrics/Sw-sqft, bw-ft, cbarw-ft, Sh-sqft, lh-ft, Sv-sqft, lv-ft   the geometry
+//! position/h-sl-ft, -meters  altitude                     position/h-agl-ft   h
+//! attitude/phi-rad, theta-, psi- (roll-, pitch-, heading-true-; -deg)   Euler angles
 //! aero/h_b-cg-ft             h / b, h = altitude - ground_elevation (the CG's height)
 //! aero/h_b-mac-ft            (h - z_rp) / b, z_rp the reference point's depth below
 //!                            the CG: -sin(theta) x + sin(phi) cos(theta) y + cos(phi) cos(theta) z
@@ -196,6 +198,15 @@ pub fn standard(name: &str, r: &Reference) -> Option<Property> {
         "metrics/lh-ft" => tail(1, FOOT),
         "metrics/Sv-sqft" => tail(2, FOOT * FOOT),
         "metrics/lv-ft" => tail(3, FOOT),
+        "position/h-sl-ft" => flight(v("altitude") * c(1.0 / FOOT), &["altitude"]),
+        "position/h-sl-meters" => flight(v("altitude"), &["altitude"]),
+        "position/h-agl-ft" => flight(h() * c(1.0 / FOOT), &["altitude", GROUND_ELEVATION]),
+        "attitude/phi-rad" | "attitude/roll-rad" => flight(v("phi"), &["phi"]),
+        "attitude/theta-rad" | "attitude/pitch-rad" => flight(v("theta"), &["theta"]),
+        "attitude/psi-rad" | "attitude/heading-true-rad" => flight(v("psi"), &["psi"]),
+        "attitude/phi-deg" => flight(v("phi") * c(1.0 / DEGREE), &["phi"]),
+        "attitude/theta-deg" => flight(v("theta") * c(1.0 / DEGREE), &["theta"]),
+        "attitude/psi-deg" => flight(v("psi") * c(1.0 / DEGREE), &["psi"]),
         "aero/h_b-cg-ft" => flight(h() * c(1.0 / r.span), &["altitude", GROUND_ELEVATION]),
         "aero/h_b-mac-ft" => {
             let [x, y, z] = r.rp_body;

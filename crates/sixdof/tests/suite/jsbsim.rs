@@ -565,3 +565,59 @@ fn a_glider_without_engines_loads_as_an_aircraft_from_the_command_line_path() {
         "{e}"
     );
 }
+
+#[test]
+fn every_shipped_aircraft_reads_or_is_refused_with_the_file_and_line() {
+    let Some(root) = root() else { return };
+    let mut dirs: Vec<_> = std::fs::read_dir(root.join("aircraft"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.is_dir())
+        .collect();
+    dirs.sort();
+    let mut read = 0;
+    for dir in &dirs {
+        let name = dir.file_name().unwrap().to_string_lossy().into_owned();
+        let path = dir.join(format!("{name}.xml"));
+        if !path.exists() {
+            continue;
+        }
+        let outcome = match Airframe::read(&path) {
+            Ok(a) => {
+                read += 1;
+                match a.aircraft() {
+                    Ok(_) => "loads as an aircraft".to_string(),
+                    Err(e) => format!("airframe read; not an aircraft: {e}"),
+                }
+            }
+            Err(e) => {
+                let shown = e.to_string();
+                assert!(shown.contains(&format!("{name}.xml:")), "{shown}");
+                format!("refused: {shown}")
+            }
+        };
+        let outcome = outcome.replace(&format!("{}/", dir.display()), "");
+        eprintln!("{name}: {outcome}");
+    }
+    // The seven aircraft checked against JSBSim above are among them.
+    assert!(read >= 7, "{read}");
+}
+
+#[test]
+fn a_property_declared_in_the_aerodynamics_is_a_constant() {
+    // <property value="3"> scales a side force of 3 * qbar S (no other part sets it).
+    let extra = r#"<property value="3"> aero/side-factor </property>
+      <axis name="SIDE"><function name="aero/force/side">
+        <product><property>aero/qbar-psf</property><property>metrics/Sw-sqft</property>
+          <property>aero/side-factor</property></product>
+      </function></axis>"#;
+    let a = Airframe::parse(&glider(extra, ""), "glider.xml").unwrap();
+    let loads = glider_loads(&a, 0.0);
+    // beta 0: the wind-axis side force is the body y force.
+    let expected = 3.0 * 1000.0 * POUND_FORCE;
+    assert!(
+        (loads.force[1] - expected).abs() < 1e-9 * expected,
+        "{}",
+        loads.force[1]
+    );
+}
