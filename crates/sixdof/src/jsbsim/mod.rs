@@ -142,6 +142,32 @@ fn defined_properties(src: &Source, root: Node) -> HashMap<String, String> {
     out
 }
 
+/// The first property of the flight that a flight control system or system reads (a
+/// word of its text beginning `velocities/`, `aero/`, `attitude/` ...), with the element.
+fn feedback<'a, 'i>(section: Node<'a, 'i>) -> Option<(Node<'a, 'i>, String)> {
+    const FLIGHT: [&str; 9] = [
+        "velocities/",
+        "aero/",
+        "attitude/",
+        "accelerations/",
+        "position/",
+        "atmosphere/",
+        "forces/",
+        "moments/",
+        "inertia/",
+    ];
+    section.descendants().filter(|n| n.is_text()).find_map(|t| {
+        let word = t.text()?.split_whitespace().find_map(|w| {
+            let w = w.trim_start_matches('-');
+            FLIGHT
+                .iter()
+                .any(|p| w.starts_with(p))
+                .then(|| w.to_string())
+        })?;
+        Some((t.parent_element()?, word))
+    })
+}
+
 impl Airframe {
     /// Reads a JSBSim aircraft file (size-capped).
     pub fn read(path: &Path) -> Result<Self, JsbsimError> {
@@ -190,6 +216,15 @@ impl Airframe {
                 "flight_control" | "system" | "autopilot" => {
                     if let Some(f) = c.attribute("file") {
                         system_files.push(format!("<{tag} file=\"{f}\"> at {}", src.place(c)));
+                    }
+                    if let Some((node, word)) = feedback(c) {
+                        refusals.push(src.error(
+                            node,
+                            &format!(
+                                "<{tag}> reads {word}: it feeds the flight back to the surfaces \
+                                 (a stability augmentation or an autopilot), which is not read"
+                            ),
+                        ));
                     }
                     notes.push(format!(
                         "{}: <{tag}{}> not read: the surfaces the aerodynamics read are the \
