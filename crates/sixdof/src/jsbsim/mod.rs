@@ -86,6 +86,7 @@ pub struct Airframe {
     /// Why the file is not an aircraft sixdof flies (empty if it is), in file order.
     pub refusals: Vec<JsbsimError>,
     aero_line: u32,
+    mass_line: u32,
 }
 
 /// Whether a file is a JSBSim aircraft file: its name ends in `.xml`.
@@ -117,9 +118,12 @@ fn defined_properties(src: &Source, root: Node) -> HashMap<String, String> {
             src.place(section)
         );
         for n in section.descendants().filter(|n| n.is_element()) {
+            let declared = n.parent_element() == Some(section);
             let name = match n.tag_name().name() {
-                "output" | "property" => Some(text_of(n)),
-                "channel" | "sensor" => None,
+                "output" => Some(text_of(n)),
+                // A system's own declarations (inside its functions a property is read).
+                "property" if declared => Some(text_of(n)),
+                "channel" => None,
                 _ if n
                     .parent_element()
                     .is_some_and(|p| p.tag_name().name() == "channel") =>
@@ -250,7 +254,8 @@ impl Airframe {
                 .ok_or_else(|| src.error(root, &format!("<{name}> is missing")))
         };
         let metrics = Metrics::read(&src, section("metrics")?)?;
-        let mut mass_balance = MassBalance::read(&src, section("mass_balance")?)?;
+        let mass_node = section("mass_balance")?;
+        let mut mass_balance = MassBalance::read(&src, mass_node)?;
         if let Some(p) = sections.get("propulsion") {
             for c in elements(*p) {
                 match c.tag_name().name() {
@@ -451,6 +456,7 @@ impl Airframe {
             notes,
             refusals,
             aero_line: src.line(aero),
+            mass_line: src.line(mass_node),
         })
     }
 
@@ -585,7 +591,7 @@ impl Airframe {
         let j = self.total.inertia;
         let error = |message: String| JsbsimError::Invalid {
             file: self.file.clone(),
-            line: 1,
+            line: self.mass_line,
             element: "mass_balance".into(),
             message,
         };

@@ -632,12 +632,19 @@ fn a_flight_control_system_that_feeds_back_the_flight_keeps_the_file_from_loadin
           <input>velocities/q-aero-rad_sec</input> <gain>0.5</gain>
         </pure_gain> </channel> </flight_control>"#;
     let text = glider("", damper);
-    let e = Airframe::parse(&text, "sas.xml").unwrap().aircraft().unwrap_err().to_string();
+    let e = Airframe::parse(&text, "sas.xml")
+        .unwrap()
+        .aircraft()
+        .unwrap_err()
+        .to_string();
     let line = line_of(&text, "<input>velocities/q-aero-rad_sec");
     assert!(e.starts_with(&format!("sas.xml:{line}: <input>")), "{e}");
     assert!(e.contains("reads velocities/q-aero-rad_sec"), "{e}");
     let scaling = damper.replace("velocities/q-aero-rad_sec", "fcs/elevator-cmd-norm");
     let a = Airframe::parse(&glider("", &scaling), "glider.xml").unwrap();
     assert!(a.aircraft().is_ok());
-    assert!(a.notes.iter().any(|n| n.contains("<flight_control name=\"damper\"> not read")));
+    assert!(a
+        .notes
+        .iter()
+        .any(|n| n.contains("<flight_control name=\"damper\"> not read")));
 }
