@@ -28,7 +28,8 @@ pub const POUND_MASS: f64 = 0.453_592_37;
 
 /// The units JSBSim accepts for a quantity, with their SI factors.
 fn table(quantity: Quantity) -> &'static [(&'static str, f64)] {
-    const INCH: f64 = FOOT / 12.0;
+    // The inch, exactly.
+    const INCH: f64 = 0.0254;
     match quantity {
         Quantity::Length => &[
             ("M", 1.0),
