@@ -10,6 +10,7 @@ mod files;
 mod frames;
 mod graph;
 mod graph_states;
+mod jsbsim;
 mod linearize;
 mod modes;
 mod montecarlo;
