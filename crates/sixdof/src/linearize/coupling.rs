@@ -122,7 +122,11 @@ fn largest(full: &LinearModel, rows: &[&str], columns: &[&str], b: bool) -> f64 
         let i = full.state_index(r).expect("rigid-body state");
         for c in columns {
             let value = if b {
-                full.b[(i, full.inputs.iter().position(|x| x == c).expect("input"))]
+                // A control the aircraft lacks has no column: it couples nothing.
+                full.inputs
+                    .iter()
+                    .position(|x| x == c)
+                    .map_or(0.0, |j| full.b[(i, j)])
             } else {
                 full.a[(i, full.state_index(c).expect("rigid-body state"))]
             };

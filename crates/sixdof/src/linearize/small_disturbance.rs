@@ -236,17 +236,22 @@ pub fn compare(
     engine_lag: bool,
 ) -> Vec<Comparison> {
     let u0 = d.reference.u0;
-    // The full model has every rigid-body state and control.
-    let block = |name, states: &[&str], inputs: &[&str]| {
-        full.select(name, states, inputs)
-            .expect("the full model has the rigid-body states and the controls")
+    // The full model has every rigid-body state; a control the aircraft lacks is a zero
+    // column, as in the seed's models.
+    let block = |name, states: &[&str], inputs: &[(&str, &str)]| {
+        full.select_padded(name, states, inputs)
+            .expect("the full model has the rigid-body states")
     };
     let longitudinal = block(
         "longitudinal",
         &["u", "w", "q", "theta"],
-        &["elevator", "throttle"],
+        &[("elevator", "rad"), ("throttle", "1")],
     );
-    let lateral = block("lateral", &["v", "p", "r", "phi"], &["aileron", "rudder"]);
+    let lateral = block(
+        "lateral",
+        &["v", "p", "r", "phi"],
+        &[("aileron", "rad"), ("rudder", "rad")],
+    );
     let blocks = [
         longitudinal.clone(),
         longitudinal.scaled(

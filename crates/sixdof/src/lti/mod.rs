@@ -97,6 +97,39 @@ impl LinearModel {
         })
     }
 
+    /// [`LinearModel::select`] with inputs `(name, unit)`, a zero column of `B` for an
+    /// input the model lacks (a control the aircraft does not have moves nothing); `None`
+    /// where a state is missing.
+    pub fn select_padded(
+        &self,
+        name: &str,
+        states: &[&str],
+        inputs: &[(&str, &str)],
+    ) -> Option<LinearModel> {
+        let mut model = self.select(name, states, &[])?;
+        let rows: Vec<usize> = states
+            .iter()
+            .map(|s| self.state_index(s))
+            .collect::<Option<_>>()?;
+        model.b = DMatrix::from_fn(rows.len(), inputs.len(), |r, c| {
+            self.inputs
+                .iter()
+                .position(|x| x == inputs[c].0)
+                .map_or(0.0, |j| self.b[(rows[r], j)])
+        });
+        model.inputs = inputs.iter().map(|(n, _)| n.to_string()).collect();
+        model.input_units = inputs
+            .iter()
+            .map(|(n, unit)| {
+                self.inputs
+                    .iter()
+                    .position(|x| x == n)
+                    .map_or(unit.to_string(), |j| self.input_units[j].clone())
+            })
+            .collect();
+        Some(model)
+    }
+
     /// The same model in scaled states `x' = T x` with `T = diag(scale)`:
     /// `A' = T A T^-1`, `B' = T B` (for `alpha = w / u0`, `beta = v / u0`).
     pub fn scaled(

@@ -189,6 +189,7 @@ fn check(name: &str) {
             speed_of_sound: airspeed / v("velocities/mach"),
             dynamic_pressure: v("aero/qbar-psf") * POUND_FORCE / (FOOT * FOOT),
             attitude: [v("attitude/phi-rad"), v("attitude/theta-rad"), 0.0],
+            place: sixdof::aircraft::Place::zero(),
         };
         let mut controls = Controls::<f64>::zero();
         for s in &airframe.surfaces {
@@ -336,6 +337,7 @@ fn flight_at(alpha: f64, qbar_psf: f64) -> FlightState<f64> {
         speed_of_sound: 340.0,
         dynamic_pressure: q,
         attitude: [0.0; 3],
+        place: sixdof::aircraft::Place::zero(),
     }
 }
 

@@ -599,3 +599,46 @@ fn picking_states_a_model_does_not_have_is_refused_not_a_panic() {
     let block = full.select("x", &["q", "theta"], &["elevator"]).unwrap();
     assert_eq!(block.a[(1, 0)], full.a[(7, 4)]);
 }
+
+#[test]
+fn an_aircraft_without_a_throttle_control_compares_its_seed_models_with_a_zero_column() {
+    // The Navion gliding with its throttle not declared as a control: the full model has
+    // no throttle column, the comparison pads one of zeros, as the seed's models have.
+    use sixdof::aircraft::{ControlRole, ControlSet, ControlUnit};
+    let navion = builtin::get("navion").unwrap();
+    let mut controls = ControlSet::default();
+    for role in [
+        ControlRole::Elevator,
+        ControlRole::Aileron,
+        ControlRole::Rudder,
+    ] {
+        let limits = navion.controls.limits(role);
+        controls
+            .declare(role.name(), ControlUnit::Angle, limits, Some(role))
+            .unwrap();
+    }
+    let glider = Aircraft {
+        controls,
+        propulsion: sixdof::aircraft::Propulsion::None,
+        ..navion
+    };
+    let spec = TrimSpec {
+        altitude: 1000.0,
+        airspeed: 50.0,
+        condition: Condition::WingsLevel { gamma: 0.0 },
+    };
+    // Without propulsion trim solves the glide angle.
+    let point = trim(&glider, &spec).unwrap();
+    let lin = linearize(&glider, &point, Axes::Stability);
+    assert!(!lin.full.inputs.iter().any(|i| i == "throttle"));
+    let longitudinal = lin
+        .comparisons
+        .iter()
+        .find(|c| c.model == "longitudinal")
+        .unwrap();
+    let b = &longitudinal.full_block.b;
+    assert_eq!(b.ncols(), 2);
+    assert!(b.column(1).iter().all(|x| *x == 0.0));
+    assert!(b.column(0).iter().any(|x| *x != 0.0));
+    assert!(longitudinal.largest_relative_difference < 1e-6);
+}
