@@ -16,7 +16,7 @@ use sixdof::aircraft::builtin;
 use sixdof::simulate::integrators::rk4_step;
 use sixdof::simulate::{pack, turbulent_derivative, TurbulentState, INTEGRATOR_STATES};
 use sixdof::trim::{trim, Condition, TrimSpec};
-use sixdof::world::turbulence::{Noise, TURBULENCE_STATES};
+use sixdof::world::turbulence::{Noise, StepTurbulence, TURBULENCE_STATES};
 use sixdof::world::{Intensity, Turbulence, TurbulenceModel};
 
 fn benches(c: &mut Criterion) {
@@ -37,7 +37,7 @@ fn benches(c: &mut Criterion) {
         group.bench_function(format!("{name}/calm"), |b| {
             b.iter(|| {
                 let mut f = |t: f64, y: &TurbulentState| {
-                    turbulent_derivative(&aircraft, &calm, &[0.0; 3], t, y, &controls)
+                    turbulent_derivative(&aircraft, &calm, None, t, y, &controls)
                 };
                 rk4_step(&mut f, black_box(0.0), black_box(&y), black_box(h))
             })
@@ -47,15 +47,15 @@ fn benches(c: &mut Criterion) {
             ("von_karman", TurbulenceModel::VonKarman),
         ] {
             let turbulence = Turbulence::new(model, Intensity::Moderate, 1).unwrap();
-            let world = aircraft.world().with_turbulence(turbulence);
+            let world = aircraft.world().with_turbulence(turbulence.clone());
             let mut noise = Noise::new(1);
             let mut t = 0.0;
             group.bench_function(format!("{name}/{label}"), |b| {
                 b.iter(|| {
                     noise.prepare(t, t + h);
-                    let noise = &noise;
+                    let step = StepTurbulence::new(&turbulence, &noise);
                     let mut f = |s: f64, y: &TurbulentState| {
-                        turbulent_derivative(&aircraft, &world, &noise.at(s), s, y, &controls)
+                        turbulent_derivative(&aircraft, &world, Some(&step), s, y, &controls)
                     };
                     let next = rk4_step(&mut f, black_box(t), black_box(&y), black_box(h));
                     t += h;

@@ -30,8 +30,8 @@ use crate::atmosphere::{MAX_ALTITUDE, MIN_ALTITUDE};
 use crate::eom::{dynamics, outputs, Dynamics, Motion, Outputs};
 use crate::frames::Quaternion;
 use crate::state::{Controls, State, MAX_INTERNAL_STATES, STATE_NAMES};
-use crate::world::turbulence::{Noise, TurbulenceRates, TURBULENCE_STATES};
-use crate::world::{Planet, Turbulence, World};
+use crate::world::turbulence::{Noise, StepTurbulence, TurbulenceRates, TURBULENCE_STATES};
+use crate::world::{Planet, World};
 
 use earth::{attitude, earth_sample, kinematics, Kinematics};
 pub use earth::{pack_in, unpack_in, EarthSample};
@@ -344,8 +344,8 @@ pub fn unpack(y: &IntegratorState) -> State<f64> {
     }
 }
 
-/// Continuous turbulence at one instant: the model, its filters' states and the noise.
-type TurbulenceInput<'a> = (&'a Turbulence, &'a [f64; TURBULENCE_STATES], &'a [f64; 3]);
+/// Continuous turbulence at one instant: over the step, and its filters' states.
+type TurbulenceInput<'a> = (&'a StepTurbulence<'a>, &'a [f64; TURBULENCE_STATES]);
 
 /// The dynamics at time `t` (s) at an integrator state of kinematics `k`; with
 /// turbulence, its velocity taken from the air-relative motion and the filters' rates.
@@ -370,9 +370,9 @@ fn evaluate(
         &k.omega_earth,
     );
     // Turbulence is a velocity of the air along the body axes: v_air -= g, v_air' -= g'.
-    let rates = turbulence.map(|(model, x, noise)| {
+    let rates = turbulence.map(|(step, x)| {
         let airspeed = air.velocity.iter().map(|c| c * c).sum::<f64>().sqrt();
-        let rates = model.rates(x, noise, airspeed, k.altitude);
+        let rates = step.rates(t, x, airspeed, k.altitude);
         for i in 0..3 {
             air.velocity[i] -= rates.velocity[i];
             air.velocity_rate_offset[i] -= rates.rate[i];
@@ -420,35 +420,37 @@ pub fn quaternion_derivative(
     dy
 }
 
-/// `y' = f(t, y, u, world)` of [`quaternion_derivative`] with the turbulence of `world`
-/// (if any) driven by `noise` (the noise at `t`, axes `u v w`), its filters' states the
-/// last of `y`.
+/// `y' = f(t, y, u, world)` of [`quaternion_derivative`] in the step's turbulence
+/// `turbulence` (of the world's model; none in still air), its filters' states the last
+/// of `y`.
 pub fn turbulent_derivative(
     aircraft: &Aircraft,
     world: &World,
-    noise: &[f64; 3],
+    turbulence: Option<&StepTurbulence>,
     t: f64,
     y: &TurbulentState,
     controls: &Controls<f64>,
 ) -> TurbulentState {
-    let body: IntegratorState = std::array::from_fn(|i| y[i]);
-    let Some(model) = &world.turbulence else {
-        let dy = quaternion_derivative(aircraft, world, t, &body, controls);
-        return std::array::from_fn(|i| if i < INTEGRATOR_STATES { dy[i] } else { 0.0 });
+    let (body, filters) = y.split_at(INTEGRATOR_STATES);
+    let body: &IntegratorState = body.try_into().expect("the aircraft's states");
+    let mut dy = [0.0; INTEGRATOR_STATES + TURBULENCE_STATES];
+    let Some(step) = turbulence else {
+        dy[..INTEGRATOR_STATES]
+            .copy_from_slice(&quaternion_derivative(aircraft, world, t, body, controls));
+        return dy;
     };
-    let filters: [f64; TURBULENCE_STATES] = std::array::from_fn(|i| y[INTEGRATOR_STATES + i]);
-    let k = kinematics(world, &body);
+    let filters = filters.try_into().expect("the filters' states");
+    let k = kinematics(world, body);
     let (d, rates) = evaluate(
         aircraft,
         world,
         t,
-        &body,
+        body,
         &k,
         controls,
-        Some((model, &filters, noise)),
+        Some((step, filters)),
     );
-    let q_dot = attitude(&body).derivative(&k.omega_earth);
-    let mut dy = [0.0; INTEGRATOR_STATES + TURBULENCE_STATES];
+    let q_dot = attitude(body).derivative(&k.omega_earth);
     dy[..3].copy_from_slice(&d.velocity_dot);
     dy[3..6].copy_from_slice(&d.omega_dot);
     dy[6..10].copy_from_slice(&q_dot);
@@ -586,7 +588,11 @@ pub fn simulate_in(
             .clamp(&controls_at(controls, &options.inputs, t))
     };
     let mut noise = world.turbulence.as_ref().map(|t| Noise::new(t.seed));
-    let noise_at = |noise: &Option<Noise>, t: f64| noise.as_ref().map_or([0.0; 3], |n| n.at(t));
+    // The turbulence over a step, its scales taken at the step's start.
+    fn step_of<'a>(world: &'a World, noise: &'a Option<Noise>) -> Option<StepTurbulence<'a>> {
+        let model = world.turbulence.as_ref()?;
+        Some(StepTurbulence::new(model, noise.as_ref()?))
+    }
     let body = |y: &TurbulentState| -> IntegratorState { std::array::from_fn(|i| y[i]) };
     let filters = |y: &TurbulentState| -> [f64; TURBULENCE_STATES] {
         std::array::from_fn(|i| y[INTEGRATOR_STATES + i])
@@ -595,8 +601,8 @@ pub fn simulate_in(
     let sample = |t: f64, y: &TurbulentState, noise: &Option<Noise>| {
         let c = control_at(t);
         let x = body(y);
-        let (x_f, e) = (filters(y), noise_at(noise, t));
-        let turbulence = world.turbulence.as_ref().map(|m| (m, &x_f, &e));
+        let (x_f, step) = (filters(y), step_of(world, noise));
+        let turbulence = step.as_ref().map(|s| (s, &x_f));
         let (d, rates) = evaluate(
             aircraft,
             world,
@@ -642,10 +648,10 @@ pub fn simulate_in(
         if let Some(n) = &mut noise {
             n.prepare(t, t_next);
         }
-        let noise = &noise;
+        let step = step_of(world, &noise);
         let mut rhs = |s: f64, y: &TurbulentState| {
             let s = if s >= t_next { t_next.next_down() } else { s };
-            turbulent_derivative(aircraft, world, &noise_at(noise, s), s, y, &control_at(s))
+            turbulent_derivative(aircraft, world, step.as_ref(), s, y, &control_at(s))
         };
         let next = match options.method {
             Method::Rk4 => Some(integrators::rk4_step(&mut rhs, t, &y, t_next - t)),
@@ -666,7 +672,7 @@ pub fn simulate_in(
             break;
         }
         y = next;
-        let (s, gust, over) = sample(t_next, &y, noise);
+        let (s, gust, over) = sample(t_next, &y, &noise);
         turbulence.extend(gust);
         earth.extend(over);
         for (i, violation) in range_violations(aircraft, &s).into_iter().enumerate() {

@@ -48,13 +48,21 @@
 //! are evaluated at the airspeed relative to the mean wind, held at 1 m/s or more, and
 //! start at rest: the turbulence builds up over a few `L / V`.
 //!
+//! Over each step of a simulation the scale lengths and intensities are those at the
+//! altitude of the step's first evaluation ([`StepTurbulence`]; the airspeed is each
+//! evaluation's own): the filters' coefficients follow the altitude a step late at most,
+//! a relative error in `L` of `|h'| dt / h` (3e-3 at 50 ft, sinking at 5 m/s, `dt` 0.01 s),
+//! far below the model's own. Above 2000 ft `L` is constant and `sigma` linear in `h`
+//! within a segment of Figure 7, so there the error is `|d sigma / dh| |h'| dt`, and none
+//! with an intensity given as a speed.
+//!
 //! The noise: three independent sequences of normal numbers from a PCG generator seeded
 //! with the seed, one on a fixed grid of [`NOISE_INTERVAL`] whatever the time step,
 //! linearly interpolated between its points, of variance `pi / NOISE_INTERVAL` (density `pi`
 //! below about `1 / NOISE_INTERVAL` rad/s). A run at any step that divides the interval
 //! sees the same noise at every instant.
 
-use std::collections::VecDeque;
+use std::cell::Cell;
 use std::f64::consts::PI;
 
 use rand_distr::{Distribution, StandardNormal};
@@ -70,6 +78,20 @@ pub const NOISE_INTERVAL: f64 = 0.01;
 
 /// The first filter state of each axis `u v w`.
 const OFFSETS: [usize; 3] = [0, 2, 5];
+
+/// A filter's form (module docs): the numerator's `[n1, n2]` and the denominator's
+/// `[d1, d2, d3]` in `p = T s`.
+type Form = ([f64; 2], [f64; 3]);
+/// Dryden: `u`, then `v` and `w`.
+const DRYDEN: [Form; 2] = [
+    ([0.0, 0.0], [1.0, 0.0, 0.0]),
+    ([1.732_050_807_568_877_2, 0.0], [2.0, 1.0, 0.0]),
+];
+/// Von Karman: `u`, then `v` and `w`.
+const VON_KARMAN: [Form; 2] = [
+    ([0.25, 0.0], [1.357, 0.1987, 0.0]),
+    ([2.7478, 0.3398], [2.9958, 1.9754, 0.1539]),
+];
 
 /// Which form of the spectra.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -168,13 +190,6 @@ pub struct TurbulenceRates {
 }
 
 impl Filter {
-    fn order(&self) -> usize {
-        self.denominator
-            .iter()
-            .rposition(|&d| d != 0.0)
-            .map_or(0, |i| i + 1)
-    }
-
     /// `|H(j omega)|^2`, (m/s)^2 per (rad/s) of noise density 1, at `omega` (rad/s).
     pub fn gain_squared(&self, omega: f64) -> f64 {
         let p = num_complex::Complex64::new(0.0, omega * self.time_constant);
@@ -183,30 +198,6 @@ impl Filter {
         let n = 1.0 + p * (n1 + p * n2);
         let d = 1.0 + p * (d1 + p * (d2 + p * d3));
         self.gain * self.gain * (n / d).norm_sqr()
-    }
-
-    /// The states' derivatives, the output and its rate, from the states `x` (the
-    /// filter's slice) and the noise `e`: with `x_k = (T d/dt)^k z` and `D z = e`,
-    /// `x_k' = x_{k+1} / T`, `x_last' = (e - x_0 - d1 x_1 - ... - d_{n-1} x_last) / (d_n T)`,
-    /// `y = K (x_0 + n1 x_1 + n2 x_2)`. `x` holds the filter's order of states.
-    fn step(&self, x: &[f64], e: f64, x_dot: &mut [f64]) -> (f64, f64) {
-        let n = x.len();
-        let rate = 1.0 / self.time_constant;
-        let d = [
-            1.0,
-            self.denominator[0],
-            self.denominator[1],
-            self.denominator[2],
-        ];
-        for k in 0..n - 1 {
-            x_dot[k] = x[k + 1] * rate;
-        }
-        let rest: f64 = (0..n).map(|k| d[k] * x[k]).sum();
-        x_dot[n - 1] = (e - rest) * rate / d[n];
-        let c = [1.0, self.numerator[0], self.numerator[1]];
-        let y = (0..n).map(|k| c[k] * x[k]).sum::<f64>() * self.gain;
-        let y_dot = (0..n).map(|k| c[k] * x_dot[k]).sum::<f64>() * self.gain;
-        (y, y_dot)
     }
 }
 
@@ -323,12 +314,11 @@ impl Turbulence {
         std::array::from_fn(|axis| {
             let length = scales.length[axis];
             let gain = scales.sigma[axis] * sqrt_length[axis] * root;
-            let (numerator, denominator) = match (self.model, axis) {
-                (TurbulenceModel::Dryden, 0) => ([0.0, 0.0], [1.0, 0.0, 0.0]),
-                (TurbulenceModel::Dryden, _) => ([3f64.sqrt(), 0.0], [2.0, 1.0, 0.0]),
-                (TurbulenceModel::VonKarman, 0) => ([0.25, 0.0], [1.357, 0.1987, 0.0]),
-                (TurbulenceModel::VonKarman, _) => ([2.7478, 0.3398], [2.9958, 1.9754, 0.1539]),
+            let forms = match self.model {
+                TurbulenceModel::Dryden => DRYDEN,
+                TurbulenceModel::VonKarman => VON_KARMAN,
             };
+            let (numerator, denominator) = forms[axis.min(1)];
             Filter {
                 gain,
                 time_constant: length / v,
@@ -374,6 +364,35 @@ impl Turbulence {
         }
     }
 
+    /// The filters' parts that depend on the altitude (m) alone: with them
+    /// [`Shaping::rates`] is a few multiplications at each airspeed.
+    pub fn shaping(&self, altitude: f64) -> Shaping {
+        let Scales { sigma, length } = self.scales(altitude);
+        // 1 / L and sqrt(L / pi) once per distinct scale length (L_u = L_v; above
+        // 2000 ft all three are one).
+        let of = |l: f64| (1.0 / l, (l / PI).sqrt());
+        let u = of(length[0]);
+        let v = if length[1] == length[0] {
+            u
+        } else {
+            of(length[1])
+        };
+        let w = if length[2] == length[1] {
+            v
+        } else {
+            of(length[2])
+        };
+        Shaping {
+            model: self.model,
+            inverse_length: [u.0, v.0, w.0],
+            gain_length: [
+                sigma[0] * std::f64::consts::SQRT_2 * u.1,
+                sigma[1] * v.1,
+                sigma[2] * w.1,
+            ],
+        }
+    }
+
     /// The filters' state derivatives, the turbulence velocity and its rate, from the
     /// filter states `x`, the noise `noise` of the axes `u v w`, the airspeed relative to
     /// the mean wind (m/s) and the altitude (m).
@@ -384,19 +403,141 @@ impl Turbulence {
         airspeed: f64,
         altitude: f64,
     ) -> TurbulenceRates {
+        self.shaping(altitude).rates(x, noise, airspeed)
+    }
+}
+
+/// The shaping filters at one altitude, for any airspeed `V`: per axis `1 / L` (1/m) and
+/// `sigma sqrt(factor L / pi)` (m/s m^(1/2), `factor` 2 for `u`, 1 for `v` and `w`), so
+/// that `1 / T = V / L` and the gain `K = sigma sqrt(factor L / (pi V))`
+/// ([`Turbulence::filters`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shaping {
+    model: TurbulenceModel,
+    inverse_length: [f64; 3],
+    gain_length: [f64; 3],
+}
+
+impl Shaping {
+    /// [`Turbulence::rates`] at this altitude: the filter states `x`, the noise `noise`
+    /// of the axes `u v w` and the airspeed relative to the mean wind (m/s, held at 1 m/s
+    /// or more).
+    pub fn rates(
+        &self,
+        x: &[f64; TURBULENCE_STATES],
+        noise: &[f64; 3],
+        airspeed: f64,
+    ) -> TurbulenceRates {
+        let v = airspeed.max(1.0);
+        let inverse_root = 1.0 / v.sqrt();
         let mut out = TurbulenceRates {
             state_rate: [0.0; TURBULENCE_STATES],
             velocity: [0.0; 3],
             rate: [0.0; 3],
         };
-        for (axis, filter) in self.filters(airspeed, altitude).iter().enumerate() {
+        // Each filter of its own order, so that its loops unroll.
+        let mut axis = |axis: usize, form: Form, order: usize| {
+            let rate = v * self.inverse_length[axis];
+            let gain = self.gain_length[axis] * inverse_root;
             let k = OFFSETS[axis];
-            let end = k + filter.order();
-            let (y, y_dot) = filter.step(&x[k..end], noise[axis], &mut out.state_rate[k..end]);
+            let (y, y_dot) = match order {
+                1 => companion::<1>(form, x, k, noise[axis], rate, gain, &mut out.state_rate),
+                2 => companion::<2>(form, x, k, noise[axis], rate, gain, &mut out.state_rate),
+                _ => companion::<3>(form, x, k, noise[axis], rate, gain, &mut out.state_rate),
+            };
             out.velocity[axis] = y;
             out.rate[axis] = y_dot;
+        };
+        match self.model {
+            TurbulenceModel::Dryden => {
+                axis(0, DRYDEN[0], 1);
+                axis(1, DRYDEN[1], 2);
+                axis(2, DRYDEN[1], 2);
+            }
+            TurbulenceModel::VonKarman => {
+                axis(0, VON_KARMAN[0], 2);
+                axis(1, VON_KARMAN[1], 3);
+                axis(2, VON_KARMAN[1], 3);
+            }
         }
         out
+    }
+}
+
+/// One filter of order `N` and form `(n, d)` in the controllable canonical form: its
+/// states `x[k..k + N]`, with `x_j = (T d/dt)^j z` and `D(T d/dt) z = e`, have the rates
+/// `x_j' = x_{j+1} / T` and `x_last' = (e - x_0 - d1 x_1 - ... - d_{N-1} x_last) / (d_N T)`
+/// (written to `x_dot[k..k + N]`); the output is `y = K (x_0 + n1 x_1 + n2 x_2)` and its
+/// rate the same of the `x_j'`. `rate` is `1 / T` (1/s), `gain` `K`.
+#[inline(always)]
+fn companion<const N: usize>(
+    (numerator, denominator): Form,
+    x: &[f64; TURBULENCE_STATES],
+    k: usize,
+    e: f64,
+    rate: f64,
+    gain: f64,
+    x_dot: &mut [f64; TURBULENCE_STATES],
+) -> (f64, f64) {
+    let d = [1.0, denominator[0], denominator[1], denominator[2]];
+    let c = [1.0, numerator[0], numerator[1]];
+    let x: [f64; N] = std::array::from_fn(|j| x[k + j]);
+    let mut rest = e;
+    for j in 0..N {
+        rest -= d[j] * x[j];
+    }
+    let dx: [f64; N] = std::array::from_fn(|j| {
+        if j + 1 < N {
+            x[j + 1] * rate
+        } else {
+            rest * (rate * (1.0 / d[N]))
+        }
+    });
+    let (mut y, mut y_dot) = (0.0, 0.0);
+    for j in 0..N {
+        y += c[j] * x[j];
+        y_dot += c[j] * dx[j];
+        x_dot[k + j] = dx[j];
+    }
+    (gain * y, gain * y_dot)
+}
+
+/// The turbulence over one step of a simulation (module docs): the noise, prepared over
+/// the step, and the filters' [`Shaping`] at the altitude of the step's first evaluation,
+/// kept for the others.
+#[derive(Debug)]
+pub struct StepTurbulence<'a> {
+    turbulence: &'a Turbulence,
+    noise: &'a Noise,
+    shaping: Cell<Option<Shaping>>,
+}
+
+impl<'a> StepTurbulence<'a> {
+    /// The step of `turbulence` driven by `noise`, prepared over the step.
+    pub fn new(turbulence: &'a Turbulence, noise: &'a Noise) -> Self {
+        Self {
+            turbulence,
+            noise,
+            shaping: Cell::new(None),
+        }
+    }
+
+    /// [`Turbulence::rates`] at time `t` (s), the filter states `x`, the airspeed relative
+    /// to the mean wind (m/s) and the altitude (m), with the scales of the altitude of the
+    /// step's first call.
+    pub fn rates(
+        &self,
+        t: f64,
+        x: &[f64; TURBULENCE_STATES],
+        airspeed: f64,
+        altitude: f64,
+    ) -> TurbulenceRates {
+        let shaping = self.shaping.get().unwrap_or_else(|| {
+            let shaping = self.turbulence.shaping(altitude);
+            self.shaping.set(Some(shaping));
+            shaping
+        });
+        shaping.rates(x, &self.noise.at(t), airspeed)
     }
 }
 
@@ -406,7 +547,7 @@ impl Turbulence {
 pub struct Noise {
     generators: [Pcg64; 3],
     /// Grid points from `first` on, each `[u, v, w]`.
-    points: VecDeque<[f64; 3]>,
+    points: Vec<[f64; 3]>,
     first: usize,
 }
 
@@ -417,7 +558,7 @@ impl Noise {
             generators: std::array::from_fn(|axis| {
                 Pcg64::new(u128::from(seed), 2 * axis as u128 + 1)
             }),
-            points: VecDeque::new(),
+            points: Vec::new(),
             first: 0,
         }
     }
@@ -425,19 +566,19 @@ impl Noise {
     /// Makes the noise on `[start, end]` (s, `0 <= start <= end`) available to
     /// [`Noise::at`], forgetting what lies before `start`.
     pub fn prepare(&mut self, start: f64, end: f64) {
-        let keep_from = (start.max(0.0) / NOISE_INTERVAL).floor() as usize;
-        while self.first < keep_from && !self.points.is_empty() {
-            self.points.pop_front();
-            self.first += 1;
-        }
-        let last = (end.max(0.0) / NOISE_INTERVAL).floor() as usize + 1;
+        // Of a number of 0 or more, `as usize` is its floor.
+        let keep_from = (start.max(0.0) / NOISE_INTERVAL) as usize;
+        let forget = keep_from.saturating_sub(self.first).min(self.points.len());
+        self.points.drain(..forget);
+        self.first += forget;
+        let last = (end.max(0.0) / NOISE_INTERVAL) as usize + 1;
         let scale = (PI / NOISE_INTERVAL).sqrt();
         while self.first + self.points.len() <= last {
             let point = std::array::from_fn(|axis| {
                 let n: f64 = StandardNormal.sample(&mut self.generators[axis]);
                 scale * n
             });
-            self.points.push_back(point);
+            self.points.push(point);
         }
     }
 
@@ -447,8 +588,8 @@ impl Noise {
     ///
     /// Before the first [`Noise::prepare`].
     pub fn at(&self, t: f64) -> [f64; 3] {
-        let position = t.max(0.0) / NOISE_INTERVAL;
-        let k = position.floor() as usize;
+        let position = t.max(0.0) * (1.0 / NOISE_INTERVAL);
+        let k = position as usize;
         let i = k
             .saturating_sub(self.first)
             .min(self.points.len().saturating_sub(2));
@@ -461,6 +602,81 @@ impl Noise {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The filter's states' derivatives, output and output rate written out from its
+    /// transfer function, of any order, as the reference for [`Shaping::rates`]: with
+    /// `x_k = (T d/dt)^k z` and `D z = e`, `x_k' = x_{k+1} / T`,
+    /// `x_last' = (e - x_0 - d1 x_1 - ... - d_{n-1} x_last) / (d_n T)`,
+    /// `y = K (x_0 + n1 x_1 + n2 x_2)`.
+    fn reference_step(filter: &Filter, x: &[f64], e: f64) -> (Vec<f64>, f64, f64) {
+        let n = x.len();
+        let t = filter.time_constant;
+        let d = [
+            1.0,
+            filter.denominator[0],
+            filter.denominator[1],
+            filter.denominator[2],
+        ];
+        let mut x_dot: Vec<f64> = (0..n - 1).map(|k| x[k + 1] / t).collect();
+        let rest: f64 = (0..n).map(|k| d[k] * x[k]).sum();
+        x_dot.push((e - rest) / (d[n] * t));
+        let c = [1.0, filter.numerator[0], filter.numerator[1]];
+        let y = filter.gain * (0..n).map(|k| c[k] * x[k]).sum::<f64>();
+        let y_dot = filter.gain * (0..n).map(|k| c[k] * x_dot[k]).sum::<f64>();
+        (x_dot, y, y_dot)
+    }
+
+    #[test]
+    fn the_rates_are_the_filters_transfer_functions() {
+        // Below 1000 ft, in the blend and above 2000 ft, at 30 and 240 m/s, against the
+        // filters of `filters` stepped from their transfer functions.
+        let x: [f64; TURBULENCE_STATES] = [0.3, -1.2, 0.7, 2.1, -0.4, -0.9, 1.6, 0.2];
+        let noise = [1.5, -0.8, 2.4];
+        // Each axis's order, and the states no axis uses.
+        let forms: [(TurbulenceModel, [usize; 3], &[usize]); 2] = [
+            (TurbulenceModel::Dryden, [1, 2, 2], &[1, 4, 7]),
+            (TurbulenceModel::VonKarman, [2, 3, 3], &[]),
+        ];
+        for (model, order, spare) in forms {
+            let t = Turbulence::new(model, Intensity::Severe, 1).unwrap();
+            for (v, h) in [(30.0, 50.0), (240.0, 450.0), (80.0, 3000.0)] {
+                let rates = t.rates(&x, &noise, v, h);
+                for (axis, filter) in t.filters(v, h).iter().enumerate() {
+                    let k = OFFSETS[axis];
+                    let n = order[axis];
+                    let (x_dot, y, y_dot) = reference_step(filter, &x[k..k + n], noise[axis]);
+                    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1.0);
+                    for (j, &expected) in x_dot.iter().enumerate() {
+                        assert!(close(rates.state_rate[k + j], expected), "{model:?} {axis}");
+                    }
+                    assert!(close(rates.velocity[axis], y), "{model:?} {axis} {v} {h}");
+                    assert!(close(rates.rate[axis], y_dot), "{model:?} {axis} {v} {h}");
+                }
+                assert!(spare.iter().all(|&i| rates.state_rate[i] == 0.0));
+            }
+        }
+    }
+
+    #[test]
+    fn a_step_keeps_the_scales_of_its_first_altitude() {
+        // At 300 ft and then 600 ft in one step: the rates of 300 ft at the second
+        // altitude's airspeed and time; a new step takes the scales at 600 ft.
+        let t = Turbulence::new(TurbulenceModel::VonKarman, Intensity::Moderate, 4).unwrap();
+        let mut noise = Noise::new(4);
+        noise.prepare(0.0, 0.01);
+        let x = [0.5; TURBULENCE_STATES];
+        let (low, high) = (300.0 * FOOT, 600.0 * FOOT);
+        let step = StepTurbulence::new(&t, &noise);
+        step.rates(0.0, &x, 50.0, low);
+        let held = step.rates(0.005, &x, 60.0, high);
+        assert_eq!(held, t.rates(&x, &noise.at(0.005), 60.0, low));
+        assert_ne!(held, t.rates(&x, &noise.at(0.005), 60.0, high));
+        let next = StepTurbulence::new(&t, &noise);
+        assert_eq!(
+            next.rates(0.005, &x, 60.0, high),
+            t.rates(&x, &noise.at(0.005), 60.0, high)
+        );
+    }
 
     #[test]
     fn the_low_altitude_scales_follow_the_standards_formulas() {
