@@ -48,6 +48,13 @@
 //! are evaluated at the airspeed relative to the mean wind, held at 1 m/s or more, and
 //! start at rest: the turbulence builds up over a few `L / V`.
 //!
+//! Each filter `H = K N(T s) / D(T s)` has its gain at the input: `D(T d/dt) z = K n`,
+//! `y = N(T d/dt) z`. With `T d/dt = L d/dx` along the distance `x` flown, and the noise
+//! `n = sqrt(V) n_x` of a spatial white noise `n_x`, that is the filter of the spatial
+//! spectrum along the flight path (Taylor's frozen turbulence): when the airspeed changes
+//! the gust evolves with the distance flown rather than jumping with `K`, and at a
+//! constant airspeed it is `H`. The gust `y` is a sum of the filter's states.
+//!
 //! Over each step of a simulation the scale lengths and intensities are those at the
 //! altitude of the step's first evaluation ([`StepTurbulence`]; the airspeed is each
 //! evaluation's own): the filters' coefficients follow the altitude a step late at most,
@@ -62,8 +69,8 @@
 //! below about `1 / NOISE_INTERVAL` rad/s). A run at any step that divides the interval
 //! sees the same noise at every instant.
 
-use std::cell::Cell;
-use std::f64::consts::PI;
+use std::cell::{Cell, OnceCell};
+use std::f64::consts::{FRAC_1_PI, PI};
 
 use rand_distr::{Distribution, StandardNormal};
 use rand_pcg::Pcg64;
@@ -248,7 +255,7 @@ impl Turbulence {
 
     /// The intensities and scale lengths at `altitude` (m) (module docs).
     pub fn scales(&self, altitude: f64) -> Scales {
-        let h = ((altitude - self.ground) / FOOT).max(10.0);
+        let h = ((altitude - self.ground) * (1.0 / FOOT)).max(10.0);
         let high_length = match self.model {
             TurbulenceModel::Dryden => 1750.0,
             TurbulenceModel::VonKarman => 2500.0,
@@ -370,7 +377,7 @@ impl Turbulence {
         let Scales { sigma, length } = self.scales(altitude);
         // 1 / L and sqrt(L / pi) once per distinct scale length (L_u = L_v; above
         // 2000 ft all three are one).
-        let of = |l: f64| (1.0 / l, (l / PI).sqrt());
+        let of = |l: f64| (1.0 / l, (l * FRAC_1_PI).sqrt());
         let u = of(length[0]);
         let v = if length[1] == length[0] {
             u
@@ -428,47 +435,68 @@ impl Shaping {
         noise: &[f64; 3],
         airspeed: f64,
     ) -> TurbulenceRates {
+        let (rate, gain) = self.coefficients(airspeed);
+        filter_rates(self.model, &rate, &gain, x, noise)
+    }
+
+    /// Each axis's `1 / T` (1/s) and gain `K` (module docs) at `airspeed` (m/s, held at
+    /// 1 m/s or more).
+    fn coefficients(&self, airspeed: f64) -> ([f64; 3], [f64; 3]) {
         let v = airspeed.max(1.0);
         let inverse_root = 1.0 / v.sqrt();
-        let mut out = TurbulenceRates {
-            state_rate: [0.0; TURBULENCE_STATES],
-            velocity: [0.0; 3],
-            rate: [0.0; 3],
-        };
-        // Each filter of its own order, so that its loops unroll.
-        let mut axis = |axis: usize, form: Form, order: usize| {
-            let rate = v * self.inverse_length[axis];
-            let gain = self.gain_length[axis] * inverse_root;
-            let k = OFFSETS[axis];
-            let (y, y_dot) = match order {
-                1 => companion::<1>(form, x, k, noise[axis], rate, gain, &mut out.state_rate),
-                2 => companion::<2>(form, x, k, noise[axis], rate, gain, &mut out.state_rate),
-                _ => companion::<3>(form, x, k, noise[axis], rate, gain, &mut out.state_rate),
-            };
-            out.velocity[axis] = y;
-            out.rate[axis] = y_dot;
-        };
-        match self.model {
-            TurbulenceModel::Dryden => {
-                axis(0, DRYDEN[0], 1);
-                axis(1, DRYDEN[1], 2);
-                axis(2, DRYDEN[1], 2);
-            }
-            TurbulenceModel::VonKarman => {
-                axis(0, VON_KARMAN[0], 2);
-                axis(1, VON_KARMAN[1], 3);
-                axis(2, VON_KARMAN[1], 3);
-            }
-        }
-        out
+        (
+            self.inverse_length.map(|a| v * a),
+            self.gain_length.map(|b| b * inverse_root),
+        )
     }
 }
 
-/// One filter of order `N` and form `(n, d)` in the controllable canonical form: its
-/// states `x[k..k + N]`, with `x_j = (T d/dt)^j z` and `D(T d/dt) z = e`, have the rates
-/// `x_j' = x_{j+1} / T` and `x_last' = (e - x_0 - d1 x_1 - ... - d_{N-1} x_last) / (d_N T)`
-/// (written to `x_dot[k..k + N]`); the output is `y = K (x_0 + n1 x_1 + n2 x_2)` and its
-/// rate the same of the `x_j'`. `rate` is `1 / T` (1/s), `gain` `K`.
+/// The filters' state derivatives, the turbulence velocity and its rate, from each
+/// axis's `1 / T` (1/s) and gain `K`, the filter states `x` and the noise `noise`.
+fn filter_rates(
+    model: TurbulenceModel,
+    rate: &[f64; 3],
+    gain: &[f64; 3],
+    x: &[f64; TURBULENCE_STATES],
+    noise: &[f64; 3],
+) -> TurbulenceRates {
+    let mut out = TurbulenceRates {
+        state_rate: [0.0; TURBULENCE_STATES],
+        velocity: [0.0; 3],
+        rate: [0.0; 3],
+    };
+    // Each filter of its own order, so that its loops unroll.
+    let mut axis = |axis: usize, form: Form, order: usize| {
+        let (k, e, rate, gain) = (OFFSETS[axis], noise[axis], rate[axis], gain[axis]);
+        let (y, y_dot) = match order {
+            1 => companion::<1>(form, x, k, e, rate, gain, &mut out.state_rate),
+            2 => companion::<2>(form, x, k, e, rate, gain, &mut out.state_rate),
+            _ => companion::<3>(form, x, k, e, rate, gain, &mut out.state_rate),
+        };
+        out.velocity[axis] = y;
+        out.rate[axis] = y_dot;
+    };
+    match model {
+        TurbulenceModel::Dryden => {
+            axis(0, DRYDEN[0], 1);
+            axis(1, DRYDEN[1], 2);
+            axis(2, DRYDEN[1], 2);
+        }
+        TurbulenceModel::VonKarman => {
+            axis(0, VON_KARMAN[0], 2);
+            axis(1, VON_KARMAN[1], 3);
+            axis(2, VON_KARMAN[1], 3);
+        }
+    }
+    out
+}
+
+/// One filter of order `N` and form `(n, d)` in the controllable canonical form, its gain
+/// at the input (module docs): its states `x[k..k + N]`, with `x_j = (T d/dt)^j z` and
+/// `D(T d/dt) z = K e`, have the rates `x_j' = x_{j+1} / T` and
+/// `x_last' = (K e - x_0 - d1 x_1 - ... - d_{N-1} x_last) / (d_N T)` (written to
+/// `x_dot[k..k + N]`); the output is `y = x_0 + n1 x_1 + n2 x_2` and its rate the same of
+/// the `x_j'`. `rate` is `1 / T` (1/s), `gain` `K`.
 #[inline(always)]
 fn companion<const N: usize>(
     (numerator, denominator): Form,
@@ -482,7 +510,7 @@ fn companion<const N: usize>(
     let d = [1.0, denominator[0], denominator[1], denominator[2]];
     let c = [1.0, numerator[0], numerator[1]];
     let x: [f64; N] = std::array::from_fn(|j| x[k + j]);
-    let mut rest = e;
+    let mut rest = gain * e;
     for j in 0..N {
         rest -= d[j] * x[j];
     }
@@ -499,7 +527,7 @@ fn companion<const N: usize>(
         y_dot += c[j] * dx[j];
         x_dot[k + j] = dx[j];
     }
-    (gain * y, gain * y_dot)
+    (y, y_dot)
 }
 
 /// The turbulence over one step of a simulation (module docs): the noise, prepared over
@@ -509,7 +537,9 @@ fn companion<const N: usize>(
 pub struct StepTurbulence<'a> {
     turbulence: &'a Turbulence,
     noise: &'a Noise,
-    shaping: Cell<Option<Shaping>>,
+    shaping: OnceCell<Shaping>,
+    /// The last time asked for and the noise then (RK4 asks twice at `t + h/2`).
+    last: Cell<(f64, [f64; 3])>,
 }
 
 impl<'a> StepTurbulence<'a> {
@@ -518,7 +548,8 @@ impl<'a> StepTurbulence<'a> {
         Self {
             turbulence,
             noise,
-            shaping: Cell::new(None),
+            shaping: OnceCell::new(),
+            last: Cell::new((f64::NAN, [0.0; 3])),
         }
     }
 
@@ -532,12 +563,15 @@ impl<'a> StepTurbulence<'a> {
         airspeed: f64,
         altitude: f64,
     ) -> TurbulenceRates {
-        let shaping = self.shaping.get().unwrap_or_else(|| {
-            let shaping = self.turbulence.shaping(altitude);
-            self.shaping.set(Some(shaping));
-            shaping
-        });
-        shaping.rates(x, &self.noise.at(t), airspeed)
+        let shaping = self
+            .shaping
+            .get_or_init(|| self.turbulence.shaping(altitude));
+        let (last, mut noise) = self.last.get();
+        if t != last {
+            noise = self.noise.at(t);
+            self.last.set((t, noise));
+        }
+        shaping.rates(x, &noise, airspeed)
     }
 }
 
@@ -589,11 +623,13 @@ impl Noise {
     /// Before the first [`Noise::prepare`].
     pub fn at(&self, t: f64) -> [f64; 3] {
         let position = t.max(0.0) * (1.0 / NOISE_INTERVAL);
-        let k = position as usize;
-        let i = k
-            .saturating_sub(self.first)
-            .min(self.points.len().saturating_sub(2));
-        let fraction = (position - (self.first + i) as f64).clamp(0.0, 1.0);
+        // The segment from point `first + i` holding `t`, within the points kept (in
+        // `i64`, whose conversions from and to `f64` are single instructions).
+        let first = self.first as i64;
+        let last = self.points.len().saturating_sub(2) as i64;
+        let i = (position as i64 - first).clamp(0, last);
+        let fraction = (position - (first + i) as f64).clamp(0.0, 1.0);
+        let i = i as usize;
         let (a, b) = (self.points[i], self.points[i + 1]);
         std::array::from_fn(|axis| a[axis] + fraction * (b[axis] - a[axis]))
     }
@@ -605,9 +641,9 @@ mod tests {
 
     /// The filter's states' derivatives, output and output rate written out from its
     /// transfer function, of any order, as the reference for [`Shaping::rates`]: with
-    /// `x_k = (T d/dt)^k z` and `D z = e`, `x_k' = x_{k+1} / T`,
-    /// `x_last' = (e - x_0 - d1 x_1 - ... - d_{n-1} x_last) / (d_n T)`,
-    /// `y = K (x_0 + n1 x_1 + n2 x_2)`.
+    /// `x_k = (T d/dt)^k z` and `D z = K e`, `x_k' = x_{k+1} / T`,
+    /// `x_last' = (K e - x_0 - d1 x_1 - ... - d_{n-1} x_last) / (d_n T)`,
+    /// `y = x_0 + n1 x_1 + n2 x_2`.
     fn reference_step(filter: &Filter, x: &[f64], e: f64) -> (Vec<f64>, f64, f64) {
         let n = x.len();
         let t = filter.time_constant;
@@ -619,10 +655,10 @@ mod tests {
         ];
         let mut x_dot: Vec<f64> = (0..n - 1).map(|k| x[k + 1] / t).collect();
         let rest: f64 = (0..n).map(|k| d[k] * x[k]).sum();
-        x_dot.push((e - rest) / (d[n] * t));
+        x_dot.push((filter.gain * e - rest) / (d[n] * t));
         let c = [1.0, filter.numerator[0], filter.numerator[1]];
-        let y = filter.gain * (0..n).map(|k| c[k] * x[k]).sum::<f64>();
-        let y_dot = filter.gain * (0..n).map(|k| c[k] * x_dot[k]).sum::<f64>();
+        let y = (0..n).map(|k| c[k] * x[k]).sum::<f64>();
+        let y_dot = (0..n).map(|k| c[k] * x_dot[k]).sum::<f64>();
         (x_dot, y, y_dot)
     }
 
@@ -655,6 +691,29 @@ mod tests {
                 assert!(spare.iter().all(|&i| rates.state_rate[i] == 0.0));
             }
         }
+    }
+
+    #[test]
+    fn the_gust_evolves_with_the_distance_flown() {
+        // At 40 and 80 m/s, the same states: the same gust (a sum of the states), and
+        // without noise state rates in the ratio of the airspeeds (d/dt = V d/dx).
+        let t = Turbulence::new(TurbulenceModel::Dryden, Intensity::Moderate, 1).unwrap();
+        let x = [0.3, 0.0, -1.2, 0.7, 0.0, 2.1, -0.4, 0.0];
+        let (slow, fast) = (
+            t.rates(&x, &[0.0; 3], 40.0, 300.0),
+            t.rates(&x, &[0.0; 3], 80.0, 300.0),
+        );
+        assert_eq!(slow.velocity, fast.velocity);
+        assert!((slow.velocity[1] - (-1.2 + 3f64.sqrt() * 0.7)).abs() < 1e-15);
+        for i in [0, 2, 3, 5, 6] {
+            assert!((fast.state_rate[i] - 2.0 * slow.state_rate[i]).abs() < 1e-12);
+        }
+        // u: x' = (K n - x) V / L, so a unit noise adds K V / L, K = sigma sqrt(2 L / (pi V)).
+        let noisy = t.rates(&x, &[1.0, 0.0, 0.0], 40.0, 300.0);
+        let s = t.scales(300.0);
+        let k = s.sigma[0] * (2.0 * s.length[0] / (PI * 40.0)).sqrt();
+        let added = noisy.state_rate[0] - slow.state_rate[0];
+        assert!((added - k * 40.0 / s.length[0]).abs() < 1e-12, "{added}");
     }
 
     #[test]
