@@ -588,7 +588,7 @@ pub fn simulate_in(
             .clamp(&controls_at(controls, &options.inputs, t))
     };
     let mut noise = world.turbulence.as_ref().map(|t| Noise::new(t.seed));
-    // The turbulence over a step, its scales taken at the step's start.
+    // The turbulence over a step.
     fn step_of<'a>(world: &'a World, noise: &'a Option<Noise>) -> Option<StepTurbulence<'a>> {
         let model = world.turbulence.as_ref()?;
         Some(StepTurbulence::new(model, noise.as_ref()?))

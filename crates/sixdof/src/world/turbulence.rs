@@ -55,13 +55,15 @@
 //! the gust evolves with the distance flown rather than jumping with `K`, and at a
 //! constant airspeed it is `H`. The gust `y` is a sum of the filter's states.
 //!
-//! Over each step of a simulation the scale lengths and intensities are those at the
-//! altitude of the step's first evaluation ([`StepTurbulence`]; the airspeed is each
-//! evaluation's own): the filters' coefficients follow the altitude a step late at most,
-//! a relative error in `L` of `|h'| dt / h` (3e-3 at 50 ft, sinking at 5 m/s, `dt` 0.01 s),
-//! far below the model's own. Above 2000 ft `L` is constant and `sigma` linear in `h`
-//! within a segment of Figure 7, so there the error is `|d sigma / dh| |h'| dt`, and none
-//! with an intensity given as a speed.
+//! Over each interval of the noise's grid ([`NOISE_INTERVAL`]) the scale lengths and
+//! intensities are those at the altitude of its first evaluation ([`Noise`] holds them; the
+//! airspeed is each evaluation's own): the filters' coefficients follow the altitude at
+//! most an interval late, a relative error in `L` of `|h'| 0.01 s / h` (3e-3 at 50 ft,
+//! sinking at 5 m/s), far below the model's own. Above 2000 ft `L` is constant and `sigma`
+//! linear in `h` within a segment of Figure 7, so there the error is
+//! `|d sigma / dh| |h'| 0.01 s`, and none with an intensity given as a speed. The grid is
+//! the same at any step that divides the interval, so such runs still agree to RK4's
+//! accuracy.
 //!
 //! The noise: three independent sequences of normal numbers from a PCG generator seeded
 //! with the seed, one on a fixed grid of [`NOISE_INTERVAL`] whatever the time step,
@@ -69,7 +71,7 @@
 //! below about `1 / NOISE_INTERVAL` rad/s). A run at any step that divides the interval
 //! sees the same noise at every instant.
 
-use std::cell::{Cell, OnceCell};
+use std::cell::Cell;
 use std::f64::consts::{FRAC_1_PI, PI};
 
 use rand_distr::{Distribution, StandardNormal};
@@ -531,13 +533,11 @@ fn companion<const N: usize>(
 }
 
 /// The turbulence over one step of a simulation (module docs): the noise, prepared over
-/// the step, and the filters' [`Shaping`] at the altitude of the step's first evaluation,
-/// kept for the others.
+/// the step, and the filters' [`Shaping`] it holds over each interval of its grid.
 #[derive(Debug)]
 pub struct StepTurbulence<'a> {
     turbulence: &'a Turbulence,
     noise: &'a Noise,
-    shaping: OnceCell<Shaping>,
     /// The last time asked for and the noise then (RK4 asks twice at `t + h/2`).
     last: Cell<(f64, [f64; 3])>,
 }
@@ -548,14 +548,13 @@ impl<'a> StepTurbulence<'a> {
         Self {
             turbulence,
             noise,
-            shaping: OnceCell::new(),
             last: Cell::new((f64::NAN, [0.0; 3])),
         }
     }
 
     /// [`Turbulence::rates`] at time `t` (s), the filter states `x`, the airspeed relative
     /// to the mean wind (m/s) and the altitude (m), with the scales of the altitude of the
-    /// step's first call.
+    /// first call in the interval of the noise's grid holding `t`.
     pub fn rates(
         &self,
         t: f64,
@@ -564,8 +563,8 @@ impl<'a> StepTurbulence<'a> {
         altitude: f64,
     ) -> TurbulenceRates {
         let shaping = self
-            .shaping
-            .get_or_init(|| self.turbulence.shaping(altitude));
+            .noise
+            .held_shaping(t, || self.turbulence.shaping(altitude));
         let (last, mut noise) = self.last.get();
         if t != last {
             noise = self.noise.at(t);
@@ -576,13 +575,16 @@ impl<'a> StepTurbulence<'a> {
 }
 
 /// The noise driving the filters (module docs): generated forward in time, kept over
-/// the span of the step being taken.
+/// the span of the step being taken; and the filters' [`Shaping`] held over an interval
+/// of its grid.
 #[derive(Debug, Clone)]
 pub struct Noise {
     generators: [Pcg64; 3],
     /// Grid points from `first` on, each `[u, v, w]`.
     points: Vec<[f64; 3]>,
     first: usize,
+    /// The interval of the grid the shaping was taken in, and the shaping.
+    held: Cell<Option<(i64, Shaping)>>,
 }
 
 impl Noise {
@@ -594,6 +596,7 @@ impl Noise {
             }),
             points: Vec::new(),
             first: 0,
+            held: Cell::new(None),
         }
     }
 
@@ -613,6 +616,20 @@ impl Noise {
                 scale * n
             });
             self.points.push(point);
+        }
+    }
+
+    /// The shaping held over the interval of the grid holding `t` (s): `shaping()` at its
+    /// first call there.
+    fn held_shaping(&self, t: f64, shaping: impl FnOnce() -> Shaping) -> Shaping {
+        let interval = (t.max(0.0) * (1.0 / NOISE_INTERVAL)) as i64;
+        match self.held.get() {
+            Some((held, s)) if held == interval => s,
+            _ => {
+                let s = shaping();
+                self.held.set(Some((interval, s)));
+                s
+            }
         }
     }
 
@@ -717,9 +734,10 @@ mod tests {
     }
 
     #[test]
-    fn a_step_keeps_the_scales_of_its_first_altitude() {
-        // At 300 ft and then 600 ft in one step: the rates of 300 ft at the second
-        // altitude's airspeed and time; a new step takes the scales at 600 ft.
+    fn an_interval_of_the_noise_keeps_the_scales_of_its_first_altitude() {
+        // At 300 ft and then 600 ft in one interval of the grid, in one step or the next:
+        // the rates of 300 ft at the second altitude's airspeed and time; the next
+        // interval takes the scales at 600 ft.
         let t = Turbulence::new(TurbulenceModel::VonKarman, Intensity::Moderate, 4).unwrap();
         let mut noise = Noise::new(4);
         noise.prepare(0.0, 0.01);
@@ -732,8 +750,14 @@ mod tests {
         assert_ne!(held, t.rates(&x, &noise.at(0.005), 60.0, high));
         let next = StepTurbulence::new(&t, &noise);
         assert_eq!(
-            next.rates(0.005, &x, 60.0, high),
-            t.rates(&x, &noise.at(0.005), 60.0, high)
+            next.rates(0.007, &x, 60.0, high),
+            t.rates(&x, &noise.at(0.007), 60.0, low)
+        );
+        noise.prepare(0.01, 0.02);
+        let later = StepTurbulence::new(&t, &noise);
+        assert_eq!(
+            later.rates(0.012, &x, 60.0, high),
+            t.rates(&x, &noise.at(0.012), 60.0, high)
         );
     }
 
