@@ -8,7 +8,7 @@ use sixdof::world::earth::{
 use sixdof::world::{Planet, RatesRelativeTo, World};
 use sixdof::{Aircraft, Controls, State};
 
-fn sphere() -> Aircraft {
+pub(super) fn sphere() -> Aircraft {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../aircraft/examples/sphere.toml"

@@ -1,32 +1,27 @@
 //! Internal states of a function-graph model: a first-order lag integrated as its graph
 //! says, feeding the loads, and the states a graph cannot have refused.
 
+use sixdof::aircraft::graph::{GraphAerodynamics, GraphOutputs, GraphState};
+use sixdof::aircraft::{Aerodynamics, DataRange};
+use sixdof::graph::{Expr, GraphBuilder};
 use sixdof::simulate::{pack_in, quaternion_derivative, simulate_in, Method, Options};
 use sixdof::world::World;
 use sixdof::{Aircraft, Controls, State};
 
-fn sphere() -> Aircraft {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../aircraft/examples/sphere.toml"
-    );
-    sixdof::aircraft::file::load(std::path::Path::new(path)).unwrap()
-}
+use super::earth::sphere;
 
-/// The sphere with a first-order lag of its own, `x' = (elevator - x) / tau`, that feeds a
-/// body force `X = 100 x` (N): an actuator as a graph's internal state.
-fn sphere_with_a_lag(
-    tau: f64,
+/// The sphere with an internal state `x` of its own, `x' = rate` (over the inputs
+/// `elevator` and `x`), that feeds a body force `X = force_per x` (N).
+fn sphere_with_a_state(
+    rate: Expr,
+    force_per: f64,
+    initial: f64,
 ) -> Result<Aircraft, sixdof::aircraft::graph::GraphAerodynamicsError> {
-    use sixdof::aircraft::graph::{GraphAerodynamics, GraphOutputs, GraphState};
-    use sixdof::aircraft::{Aerodynamics, DataRange};
-    use sixdof::graph::{Expr, GraphBuilder};
-    let v = Expr::var;
     let mut g = GraphBuilder::new();
     g.input("elevator")
         .input("x")
-        .define("x_rate", (v("elevator") - v("x")) * (1.0 / tau).into())
-        .define("X", v("x") * 100.0.into())
+        .define("x_rate", rate)
+        .define("X", Expr::var("x") * force_per.into())
         .define("Y", 0.0.into())
         .define("Z", 0.0.into())
         .define("L", 0.0.into())
@@ -42,7 +37,7 @@ fn sphere_with_a_lag(
         name: "x".into(),
         input: "x".into(),
         unit: "rad".into(),
-        initial: 0.0,
+        initial,
         derivative: "x_rate".into(),
     };
     let model = GraphAerodynamics::with_states(
@@ -57,6 +52,14 @@ fn sphere_with_a_lag(
         aerodynamics: Aerodynamics::Graph(model),
         ..sphere()
     })
+}
+
+/// A first-order lag, `x' = (elevator - x) / tau`, feeding `X = 100 x`: an actuator.
+fn sphere_with_a_lag(
+    tau: f64,
+) -> Result<Aircraft, sixdof::aircraft::graph::GraphAerodynamicsError> {
+    let v = Expr::var;
+    sphere_with_a_state((v("elevator") - v("x")) * (1.0 / tau).into(), 100.0, 0.0)
 }
 
 #[test]
@@ -106,9 +109,6 @@ fn a_graph_state_is_integrated_as_its_derivative_says() {
 
 #[test]
 fn a_graph_state_that_cannot_be_one_is_refused() {
-    use sixdof::aircraft::graph::{GraphAerodynamics, GraphOutputs, GraphState};
-    use sixdof::aircraft::DataRange;
-    use sixdof::graph::{Expr, GraphBuilder};
     let v = Expr::var;
     let mut g = GraphBuilder::new();
     g.input("alpha_dot")
@@ -167,45 +167,7 @@ fn an_affine_lag_settles_at_its_command_in_closed_form_and_an_integrator_does_no
     assert!(known[0]);
     assert!((steady[0] - 0.07).abs() < 1e-15);
     // x' = elevator: no steady value (the rate does not depend on x), so trim solves x.
-    use sixdof::aircraft::graph::{GraphAerodynamics, GraphOutputs, GraphState};
-    use sixdof::aircraft::{Aerodynamics, DataRange};
-    use sixdof::graph::{Expr, GraphBuilder};
-    let mut g = GraphBuilder::new();
-    g.input("elevator")
-        .input("x")
-        .define("x_rate", Expr::var("elevator"))
-        .define("X", Expr::var("x"))
-        .define("Y", 0.0.into())
-        .define("Z", 0.0.into())
-        .define("L", 0.0.into())
-        .define("M", 0.0.into())
-        .define("N", 0.0.into());
-    let range = DataRange {
-        alpha: [-1.0, 1.0],
-        beta: [-1.0, 1.0],
-        mach: [0.0, 1.0],
-        alpha_extrapolation: 0.0,
-    };
-    let integrator = GraphState {
-        name: "x".into(),
-        input: "x".into(),
-        unit: "1".into(),
-        initial: 0.25,
-        derivative: "x_rate".into(),
-    };
-    let model = GraphAerodynamics::with_states(
-        g.compile().unwrap(),
-        GraphOutputs::BodyLoads,
-        &[],
-        range,
-        None,
-        &[integrator],
-    )
-    .unwrap();
-    let aircraft = Aircraft {
-        aerodynamics: Aerodynamics::Graph(model),
-        ..sphere()
-    };
+    let aircraft = sphere_with_a_state(Expr::var("elevator"), 1.0, 0.25).unwrap();
     let (held, known) =
         aircraft.internal_equilibrium(&flight, &controls, &aircraft.initial_internal());
     assert!(!known[0]);
