@@ -34,10 +34,14 @@ pub(crate) type Span = (String, f64, f64);
 /// A 2-D table's data: column breakpoints, row breakpoints, values row by row.
 type Grid = (Vec<f64>, Vec<f64>, Vec<f64>);
 
-/// Compiles functions; `property` gives the expression of a property read at a node.
+/// What a property read is: its expression, or why it cannot be read (the compiler
+/// names the file, line and element). One resolver serves every file of an aircraft.
+pub(crate) type Resolver<'r> = dyn FnMut(&str) -> Result<Expr, String> + 'r;
+
+/// Compiles functions; `property` gives the expression of a property read.
 pub(crate) struct Compiler<'s, 'a, 'i> {
     pub src: &'s Source<'a, 'i>,
-    pub property: &'s mut dyn FnMut(&str, Node) -> Result<Expr, JsbsimError>,
+    pub property: &'s mut Resolver<'s>,
     /// The breakpoint ranges of every table compiled, by independent variable.
     pub spans: Vec<Span>,
     tables: usize,
@@ -58,10 +62,7 @@ fn trunc(x: Expr) -> Expr {
 }
 
 impl<'s, 'a, 'i> Compiler<'s, 'a, 'i> {
-    pub fn new(
-        src: &'s Source<'a, 'i>,
-        property: &'s mut dyn FnMut(&str, Node) -> Result<Expr, JsbsimError>,
-    ) -> Self {
+    pub fn new(src: &'s Source<'a, 'i>, property: &'s mut Resolver<'s>) -> Self {
         Self {
             src,
             property,
@@ -85,6 +86,16 @@ impl<'s, 'a, 'i> Compiler<'s, 'a, 'i> {
         }
     }
 
+    /// The property `name` read at `node` (a leading `-` negates it).
+    pub fn read(&mut self, name: &str, node: Node) -> Result<Expr, JsbsimError> {
+        let (sign, name) = match name.strip_prefix('-') {
+            Some(n) => (-1.0, n.trim()),
+            None => (1.0, name),
+        };
+        let e = (self.property)(name).map_err(|m| self.src.error(node, &m))?;
+        Ok(if sign < 0.0 { -e } else { e })
+    }
+
     fn arguments(&mut self, node: Node) -> Result<Vec<Expr>, JsbsimError> {
         elements(node)
             .filter(|c| !is_documentation(*c))
@@ -98,10 +109,7 @@ impl<'s, 'a, 'i> Compiler<'s, 'a, 'i> {
         match op {
             "property" | "p" => {
                 let name = text(node);
-                match name.strip_prefix('-') {
-                    Some(n) => Ok(-(self.property)(n.trim(), node)?),
-                    None => (self.property)(&name, node),
-                }
+                self.read(&name, node)
             }
             "value" | "v" => self.src.number(node).map(Expr::Const),
             "table" | "t" => self.table(node),
@@ -271,10 +279,7 @@ impl<'s, 'a, 'i> Compiler<'s, 'a, 'i> {
                         );
                     }
                     let name = text(c);
-                    let expr = match name.strip_prefix('-') {
-                        Some(n) => -(self.property)(n.trim(), c)?,
-                        None => (self.property)(&name, c)?,
-                    };
+                    let expr = self.read(&name, c)?;
                     vars[k] = Some((expr, name));
                 }
                 "tableData" => data.push(c),

@@ -306,7 +306,7 @@ impl Airframe {
         let mut surfaces: Vec<Surface> = Vec::new();
         let mut external: Vec<External> = Vec::new();
         let mut ground = false;
-        let mut resolve = |name: &str, node: Node| -> Result<Expr, JsbsimError> {
+        let mut resolve = |name: &str| -> Result<Expr, String> {
             if named.iter().any(|(n, _)| n == name) || name == "aero/cl-squared" {
                 return Ok(Expr::var(name));
             }
@@ -354,9 +354,7 @@ impl Airframe {
                     }
                     Ok(e)
                 }
-                (Some(Property::Refused(why)), _) => {
-                    Err(src.error(node, &format!("{name}: {why}")))
-                }
+                (Some(Property::Refused(why)), _) => Err(format!("{name}: {why}")),
                 (None, Some(set_by)) => {
                     if !external.iter().any(|x| x.property == name) {
                         external.push(External {
@@ -366,13 +364,10 @@ impl Airframe {
                     }
                     Ok(Expr::var(name))
                 }
-                (None, None) => Err(src.error(
-                    node,
-                    &format!(
-                        "unknown property '{name}': neither a quantity of the flight this reader \
-                         knows (docs/jsbsim.md lists them) nor one that a function of \
-                         <aerodynamics> or another part of the file defines"
-                    ),
+                (None, None) => Err(format!(
+                    "unknown property '{name}': neither a quantity of the flight this reader \
+                     knows (docs/jsbsim.md lists them) nor one that a function of \
+                     <aerodynamics> or another part of the file defines"
                 )),
             }
         };
