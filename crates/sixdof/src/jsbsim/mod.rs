@@ -18,6 +18,7 @@
 //! SI ([`units`]). `docs/jsbsim.md` describes the reader for users.
 
 pub mod aero;
+pub mod engine;
 pub mod function;
 pub mod mass;
 pub mod metrics;
