@@ -110,6 +110,11 @@ impl GraphBuilder {
         self
     }
 
+    /// The variables defined so far, `(name, expression)`, in definition order.
+    pub fn definitions(&self) -> &[(String, Expr)] {
+        &self.variables
+    }
+
     /// The checked, ordered graph.
     pub fn compile(&self) -> Result<Graph, GraphError> {
         Compiler::new(self)?.compile()

@@ -19,11 +19,14 @@
 
 pub mod aero;
 pub mod engine;
+pub mod fcs;
 pub mod function;
 pub mod mass;
 pub mod metrics;
+pub mod namespace;
 pub mod properties;
 pub mod units;
+pub mod vehicle;
 mod xml;
 
 use std::collections::HashMap;
@@ -39,12 +42,13 @@ pub use xml::JsbsimError;
 
 use crate::aircraft::graph::{GraphAerodynamics, GraphOutputs};
 use crate::aircraft::{
-    Aerodynamics, Aircraft, ControlSet, ControlUnit, DataRange, Environment, Geometry,
+    Aerodynamics, Aircraft, ControlRole, ControlSet, ControlUnit, DataRange, Environment, Geometry,
     MassProperties, Propulsion, ReferenceCondition,
 };
 use crate::graph::{Expr, Graph, GraphBuilder, GraphError};
 use function::Compiler;
 use properties::{Property, Reference};
+pub use vehicle::Vehicle;
 use xml::{child, elements, text as text_of, Source};
 
 /// A property of the aerodynamics that another part of the file sets: a graph input
@@ -86,6 +90,9 @@ pub struct Airframe {
     pub notes: Vec<String>,
     /// Why the file is not an aircraft sixdof flies (empty if it is), in file order.
     pub refusals: Vec<JsbsimError>,
+    /// The aerodynamics with the flight control system and systems, where the file has
+    /// any (`None` for a glider without one: its surfaces are the controls).
+    pub vehicle: Option<Vehicle>,
     aero_line: u32,
     mass_line: u32,
 }
@@ -99,78 +106,6 @@ pub fn is_jsbsim_file(path: &Path) -> bool {
 /// Reads a JSBSim aircraft file into an aircraft (module docs).
 pub fn load(path: &Path) -> Result<Aircraft, JsbsimError> {
     Airframe::read(path)?.aircraft()
-}
-
-/// The properties the file's `<flight_control>`, `<system>`s and `<autopilot>` set:
-/// component names and outputs, declared properties; with what sets each.
-fn defined_properties(src: &Source, root: Node) -> HashMap<String, String> {
-    let mut out = HashMap::new();
-    for section in elements(root) {
-        let tag = section.tag_name().name();
-        if !matches!(tag, "flight_control" | "system" | "autopilot") {
-            continue;
-        }
-        let what = format!(
-            "<{tag}{}> at {}",
-            section
-                .attribute("name")
-                .map(|n| format!(" name=\"{n}\""))
-                .unwrap_or_default(),
-            src.place(section)
-        );
-        for n in section.descendants().filter(|n| n.is_element()) {
-            let declared = n.parent_element() == Some(section);
-            let name = match n.tag_name().name() {
-                "output" => Some(text_of(n)),
-                // A system's own declarations (inside its functions a property is read).
-                "property" if declared => Some(text_of(n)),
-                "channel" => None,
-                _ if n
-                    .parent_element()
-                    .is_some_and(|p| p.tag_name().name() == "channel") =>
-                {
-                    n.attribute("name").map(|s| {
-                        if s.contains('/') {
-                            s.to_string()
-                        } else {
-                            format!("fcs/{}", s.to_lowercase().replace(' ', "-"))
-                        }
-                    })
-                }
-                _ => None,
-            };
-            if let Some(name) = name.filter(|s| !s.is_empty()) {
-                out.entry(name).or_insert_with(|| what.clone());
-            }
-        }
-    }
-    out
-}
-
-/// The first property of the flight that a flight control system or system reads (a
-/// word of its text beginning `velocities/`, `aero/`, `attitude/` ...), with the element.
-fn feedback<'a, 'i>(section: Node<'a, 'i>) -> Option<(Node<'a, 'i>, String)> {
-    const FLIGHT: [&str; 9] = [
-        "velocities/",
-        "aero/",
-        "attitude/",
-        "accelerations/",
-        "position/",
-        "atmosphere/",
-        "forces/",
-        "moments/",
-        "inertia/",
-    ];
-    section.descendants().filter(|n| n.is_text()).find_map(|t| {
-        let word = t.text()?.split_whitespace().find_map(|w| {
-            let w = w.trim_start_matches('-');
-            FLIGHT
-                .iter()
-                .any(|p| w.starts_with(p))
-                .then(|| w.to_string())
-        })?;
-        Some((t.parent_element()?, word))
-    })
 }
 
 impl Airframe {
@@ -194,7 +129,7 @@ impl Airframe {
         let mut notes = Vec::new();
         let mut refusals = Vec::new();
         let mut sections: HashMap<&str, Node> = HashMap::new();
-        let mut system_files = Vec::new();
+        let mut fcs_nodes: Vec<Node> = Vec::new();
         let mut engines = false;
         let mut description = String::new();
         for c in elements(root) {
@@ -218,29 +153,7 @@ impl Airframe {
                     "{}: <{tag}> (a data socket or log) not read: it changes no force",
                     src.place(c)
                 )),
-                "flight_control" | "system" | "autopilot" => {
-                    if let Some(f) = c.attribute("file") {
-                        system_files.push(format!("<{tag} file=\"{f}\"> at {}", src.place(c)));
-                    }
-                    if let Some((node, word)) = feedback(c) {
-                        refusals.push(src.error(
-                            node,
-                            &format!(
-                                "<{tag}> reads {word}: it feeds the flight back to the surfaces \
-                                 (a stability augmentation or an autopilot), which is not read"
-                            ),
-                        ));
-                    }
-                    notes.push(format!(
-                        "{}: <{tag}{}> not read: the surfaces the aerodynamics read are the \
-                         aircraft's controls, positioned directly",
-                        src.place(c),
-                        [("name", c.attribute("name")), ("file", c.attribute("file"))]
-                            .iter()
-                            .filter_map(|(k, v)| v.map(|v| format!(" {k}=\"{v}\"")))
-                            .collect::<String>()
-                    ));
-                }
+                "flight_control" | "system" | "autopilot" => fcs_nodes.push(c),
                 _ if xml::is_documentation(c) => {}
                 other => refusals.push(src.error(
                     c,
@@ -285,7 +198,80 @@ impl Airframe {
             tail: metrics.tail,
             rp_body,
         };
-        let defined = defined_properties(&src, root);
+        // The system files, found where JSBSim finds them, each read (size-capped) and
+        // parsed; what cannot be is refused at its <system file=...>.
+        let dir = Path::new(file)
+            .parent()
+            .map(Path::to_path_buf)
+            .unwrap_or_default();
+        let mut loaded: Vec<(String, String)> = Vec::new();
+        let mut at_file: Vec<Option<usize>> = Vec::new();
+        for n in &fcs_nodes {
+            let Some(f) = n.attribute("file") else {
+                at_file.push(None);
+                continue;
+            };
+            match vehicle::system_file(&dir, f) {
+                Err(tried) => {
+                    at_file.push(None);
+                    refusals.push(src.error(
+                        *n,
+                        &format!("the system file '{f}' is missing: looked for {tried}"),
+                    ));
+                }
+                Ok(path) => match crate::io::read_capped(&path) {
+                    Ok(t) => {
+                        at_file.push(Some(loaded.len()));
+                        loaded.push((path.display().to_string(), t));
+                    }
+                    Err(e) => {
+                        at_file.push(None);
+                        refusals
+                            .push(src.error(*n, &format!("cannot read {}: {e}", path.display())));
+                    }
+                },
+            }
+        }
+        let mut docs = Vec::new();
+        for (path, t) in &loaded {
+            match xml::parse(t, path) {
+                Ok(d) => docs.push(Some(d)),
+                Err(e) => {
+                    refusals.push(e);
+                    docs.push(None);
+                }
+            }
+        }
+        let sources: Vec<Option<Source>> = loaded
+            .iter()
+            .zip(&docs)
+            .map(|((path, _), d)| d.as_ref().map(|doc| Source { file: path, doc }))
+            .collect();
+        // The sections, each with the file it is in.
+        let mut sections: Vec<(Source, Node)> = Vec::new();
+        for (n, k) in fcs_nodes.iter().zip(&at_file) {
+            match k {
+                None if n.attribute("file").is_some() => {}
+                None => sections.push((src, *n)),
+                Some(k) => {
+                    let Some(s) = sources[*k] else { continue };
+                    let r = s.doc.root_element();
+                    if matches!(
+                        r.tag_name().name(),
+                        "system" | "autopilot" | "flight_control"
+                    ) {
+                        sections.push((s, r));
+                    } else {
+                        refusals.push(s.error(
+                            r,
+                            "a system file's root element is system, autopilot or flight_control",
+                        ));
+                    }
+                }
+            }
+        }
+        let ns = namespace::namespace_of(&src, &sections, &fcs_nodes, &mut refusals);
+        let defined = &ns.defined;
         let named: Vec<(String, Node)> = aero::named_functions(aero);
         let hysteresis = child(aero, "hysteresis_limits");
         // `<property value="x">name</property>` inside <aerodynamics>: a constant, unless
@@ -322,16 +308,13 @@ impl Airframe {
             } else {
                 None
             };
-            let set_by = set_by.or_else(|| defined.get(name).cloned()).or_else(|| {
-                let prefix = name.split('/').next().unwrap_or("");
-                match prefix {
-                    "propulsion" if engines => Some("the engines of <propulsion>".to_string()),
-                    "fcs" | "systems" | "ap" if !system_files.is_empty() => {
-                        Some(system_files.join(", "))
-                    }
-                    _ => None,
-                }
-            });
+            let set_by = set_by
+                .or_else(|| defined.get(name).map(|at| format!("the component at {at}")))
+                .or_else(|| {
+                    let prefix = name.split('/').next().unwrap_or("");
+                    (prefix == "propulsion" && engines)
+                        .then(|| "the engines of <propulsion>".to_string())
+                });
             if set_by.is_none() {
                 if let Some((_, value)) = declared.iter().find(|(n, _)| n == name) {
                     return Ok(Expr::Const(*value));
@@ -412,7 +395,24 @@ impl Airframe {
                 other => src.error(aero, &other.to_string()),
             }
         })?;
-        for x in &external {
+        let vehicle = if fcs_nodes.is_empty() {
+            None
+        } else {
+            let compile = |notes: &mut Vec<String>, refusals: &mut Vec<JsbsimError>| {
+                vehicle::vehicle_of(
+                    &src, aero, &named, &reference, &declared, hysteresis, engines, &ns, &sections,
+                    rp_body, &metrics, notes, refusals,
+                )
+            };
+            match compile(&mut notes, &mut refusals) {
+                Ok(v) => Some(v),
+                Err(e) => {
+                    refusals.push(e);
+                    None
+                }
+            }
+        };
+        for x in external.iter().filter(|_| fcs_nodes.is_empty()) {
             refusals.push(src.error(
                 aero,
                 &format!(
@@ -421,7 +421,7 @@ impl Airframe {
                 ),
             ));
         }
-        for s in &surfaces {
+        for s in surfaces.iter().filter(|_| fcs_nodes.is_empty()) {
             if let Some(base) = s.control.strip_suffix("_norm") {
                 if surfaces.iter().any(|t| t.control == base) {
                     refusals.push(src.error(
@@ -451,6 +451,7 @@ impl Airframe {
             external,
             notes,
             refusals,
+            vehicle,
             aero_line: src.line(aero),
             mass_line: src.line(mass_node),
         })
@@ -480,9 +481,47 @@ impl Airframe {
         set
     }
 
-    /// The aerodynamics as a force model: the external properties are parameters named
-    /// after them (0 until set), as is [`GROUND_ELEVATION`] (0 m).
+    /// The aerodynamics alone as a force model, the surfaces the controls: the external
+    /// properties are parameters named after them (0 until set), as is
+    /// [`GROUND_ELEVATION`] (0 m). (The aircraft's, with its flight control system, is
+    /// [`Airframe::aircraft`]'s.)
     pub fn aerodynamics(&self) -> Result<GraphAerodynamics, JsbsimError> {
+        self.model(false)
+    }
+
+    /// The controls of the aircraft: with a flight control system the pilot's commands
+    /// ([`namespace::COMMANDS`]: elevator, aileron, rudder -1..1 and throttle 0..1 as
+    /// fractions, and the further commands the systems read, held at their setting),
+    /// else the surfaces ([`Airframe::control_set`]).
+    pub fn aircraft_controls(&self) -> Result<ControlSet, JsbsimError> {
+        let Some(v) = &self.vehicle else {
+            return Ok(self.control_set());
+        };
+        let error = |message: String| JsbsimError::Invalid {
+            file: self.file.clone(),
+            line: self.aero_line,
+            element: "aerodynamics".into(),
+            message,
+        };
+        let mut set = ControlSet::default();
+        for role in ControlRole::ALL {
+            let c = namespace::COMMANDS
+                .iter()
+                .find(|c| c.role == Some(role))
+                .expect("every role has a command");
+            set.declare(c.control, ControlUnit::Fraction, c.limits, Some(role))
+                .map_err(|e| error(e.to_string()))?;
+        }
+        for c in v.commands.iter().filter(|c| c.role.is_none()) {
+            set.declare(c.control, ControlUnit::Fraction, c.limits, None)
+                .map_err(|e| error(e.to_string()))?;
+            set.set(c.control, c.setting)
+                .map_err(|e| error(e.to_string()))?;
+        }
+        Ok(set)
+    }
+
+    fn model(&self, with_fcs: bool) -> Result<GraphAerodynamics, JsbsimError> {
         let mut parameters: Vec<(&str, f64)> = self
             .external
             .iter()
@@ -519,20 +558,55 @@ impl Airframe {
             mach: range(&[("velocities/mach", 1.0)], [0.0, 10.0]),
             alpha_extrapolation: 0.0,
         };
-        let controls = self.control_set();
         let error = |message: String| JsbsimError::Invalid {
             file: self.file.clone(),
             line: self.aero_line,
             element: "aerodynamics".into(),
             message,
         };
-        let model = GraphAerodynamics::with_controls(
-            self.graph.clone(),
-            GraphOutputs::BodyLoads,
-            &parameters,
-            data_range,
-            Some(&controls),
-        )
+        let mut fcs_lines = Vec::new();
+        let model = match self.vehicle.as_ref().filter(|_| with_fcs) {
+            None => GraphAerodynamics::with_controls(
+                self.graph.clone(),
+                GraphOutputs::BodyLoads,
+                &parameters,
+                data_range,
+                Some(&self.control_set()),
+            ),
+            Some(v) => {
+                let (graph, states) = v.pruned().map_err(|e| error(e.to_string()))?;
+                let parameters: Vec<(&str, f64)> = v
+                    .parameters
+                    .iter()
+                    .filter(|(n, _)| graph.input(n).is_ok())
+                    .map(|(n, x)| (n.as_str(), *x))
+                    .collect();
+                fcs_lines.push(format!(
+                    "  flight control: {} components, {} internal states the forces need                      (of {})",
+                    v.components.len(),
+                    states.len(),
+                    v.dynamics.len()
+                ));
+                for c in &v.commands {
+                    let all = if c.role == Some(ControlRole::Throttle)
+                        || matches!(c.control, "mixture" | "advance" | "feather")
+                    {
+                        "[i] of every engine"
+                    } else {
+                        ""
+                    };
+                    fcs_lines.push(format!("  control {} = {}{all}", c.control, c.property));
+                }
+                GraphAerodynamics::with_states(
+                    graph,
+                    GraphOutputs::BodyLoads,
+                    &parameters,
+                    data_range,
+                    Some(&self.aircraft_controls()?),
+                    &states,
+                )
+            }
+        }
         .map_err(|e| error(e.to_string()))?;
         let total = &self.total;
         let sum = |x: &mut dyn Iterator<Item = f64>| x.fold(0.0, |a, b| a + b);
@@ -565,6 +639,7 @@ impl Airframe {
                 total.cg[2],
             ),
         ];
+        lines.extend(fcs_lines);
         for (name, value) in model.parameters() {
             lines.push(format!("  parameter {name} = {value}"));
         }
@@ -633,9 +708,9 @@ impl Airframe {
             },
             mass,
             geometry,
-            aerodynamics: Aerodynamics::Graph(self.aerodynamics()?),
+            aerodynamics: Aerodynamics::Graph(self.model(true)?),
             propulsion: Propulsion::None,
-            controls: self.control_set(),
+            controls: self.aircraft_controls()?,
             environment,
             reference: ReferenceCondition {
                 altitude: 0.0,

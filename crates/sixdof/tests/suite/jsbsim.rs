@@ -532,8 +532,9 @@ fn an_engine_or_a_flight_control_output_keeps_the_file_from_loading_as_an_aircra
         "{e}"
     );
     assert!(e.contains("engines are not read"), "{e}");
-    // A property the flight control system sets is an input of the airframe's graph,
-    // and the aircraft is refused naming it.
+    // A property the flight control system sets is an input of the airframe's graph
+    // (the aerodynamics alone); the aircraft's graph computes it from the pilot's
+    // command.
     let fcs = r#"<flight_control name="fcs"> <channel name="pitch">
         <pure_gain name="fcs/flaperon-mix-rad"> <input>fcs/aileron-cmd-norm</input> <gain>0.3</gain> </pure_gain>
       </channel> </flight_control>"#;
@@ -544,11 +545,9 @@ fn an_engine_or_a_flight_control_output_keeps_the_file_from_loading_as_an_aircra
     let a = Airframe::parse(&text, "fbw.xml").unwrap();
     assert_eq!(a.external.len(), 1);
     assert!(a.graph.input("fcs/flaperon-mix-rad").is_ok());
-    let e = a.aircraft().unwrap_err().to_string();
-    assert!(
-        e.contains("fcs/flaperon-mix-rad") && e.contains("<flight_control name=\"fcs\">"),
-        "{e}"
-    );
+    let v = a.vehicle.as_ref().unwrap();
+    assert!(v.graph.index("fcs/flaperon-mix-rad").is_ok());
+    assert!(a.aircraft().is_ok());
 }
 
 #[test]
@@ -557,7 +556,8 @@ fn a_glider_without_engines_loads_as_an_aircraft_from_the_command_line_path() {
     let path = root.join("aircraft/sgs233/sgs233.xml");
     let aircraft = sixdof::aircraft::builtin::load(path.to_str().unwrap()).unwrap();
     assert_eq!(aircraft.name, "sgs233");
-    assert!(aircraft.controls.get("speedbrake_norm").is_ok());
+    // Its flight control system is read: the pilot's speed-brake command is a control.
+    assert!(aircraft.controls.get("speedbrake").is_ok());
     // The 737 has engines: refused with the engine's line.
     let e = sixdof::aircraft::builtin::load(root.join("aircraft/737/737.xml").to_str().unwrap())
         .unwrap_err()
@@ -625,28 +625,15 @@ fn a_property_declared_in_the_aerodynamics_is_a_constant() {
 }
 
 #[test]
-fn a_flight_control_system_that_feeds_back_the_flight_keeps_the_file_from_loading() {
-    // A pitch damper: the elevator moves with q. Positioning the surfaces directly would
-    // leave it out, so the aircraft is refused at the element that reads q; a system
-    // that only scales the pilot's commands is a note.
+fn a_flight_control_system_that_feeds_back_the_flight_is_read() {
+    // A pitch damper: the elevator moves with q, read from the flight, not refused.
     let damper = r#"<flight_control name="damper"> <channel name="pitch">
         <pure_gain name="fcs/elevator-pos-rad">
           <input>velocities/q-aero-rad_sec</input> <gain>0.5</gain>
         </pure_gain> </channel> </flight_control>"#;
-    let text = glider("", damper);
-    let e = Airframe::parse(&text, "sas.xml")
-        .unwrap()
-        .aircraft()
-        .unwrap_err()
-        .to_string();
-    let line = line_of(&text, "<input>velocities/q-aero-rad_sec");
-    assert!(e.starts_with(&format!("sas.xml:{line}: <input>")), "{e}");
-    assert!(e.contains("reads velocities/q-aero-rad_sec"), "{e}");
-    let scaling = damper.replace("velocities/q-aero-rad_sec", "fcs/elevator-cmd-norm");
-    let a = Airframe::parse(&glider("", &scaling), "glider.xml").unwrap();
+    let a = Airframe::parse(&glider("", damper), "sas.xml").unwrap();
+    assert!(a.refusals.is_empty(), "{:?}", a.refusals);
+    let v = a.vehicle.as_ref().unwrap();
+    assert!(v.graph.input("q").is_ok());
     assert!(a.aircraft().is_ok());
-    assert!(a
-        .notes
-        .iter()
-        .any(|n| n.contains("<flight_control name=\"damper\"> not read")));
 }

@@ -1,0 +1,357 @@
+//! The vehicle's one function graph: the aerodynamics reading what the flight control
+//! system and systems compute from the pilot's commands and the flight, with the
+//! components' internal states ([`super::fcs`], [`super::namespace`]).
+
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+
+use roxmltree::Node;
+
+use super::aero;
+use super::fcs::{self, Channels, Dynamic};
+use super::function::Compiler;
+use super::metrics::Metrics;
+use super::namespace::{command_of, tied_command, Command, Namespace};
+use super::properties::{self, Property, Reference, GROUND_ELEVATION};
+use super::xml::{elements, is_documentation, JsbsimError, Source};
+use crate::aircraft::graph::GraphState;
+use crate::graph::{Expr, Graph, GraphBuilder, GraphError};
+
+/// A JSBSim aircraft's aerodynamics with its flight control system and systems.
+#[derive(Debug, Clone)]
+pub struct Vehicle {
+    /// Every definition: the aerodynamics' functions and outputs `X Y Z L M N`, the
+    /// components' properties, rates and steady values.
+    pub definitions: Vec<(String, Expr)>,
+    /// The graph inputs: flight quantities, controls, parameters, the states' inputs and
+    /// the properties of refused components.
+    pub inputs: Vec<String>,
+    /// All of it compiled (every property a component defines is a value of it).
+    pub graph: Graph,
+    /// Every internal state the components have.
+    pub dynamics: Vec<Dynamic>,
+    /// The pilot's commands read, in first-use order.
+    pub commands: Vec<&'static Command>,
+    /// Declared properties nothing defines, and the ground's altitude: `(name, value)`.
+    pub parameters: Vec<(String, f64)>,
+    /// The components: `(property, type)`.
+    pub components: Vec<(String, String)>,
+    /// Properties of components that were refused: inputs of the graph, so what else
+    /// the file holds can still be checked.
+    pub unavailable: Vec<String>,
+}
+
+/// The names an expression reads.
+fn reads(e: &Expr, out: &mut Vec<String>) {
+    match e {
+        Expr::Const(_) => {}
+        Expr::Var(n) => out.push(n.clone()),
+        Expr::Unary(_, a) => reads(a, out),
+        Expr::Binary(_, a, b) => {
+            reads(a, out);
+            reads(b, out);
+        }
+        Expr::Sum(v) | Expr::Product(v) | Expr::Table(_, v) => v.iter().for_each(|x| reads(x, out)),
+        Expr::Piecewise { pieces, otherwise } => {
+            for (c, v) in pieces {
+                reads(c, out);
+                reads(v, out);
+            }
+            reads(otherwise, out);
+        }
+    }
+}
+
+impl Vehicle {
+    /// Compiles the definitions over the inputs.
+    pub(crate) fn compile(
+        definitions: &[(String, Expr)],
+        inputs: &[String],
+    ) -> Result<Graph, GraphError> {
+        let mut b = GraphBuilder::new();
+        for i in inputs {
+            b.input(i);
+        }
+        for (n, e) in definitions {
+            b.define(n, e.clone());
+        }
+        b.compile()
+    }
+
+    /// The graph of what the six outputs need, with the states they need (directly or
+    /// through another kept state's rate): components that change no force (a
+    /// canopy, a hook) and their states are left out.
+    pub fn pruned(&self) -> Result<(Graph, Vec<GraphState>), GraphError> {
+        let mut roots: Vec<String> = ["X", "Y", "Z", "L", "M", "N"].map(String::from).to_vec();
+        let mut needed: HashSet<String> = HashSet::new();
+        let mut kept: Vec<GraphState> = Vec::new();
+        loop {
+            while let Some(n) = roots.pop() {
+                if !needed.insert(n.clone()) {
+                    continue;
+                }
+                if let Some((_, e)) = self.definitions.iter().find(|(d, _)| *d == n) {
+                    let mut r = Vec::new();
+                    reads(e, &mut r);
+                    roots.extend(r);
+                }
+            }
+            let more: Vec<&Dynamic> = self
+                .dynamics
+                .iter()
+                .filter(|d| needed.contains(&d.state.input))
+                .filter(|d| !kept.iter().any(|k| k.input == d.state.input))
+                .collect();
+            if more.is_empty() {
+                break;
+            }
+            for d in more {
+                roots.push(d.state.derivative.clone());
+                kept.push(d.state.clone());
+            }
+        }
+        let definitions: Vec<(String, Expr)> = self
+            .definitions
+            .iter()
+            .filter(|(n, _)| needed.contains(n))
+            .cloned()
+            .collect();
+        let inputs: Vec<String> = self
+            .inputs
+            .iter()
+            .filter(|n| needed.contains(*n))
+            .cloned()
+            .collect();
+        // Kept in the order the components declare them.
+        kept.sort_by_key(|s| self.dynamics.iter().position(|d| d.state.input == s.input));
+        Ok((Self::compile(&definitions, &inputs)?, kept))
+    }
+}
+
+/// The file a `<system file="name">` names, where JSBSim looks (FGFDMExec's system
+/// paths): the aircraft's `Systems/` folder, the aircraft's folder, then `../../systems`
+/// from it; `.xml` is added to a name without it. Gives the places looked at otherwise.
+pub(crate) fn system_file(dir: &Path, name: &str) -> Result<PathBuf, String> {
+    let file = if name.ends_with(".xml") {
+        name.to_string()
+    } else {
+        format!("{name}.xml")
+    };
+    let candidates = [
+        dir.join("Systems").join(&file),
+        dir.join(&file),
+        dir.join("../../systems").join(&file),
+    ];
+    candidates
+        .iter()
+        .find(|p| p.is_file())
+        .cloned()
+        .ok_or_else(|| {
+            candidates
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+}
+
+/// Compiles the aerodynamics with the flight control system and systems (module docs;
+/// the namespace of [`super::namespace`]). A refused component is reported in
+/// `refusals` and its properties become inputs of the graph.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn vehicle_of(
+    src: &Source,
+    aero: Node,
+    named: &[(String, Node)],
+    reference: &Reference,
+    declared_aero: &[(String, f64)],
+    hysteresis: Option<Node>,
+    engines: bool,
+    ns: &Namespace,
+    sections: &[(Source, Node)],
+    rp_body: [f64; 3],
+    metrics: &Metrics,
+    notes: &mut Vec<String>,
+    refusals: &mut Vec<JsbsimError>,
+) -> Result<Vehicle, JsbsimError> {
+    let mut inputs: Vec<String> = ["alpha", "beta", "qbar"].map(String::from).to_vec();
+    let mut commands: Vec<&'static Command> = Vec::new();
+    let mut parameters: Vec<(String, f64)> = Vec::new();
+    let mut zero: Vec<String> = Vec::new();
+    let mut resolve = |name: &str| -> Result<Expr, String> {
+        let name = name.trim_start_matches('/');
+        if named.iter().any(|(n, _)| n == name)
+            || name == "aero/cl-squared"
+            || ns.defined.contains_key(name)
+        {
+            return Ok(Expr::var(name));
+        }
+        if let Some(v) = ns.declared(name) {
+            if !parameters.iter().any(|(n, _)| n == name) {
+                parameters.push((name.to_string(), v));
+            }
+            return Ok(Expr::var(name));
+        }
+        if let Some(cmd) = command_of(name).or_else(|| tied_command(name)) {
+            if !commands.iter().any(|c| c.control == cmd.control) {
+                commands.push(cmd);
+            }
+            return Ok(Expr::var(cmd.control));
+        }
+        if name == "aero/stall-hyst-norm" {
+            // The stall hysteresis is refused below; the graph reads it as an input.
+            return Ok(match hysteresis {
+                None => Expr::Const(0.0),
+                Some(_) => Expr::var(name),
+            });
+        }
+        if let Some((_, v)) = declared_aero.iter().find(|(n, _)| n == name) {
+            return Ok(Expr::Const(*v));
+        }
+        match properties::standard(name, reference) {
+            Some(Property::Flight(e, reads)) => {
+                for r in reads {
+                    if !inputs.iter().any(|i| i == r) {
+                        inputs.push(r.to_string());
+                    }
+                }
+                Ok(e)
+            }
+            Some(Property::Surface(..)) => {
+                if !zero.iter().any(|z| z == name) {
+                    zero.push(name.to_string());
+                }
+                Ok(Expr::Const(0.0))
+            }
+            Some(Property::Refused(why)) => Err(format!("{name}: {why}")),
+            None if name.starts_with("propulsion/") && engines => Err(format!(
+                "{name} is set by the engines of <propulsion>, which are not read"
+            )),
+            None => Err(format!(
+                "a property no component defines: '{name}' is set by no component, function \
+                 or declaration of the file's systems, is no pilot's command, and is no \
+                 quantity of the flight this reader knows (docs/jsbsim.md lists them)"
+            )),
+        }
+    };
+    let mut builder = GraphBuilder::new();
+    let mut compiler = Compiler::new(src, &mut resolve);
+    aero::define(
+        &mut compiler,
+        aero,
+        &mut builder,
+        rp_body,
+        metrics.chord,
+        metrics.wing_area,
+        &mut Vec::new(),
+    )?;
+    drop(compiler);
+    let mut channels = Channels::default();
+    let mut failed: Vec<String> = Vec::new();
+    for (s, section) in sections {
+        let mut compiler = Compiler::new(s, &mut resolve);
+        for ch in elements(*section) {
+            match ch.tag_name().name() {
+                "channel" => {
+                    if let Some(r) = ch.attribute("execrate").filter(|r| r.trim() != "1") {
+                        refusals.push(s.error(
+                            ch,
+                            &format!(
+                                "execrate=\"{r}\" (the channel run every {r} steps) is not read"
+                            ),
+                        ));
+                    }
+                    for comp in elements(ch).filter(|c| !is_documentation(*c)) {
+                        if let Err(e) = fcs::component(&mut compiler, comp, &mut channels) {
+                            refusals.push(e);
+                            failed.extend(fcs::defines(comp));
+                        }
+                    }
+                }
+                "function" => {
+                    let Some(n) = ch.attribute("name") else {
+                        refusals.push(s.error(ch, "a system's function has a name"));
+                        continue;
+                    };
+                    match compiler.function(ch) {
+                        Ok(e) => channels.define(n.trim_start_matches('/'), e),
+                        Err(e) => {
+                            refusals.push(e);
+                            failed.push(n.trim_start_matches('/').to_string());
+                        }
+                    }
+                }
+                "property" => {}
+                _ if is_documentation(ch) => {}
+                other => refusals.push(s.error(
+                    ch,
+                    &format!("<{other}> of <{}> is not read", section.tag_name().name()),
+                )),
+            }
+        }
+    }
+    let mut definitions = builder.definitions().to_vec();
+    definitions.extend(channels.definitions);
+    definitions.extend(ns.engine_definitions.iter().cloned());
+    let mut dynamics = channels.dynamics;
+    dynamics.extend(ns.engine_states.iter().cloned());
+    let mut unavailable: Vec<String> = Vec::new();
+    if let Some(h) = hysteresis {
+        refusals.push(src.error(
+            h,
+            "the stall hysteresis (aero/stall-hyst-norm) is a state of the flight's history, \
+             which is not read",
+        ));
+        unavailable.push("aero/stall-hyst-norm".to_string());
+    }
+    for f in failed {
+        if !definitions.iter().any(|(n, _)| *n == f) && !unavailable.contains(&f) {
+            unavailable.push(f);
+        }
+    }
+    let mut all: Vec<String> = Vec::new();
+    for i in inputs {
+        if i == GROUND_ELEVATION {
+            parameters.push((i, 0.0));
+        } else {
+            all.push(i);
+        }
+    }
+    for c in &commands {
+        if !all.iter().any(|a| a == c.control) {
+            all.push(c.control.to_string());
+        }
+    }
+    all.extend(parameters.iter().map(|(n, _)| n.clone()));
+    all.extend(dynamics.iter().map(|d| d.state.input.clone()));
+    all.extend(unavailable.iter().cloned());
+    for z in &zero {
+        notes.push(format!(
+            "{}: the aerodynamics read {z}, which no component sets: FGFCS holds it at 0",
+            src.place(aero)
+        ));
+    }
+    let graph = Vehicle::compile(&definitions, &all).map_err(|e| match &e {
+        GraphError::Cycle { cycle } => {
+            let message = format!(
+                "the components read one another in a loop with no state between: {}",
+                cycle.join(" -> ")
+            );
+            match cycle.iter().find_map(|n| ns.sites.get(n)) {
+                Some(site) => site.error(message),
+                None => src.error(aero, &message),
+            }
+        }
+        other => src.error(aero, &other.to_string()),
+    })?;
+    Ok(Vehicle {
+        definitions,
+        inputs: all,
+        graph,
+        dynamics,
+        commands,
+        parameters,
+        components: channels.components,
+        unavailable,
+    })
+}
