@@ -8,8 +8,10 @@
 //! 3. a pilot's command ([`COMMANDS`]): the control it is;
 //! 4. what `FGFCS` ties to a command where no component sets it: `fcs/throttle-pos-norm[i]`
 //!    is `fcs/throttle-cmd-norm[i]`, and so are the mixture, propeller advance and
-//!    feather positions; a surface position (`fcs/elevator-pos-rad` ...) no component
-//!    sets is FGFCS's own property, which stays 0;
+//!    feather positions; FGFCS keeps a surface's position in radians, degrees and its
+//!    magnitude together (`fcs/elevator-pos-deg` is `fcs/elevator-pos-rad` in degrees
+//!    where a component sets that, `fcs/mag-elevator-pos-rad` its magnitude); a surface
+//!    position no component sets in any form is FGFCS's own property, which stays 0;
 //! 5. a quantity of the flight ([`super::properties::standard`]);
 //! 6. else it is refused ("a property no component defines").
 //!
@@ -150,6 +152,47 @@ pub fn tied_command(name: &str) -> Option<&'static Command> {
         _ => return None,
     };
     COMMANDS.iter().find(|c| c.property == cmd)
+}
+
+/// The surfaces whose positions FGFCS holds in radians, degrees and as a magnitude.
+const SURFACES: [&str; 7] = [
+    "elevator",
+    "left-aileron",
+    "right-aileron",
+    "rudder",
+    "flap",
+    "speedbrake",
+    "spoiler",
+];
+
+/// What FGFCS derives a surface position from where a component sets another form of
+/// it: setting `fcs/X-pos-rad` sets `fcs/X-pos-deg` (and the other way round) and
+/// `fcs/mag-X-pos-rad` (`FGFCS::SetDePos` ...). Gives the defined property and the
+/// factor, and whether the magnitude is taken.
+pub fn surface_form(name: &str, defined: &dyn Fn(&str) -> bool) -> Option<(String, f64, bool)> {
+    let rest = name.strip_prefix("fcs/")?;
+    let deg = 180.0 / std::f64::consts::PI;
+    for s in SURFACES {
+        let rad = format!("fcs/{s}-pos-rad");
+        let degree = format!("fcs/{s}-pos-deg");
+        let (magnitude, forms) = if rest == format!("{s}-pos-deg") {
+            (false, [(rad, deg)])
+        } else if rest == format!("{s}-pos-rad") {
+            (false, [(degree, 1.0 / deg)])
+        } else if rest == format!("mag-{s}-pos-rad") {
+            if defined(&rad) {
+                return Some((rad, 1.0, true));
+            }
+            (true, [(degree, 1.0 / deg)])
+        } else {
+            continue;
+        };
+        return forms
+            .into_iter()
+            .find(|(p, _)| defined(p))
+            .map(|(p, f)| (p, f, magnitude));
+    }
+    None
 }
 
 /// What the file's systems define and declare, gathered before anything is compiled.

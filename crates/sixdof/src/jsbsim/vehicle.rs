@@ -11,7 +11,7 @@ use super::aero;
 use super::fcs::{self, Channels, Dynamic};
 use super::function::Compiler;
 use super::metrics::Metrics;
-use super::namespace::{command_of, tied_command, Command, Namespace};
+use super::namespace::{command_of, surface_form, tied_command, Command, Namespace};
 use super::properties::{self, Property, Reference, GROUND_ELEVATION};
 use super::xml::{elements, is_documentation, JsbsimError, Source};
 use crate::aircraft::graph::GraphState;
@@ -197,6 +197,10 @@ pub(crate) fn vehicle_of(
                 commands.push(cmd);
             }
             return Ok(Expr::var(cmd.control));
+        }
+        if let Some((p, f, magnitude)) = surface_form(name, &|p: &str| ns.defined.contains_key(p)) {
+            let e = Expr::var(&p) * Expr::Const(f);
+            return Ok(if magnitude { e.abs() } else { e });
         }
         if name == "aero/stall-hyst-norm" {
             // The stall hysteresis is refused below; the graph reads it as an input.

@@ -3,9 +3,10 @@
 //! `verification/jsbsim/data/fcs_*.csv`) and for bad input. The aircraft files come
 //! from `JSBSIM_ROOT`; without it the checks say that they skip, except under `CI=true`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use sixdof::jsbsim::Airframe;
+use sixdof::units::{FOOT, POUND_FORCE, SLUG};
 
 fn root() -> Option<PathBuf> {
     match std::env::var_os("JSBSIM_ROOT") {
@@ -23,6 +24,280 @@ fn root() -> Option<PathBuf> {
 fn airframe(name: &str) -> Option<Airframe> {
     let root = root()?;
     Some(Airframe::read(&root.join("aircraft").join(name).join(format!("{name}.xml"))).unwrap())
+}
+
+/// A recorded CSV: columns and rows.
+fn record(name: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../verification/jsbsim/data")
+        .join(format!("fcs_{name}.csv"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(text.starts_with("# JSBSim 1.3.3,"), "{}", path.display());
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let columns = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (columns, rows)
+}
+
+/// The graph inputs from JSBSim's recorded flight quantities (SI) and pilot commands.
+fn flight_input(name: &str, v: &dyn Fn(&str) -> f64) -> Option<f64> {
+    let ft = FOOT;
+    Some(match name {
+        "alpha" => v("aero/alpha-rad"),
+        "beta" => v("aero/beta-rad"),
+        "qbar" => v("aero/qbar-psf") * POUND_FORCE / (ft * ft),
+        "airspeed" => v("velocities/vt-fps") * ft,
+        "mach" => v("velocities/mach"),
+        "p" => v("velocities/p-aero-rad_sec"),
+        "q" => v("velocities/q-aero-rad_sec"),
+        "r" => v("velocities/r-aero-rad_sec"),
+        "altitude" => v("position/h-sl-ft") * ft,
+        "density" => v("atmosphere/rho-slugs_ft3") * SLUG / (ft * ft * ft),
+        "speed_of_sound" => v("atmosphere/a-fps") * ft,
+        "phi" => v("attitude/phi-rad"),
+        "theta" => v("attitude/theta-rad"),
+        "psi" => v("attitude/psi-rad"),
+        _ => {
+            let cmd = sixdof::jsbsim::namespace::COMMANDS
+                .iter()
+                .find(|c| c.control == name)?;
+            v(cmd.property)
+        }
+    })
+}
+
+/// Every component output of `name`'s flight control system, with the flight frozen and
+/// the dynamic components at rest, equals JSBSim's after 40 s at rest (1e-9 relative).
+fn static_check(name: &str) {
+    let Some(a) = airframe(name) else { return };
+    let v = a.vehicle.as_ref().expect("a flight control system");
+    let (columns, rows) = record(name);
+    let g = &v.graph;
+    let mut w = g.workspace::<f64>();
+    let mut compared = 0;
+    for row in &rows {
+        let at = |c: &str| {
+            row[columns
+                .iter()
+                .position(|x| x == c)
+                .unwrap_or_else(|| panic!("no column {c}"))]
+        };
+        let mut x: Vec<f64> = g
+            .inputs()
+            .iter()
+            .map(|n| {
+                flight_input(n, &at)
+                    .or_else(|| v.parameters.iter().find(|(p, _)| p == n).map(|(_, x)| *x))
+                    .unwrap_or(0.0)
+            })
+            .collect();
+        // The states at rest: each at its steady value, repeated down the chains.
+        for _ in 0..=v.dynamics.len() {
+            g.eval(&x, &mut w);
+            for d in &v.dynamics {
+                let k = g.input(&d.state.input).unwrap();
+                x[k] = w.value(g.index(&d.steady).unwrap());
+            }
+        }
+        g.eval(&x, &mut w);
+        for d in &v.dynamics {
+            let rate = w.value(g.index(&d.state.derivative).unwrap());
+            assert!(
+                rate.abs() < 1e-9,
+                "{name}: {} at rest moves at {rate}",
+                d.state.name
+            );
+        }
+        for (property, _) in &v.components {
+            let Some(k) = columns.iter().position(|c| c == property) else {
+                continue;
+            };
+            let theirs = row[k];
+            let ours = w.value(g.index(property).unwrap());
+            assert!(
+                (ours - theirs).abs() <= 1e-9 * theirs.abs() + 1e-12,
+                "{name}: {property}: sixdof {ours}, JSBSim {theirs}"
+            );
+            compared += 1;
+        }
+    }
+    eprintln!("{name}: {compared} component values equal JSBSim's");
+    // Every component JSBSim recorded is compared, at every state.
+    let recorded = v
+        .components
+        .iter()
+        .filter(|(p, _)| columns.contains(p))
+        .count();
+    assert!(recorded >= 8, "{recorded}");
+    assert_eq!(compared, recorded * rows.len());
+}
+
+#[test]
+fn boeing_737_flight_control_matches_jsbsim() {
+    static_check("737");
+}
+
+#[test]
+fn t38_flight_control_matches_jsbsim() {
+    static_check("T38");
+}
+
+#[test]
+fn pa28_flight_control_matches_jsbsim() {
+    static_check("pa28");
+}
+
+/// The recorded CSV at `path`: columns and rows.
+fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    assert!(text.starts_with("# JSBSim 1.3.3,"), "{}", path.display());
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let columns = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (columns, rows)
+}
+
+fn verification() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../verification/jsbsim")
+}
+
+/// One of each dynamic component (`verification/jsbsim/fcs_test`), driven by steps and
+/// doublets of the pilot's commands with the flight frozen: sixdof's states integrated
+/// (RK4 at JSBSim's step, the commands held over each step) against JSBSim's discrete
+/// components at dt = 1/120 s. The tolerance of each is what the discretization
+/// allows (JSBSim's Tustin filters take the mean of this and the last step's input, so
+/// on a step `D` of the input a filter of pole `c` is off by `D c dt / 2`, decaying; a
+/// rate limit `r` reaches its input in one step where the continuous form makes the
+/// last `r dt` as a lag; a rectangular integral is off by `k D dt` per step `D`):
+///
+/// ```text
+/// lag, washout, sensor lag (pole c)   D c dt        lead-lag (pole c4/c3)   D (c4/c3) dt
+/// second order (w_n)                  2 D w_n dt    integrator (c1)          sum|D| c1 dt
+/// kinematic, rate-limited actuator    r dt          actuator with lag c      D c dt + r dt
+/// pid: kp (its input's error) + ki sum|D| dt + kd (the input's rate change)
+/// ```
+///
+/// with `D` the largest step of the input (2 for a doublet from 1 to -1).
+#[test]
+fn every_dynamic_component_follows_jsbsim_in_time() {
+    let path = verification().join("fcs_test/aircraft/fcs-test/fcs-test.xml");
+    let a = Airframe::read(&path).unwrap();
+    let v = a.vehicle.as_ref().expect("a flight control system");
+    assert!(v.unavailable.is_empty(), "{:?}", a.refusals);
+    let (columns, rows) = read_csv(&verification().join("data/fcs_dynamic.csv"));
+    let col = |c: &str| columns.iter().position(|x| x == c).unwrap();
+    let g = &v.graph;
+    let dt = 1.0 / 120.0;
+    let mut w = g.workspace::<f64>();
+    // Inputs: the flight (frozen: 150 ft/s at 5000 ft) and the commands of a row.
+    let inputs = |row: &[f64], states: &[f64]| -> Vec<f64> {
+        g.inputs()
+            .iter()
+            .map(|n| {
+                if let Some(k) = v.dynamics.iter().position(|d| &d.state.input == n) {
+                    return states[k];
+                }
+                let cmd = sixdof::jsbsim::namespace::COMMANDS
+                    .iter()
+                    .find(|c| c.control == n);
+                match cmd {
+                    Some(c) => columns
+                        .iter()
+                        .position(|x| x == c.property)
+                        .map_or(0.0, |k| row[k]),
+                    None => 0.0,
+                }
+            })
+            .collect()
+    };
+    let state = |name: &str| {
+        v.dynamics
+            .iter()
+            .position(|d| d.state.name == name)
+            .unwrap()
+    };
+    let first = &rows[0];
+    let y0 = |c: &str| first[col(c)];
+    let mut x = vec![0.0; v.dynamics.len()];
+    // Each state from JSBSim's first output (the inverse of the component's output).
+    x[state("fcs/elevator-actuator")] = y0("fcs/elevator-actuator");
+    x[state("fcs/aileron-actuator")] = y0("fcs/aileron-actuator") - 0.01;
+    x[state("fcs/flap-control")] = y0("fcs/flap-control");
+    x[state("fcs/rudder-lag")] = y0("fcs/rudder-lag");
+    x[state("fcs/rudder-washout")] = y0("fcs/rudder-cmd-norm") - y0("fcs/rudder-washout");
+    x[state("fcs/rudder-lead-lag")] = y0("fcs/rudder-lead-lag") - 0.5 * y0("fcs/rudder-cmd-norm");
+    x[state("fcs/trim-integrator")] = y0("fcs/trim-integrator");
+    let u_pid = y0("fcs/aileron-actuator");
+    x[state("fcs/roll-pid/integral")] = y0("fcs/roll-pid") - 0.5 * u_pid;
+    x[state("fcs/roll-pid/previous")] = u_pid;
+    x[state("fcs/rudder-sensor")] = y0("fcs/rudder-sensor") - 0.02;
+    let rates = |row: &[f64], s: &[f64], w: &mut sixdof::graph::Workspace<f64>| -> Vec<f64> {
+        g.eval(&inputs(row, s), w);
+        v.dynamics
+            .iter()
+            .map(|d| w.value(g.index(&d.state.derivative).unwrap()))
+            .collect()
+    };
+    let dtc = dt;
+    let tolerance: Vec<(&str, f64)> = vec![
+        ("fcs/elevator-actuator", 1.5 * 20.0 * dtc + 2.0 * dtc),
+        ("fcs/aileron-actuator", 3.0 * dtc),
+        ("fcs/flap-control", 20.0 * dtc),
+        ("fcs/rudder-lag", 2.0 * 5.0 * dtc),
+        ("fcs/rudder-washout", 2.0 * 2.0 * dtc),
+        ("fcs/rudder-lead-lag", 2.0 * 8.0 * dtc),
+        ("fcs/rudder-second-order", 2.0 * 2.0 * 5.0 * dtc),
+        ("fcs/trim-integrator", (0.25 + 0.75 + 0.75) * 0.5 * dtc),
+        (
+            "fcs/roll-pid",
+            0.5 * 3.0 * dtc + 0.2 * 3.0 * dtc + 0.01 * (1.5 + 3.0),
+        ),
+        ("fcs/rudder-sensor", 2.0 * 8.0 * dtc),
+    ];
+    let mut worst = vec![0.0f64; tolerance.len()];
+    for k in 1..rows.len() {
+        // The commands of row k were applied before JSBSim's step k: held over it.
+        let row = &rows[k];
+        let k1 = rates(row, &x, &mut w);
+        let x2: Vec<f64> = x.iter().zip(&k1).map(|(a, b)| a + 0.5 * dt * b).collect();
+        let k2 = rates(row, &x2, &mut w);
+        let x3: Vec<f64> = x.iter().zip(&k2).map(|(a, b)| a + 0.5 * dt * b).collect();
+        let k3 = rates(row, &x3, &mut w);
+        let x4: Vec<f64> = x.iter().zip(&k3).map(|(a, b)| a + dt * b).collect();
+        let k4 = rates(row, &x4, &mut w);
+        for j in 0..x.len() {
+            x[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+        }
+        g.eval(&inputs(row, &x), &mut w);
+        for (i, (name, tol)) in tolerance.iter().enumerate() {
+            let ours = w.value(g.index(name).unwrap());
+            let theirs = row[col(name)];
+            let e = (ours - theirs).abs();
+            assert!(
+                e <= *tol,
+                "{name} at {:.4} s: sixdof {ours}, JSBSim {theirs} (tolerance {tol})",
+                row[0]
+            );
+            worst[i] = worst[i].max(e / tol);
+        }
+    }
+    for ((name, _), w) in tolerance.iter().zip(&worst) {
+        eprintln!("{name}: the largest error is {w:.2} of the tolerance");
+    }
 }
 
 #[test]
