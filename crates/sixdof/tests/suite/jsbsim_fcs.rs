@@ -300,28 +300,240 @@ fn every_dynamic_component_follows_jsbsim_in_time() {
     }
 }
 
+/// A body with `fcs` before its aerodynamics, whose lift reads `lift` (a property).
+fn body(fcs: &str, lift: &str) -> String {
+    format!(
+        r#"<?xml version="1.0"?>
+<fdm_config name="body" version="2.0">
+  <metrics>
+    <wingarea unit="FT2"> 100 </wingarea> <wingspan unit="FT"> 30 </wingspan>
+    <chord unit="FT"> 4 </chord>
+    <location name="AERORP" unit="IN"> <x> 100 </x> <y> 0 </y> <z> 0 </z> </location>
+  </metrics>
+  <mass_balance>
+    <ixx unit="SLUG*FT2"> 1000 </ixx> <iyy unit="SLUG*FT2"> 1500 </iyy>
+    <izz unit="SLUG*FT2"> 2400 </izz> <emptywt unit="LBS"> 1000 </emptywt>
+    <location name="CG" unit="IN"> <x> 100 </x> <y> 0 </y> <z> 0 </z> </location>
+  </mass_balance>
+{fcs}
+  <aerodynamics>
+    <axis name="LIFT"> <function name="aero/force/lift">
+      <product> <property>aero/qbar-psf</property> <property>{lift}</property> </product>
+    </function> </axis>
+  </aerodynamics>
+</fdm_config>
+"#
+    )
+}
+
+fn line_of(text: &str, needle: &str) -> u32 {
+    1 + text[..text.find(needle).unwrap()].matches('\n').count() as u32
+}
+
+/// The first refusal, shown.
+fn refusal(text: &str, file: &str) -> String {
+    let a = Airframe::parse(text, file).unwrap();
+    a.refusals
+        .first()
+        .map(|e| e.to_string())
+        .unwrap_or_default()
+}
+
 #[test]
-fn probe() {
+fn a_loop_without_a_state_between_is_refused_with_the_file_and_line() {
+    let fcs = r#"<flight_control name="loop"> <channel name="c">
+      <summer name="fcs/a"> <input>fcs/elevator-cmd-norm</input> <input>fcs/b</input> </summer>
+      <pure_gain name="fcs/b"> <input>fcs/a</input> <gain>0.5</gain> </pure_gain>
+    </channel> </flight_control>"#;
+    let text = body(fcs, "fcs/b");
+    let e = refusal(&text, "loop.xml");
+    let lines = [line_of(&text, "<summer"), line_of(&text, "<pure_gain")];
+    assert!(
+        lines
+            .iter()
+            .any(|l| e.starts_with(&format!("loop.xml:{l}:"))),
+        "{e}"
+    );
+    assert!(e.contains("loop with no state between"), "{e}");
+    // With a lag between, the loop is a state's feedback: read. Steady: a = u + b,
+    // b = 0.5 a, so a = 2 u and b = u.
+    let lagged = fcs.replace(
+        r#"<pure_gain name="fcs/b"> <input>fcs/a</input> <gain>0.5</gain> </pure_gain>"#,
+        r#"<lag_filter name="fcs/b-lag"> <input>fcs/a</input> <c1>4</c1> </lag_filter>
+           <pure_gain name="fcs/b"> <input>fcs/b-lag</input> <gain>0.5</gain> </pure_gain>"#,
+    );
+    let a = Airframe::parse(&body(&lagged, "fcs/b"), "loop.xml").unwrap();
+    assert!(a.refusals.is_empty(), "{:?}", a.refusals);
+    let v = a.vehicle.as_ref().unwrap();
+    let g = &v.graph;
+    let mut w = g.workspace::<f64>();
+    let mut x: Vec<f64> = g
+        .inputs()
+        .iter()
+        .map(|n| if n == "elevator" { 0.3 } else { 0.0 })
+        .collect();
+    // The state b-lag = a = 2 u = 0.6 is where its rate 4 (a - x) vanishes.
+    let k = g.input("fcs/b-lag#state").unwrap();
+    x[k] = 0.6;
+    g.eval(&x, &mut w);
+    let rate = w.value(g.index("fcs/b-lag#rate").unwrap());
+    assert!(rate.abs() < 1e-15, "{rate}");
+    assert!((w.value(g.index("fcs/b").unwrap()) - 0.3).abs() < 1e-15);
+}
+
+#[test]
+fn an_unknown_property_a_missing_system_file_and_a_bad_table_are_refused_with_the_file_and_line() {
+    let unknown = r#"<flight_control name="f"> <channel name="c">
+      <pure_gain name="fcs/g"> <input>fcs/nothing-sets-this</input> <gain>2</gain> </pure_gain>
+    </channel> </flight_control>"#;
+    let text = body(unknown, "fcs/g");
+    let e = refusal(&text, "u.xml");
+    let line = line_of(&text, "<input>fcs/nothing-sets-this");
+    assert!(e.starts_with(&format!("u.xml:{line}: <input>")), "{e}");
+    assert!(e.contains("a property no component defines"), "{e}");
+
+    let missing = r#"<system file="no-such-system"/>"#;
+    let text = body(missing, "aero/qbar-psf");
+    let e = refusal(&text, "/nowhere/m.xml");
+    let line = line_of(&text, "<system file");
+    assert!(
+        e.starts_with(&format!("/nowhere/m.xml:{line}: <system>")),
+        "{e}"
+    );
+    assert!(e.contains("'no-such-system' is missing"), "{e}");
+
+    let table = r#"<flight_control name="f"> <channel name="c">
+      <scheduled_gain name="fcs/s"> <input>fcs/elevator-cmd-norm</input>
+        <table> <independentVar>velocities/mach</independentVar>
+          <tableData>
+            0.0 1.0
+            0.5 0.8 0.1
+          </tableData> </table>
+      </scheduled_gain>
+    </channel> </flight_control>"#;
+    let text = body(table, "fcs/s");
+    let e = refusal(&text, "t.xml");
+    let line = line_of(&text, "0.5 0.8 0.1");
+    assert!(e.starts_with(&format!("t.xml:{line}:")), "{e}");
+    assert!(e.contains("a breakpoint and a value"), "{e}");
+}
+
+#[test]
+fn a_system_file_is_found_in_the_systems_folder_and_its_errors_name_it() {
+    let dir = std::env::temp_dir().join(format!("sixdof-fcs-{}", std::process::id()));
+    let plane = dir.join("aircraft/plane");
+    std::fs::create_dir_all(&plane).unwrap();
+    std::fs::create_dir_all(dir.join("systems")).unwrap();
+    let good = r#"<system name="gain">
+  <property value="0.25"> systems/k </property>
+  <channel name="c">
+    <fcs_function name="systems/lift-factor">
+      <function> <product> <property>systems/k</property> <property>fcs/flap-cmd-norm</property> </product> </function>
+    </fcs_function>
+  </channel>
+</system>"#;
+    std::fs::write(dir.join("systems/gain.xml"), good).unwrap();
+    let text = body(r#"<system file="gain"/>"#, "systems/lift-factor");
+    std::fs::write(plane.join("plane.xml"), &text).unwrap();
+    let a = Airframe::read(&plane.join("plane.xml")).unwrap();
+    assert!(a.refusals.is_empty(), "{:?}", a.refusals);
+    let v = a.vehicle.as_ref().unwrap();
+    // The declared property is a parameter at its value; the flap command a control.
+    assert_eq!(v.parameters, vec![("systems/k".to_string(), 0.25)]);
+    assert!(v.commands.iter().any(|c| c.control == "flap"));
+    let aircraft = a.aircraft().unwrap();
+    assert!(aircraft.controls.get("flap").is_ok());
+    // An error in the system file names that file and its line.
+    let bad = good
+        .replace("<fcs_function", "<gyro_sensor")
+        .replace("</fcs_function>", "</gyro_sensor>");
+    std::fs::write(dir.join("systems/gain.xml"), &bad).unwrap();
+    let a = Airframe::read(&plane.join("plane.xml")).unwrap();
+    let e = a.refusals.first().unwrap().to_string();
+    let line = line_of(&bad, "<gyro_sensor");
+    assert!(e.contains(&format!("gain.xml:{line}: <gyro_sensor")), "{e}");
+    assert!(e.contains("not a flight control component"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_switch_takes_the_first_test_that_holds() {
+    // Hand-computed: mach > 0.5 AND alpha > 0.1 rad gives 3; else qbar-psf < 100 OR the
+    // nested (flap >= 0.5 AND flap <= 0.5) gives the elevator command; else 1.
+    let fcs = r#"<flight_control name="f"> <channel name="c">
+      <switch name="fcs/sw">
+        <default value="1"/>
+        <test logic="AND" value="3">
+          velocities/mach gt 0.5
+          aero/alpha-rad &gt; 0.1
+        </test>
+        <test logic="OR" value="fcs/elevator-cmd-norm">
+          aero/qbar-psf lt 100
+          <test logic="AND"> fcs/flap-cmd-norm ge 0.5
+            fcs/flap-cmd-norm LE 0.5 </test>
+        </test>
+      </switch>
+    </channel> </flight_control>"#;
+    let a = Airframe::parse(&body(fcs, "fcs/sw"), "s.xml").unwrap();
+    assert!(a.refusals.is_empty(), "{:?}", a.refusals);
+    let v = a.vehicle.as_ref().unwrap();
+    let g = &v.graph;
+    let mut w = g.workspace::<f64>();
+    let psf = POUND_FORCE / (FOOT * FOOT);
+    let at =
+        |mach: f64, alpha: f64, qbar_psf: f64, flap: f64, w: &mut sixdof::graph::Workspace<f64>| {
+            let x: Vec<f64> = g
+                .inputs()
+                .iter()
+                .map(|n| match n.as_str() {
+                    "mach" => mach,
+                    "alpha" => alpha,
+                    "qbar" => qbar_psf * psf,
+                    "flap" => flap,
+                    "elevator" => -0.4,
+                    _ => 0.0,
+                })
+                .collect();
+            g.eval(&x, w);
+            w.value(g.index("fcs/sw").unwrap())
+        };
+    assert_eq!(at(0.6, 0.2, 500.0, 0.0, &mut w), 3.0);
+    assert_eq!(at(0.6, 0.05, 500.0, 0.0, &mut w), 1.0);
+    assert_eq!(at(0.4, 0.2, 50.0, 0.0, &mut w), -0.4);
+    assert_eq!(at(0.4, 0.2, 500.0, 0.5, &mut w), -0.4);
+    assert_eq!(at(0.4, 0.2, 500.0, 0.6, &mut w), 1.0);
+}
+
+#[test]
+fn the_chosen_aircraft_read_their_systems_or_name_what_is_refused() {
+    let Some(_) = root() else { return };
     for name in ["737", "f16", "c172x", "B747", "A320", "T38", "c310", "pa28"] {
-        let Some(a) = airframe(name) else { return };
-        eprintln!("== {name}: vehicle {}", a.vehicle.is_some());
+        let a = airframe(name).unwrap();
+        let v = a
+            .vehicle
+            .as_ref()
+            .unwrap_or_else(|| panic!("{name}: {:?}", a.refusals));
+        eprintln!(
+            "{name}: {} components, {} states; controls {}",
+            v.components.len(),
+            v.dynamics.len(),
+            v.commands
+                .iter()
+                .map(|c| c.control)
+                .collect::<Vec<_>>()
+                .join(" ")
+        );
         for r in &a.refusals {
-            eprintln!("  refused: {r}");
-        }
-        if let Some(v) = &a.vehicle {
-            eprintln!(
-                "  {} components, {} states, commands {:?}, unavailable {:?}",
-                v.components.len(),
-                v.dynamics.len(),
-                v.commands.iter().map(|c| c.control).collect::<Vec<_>>(),
-                v.unavailable
-            );
-            match v.pruned() {
-                Ok((_, s)) => {
-                    eprintln!("  kept {:?}", s.iter().map(|s| &s.name).collect::<Vec<_>>())
-                }
-                Err(e) => eprintln!("  prune: {e}"),
-            }
+            let shown = r.to_string();
+            assert!(shown.contains(".xml:"), "{shown}");
+            eprintln!("  refused: {}", shown.rsplit('/').next().unwrap_or(&shown));
         }
     }
+    // The 737's systems read only what sixdof has: what stands in its way is its engines.
+    let a = airframe("737").unwrap();
+    assert!(a.vehicle.as_ref().unwrap().unavailable.is_empty());
+    assert!(a
+        .refusals
+        .iter()
+        .all(|r| r.to_string().contains("engines are not read")));
 }
