@@ -176,11 +176,16 @@ pub fn trim_table(aircraft: &Aircraft, point: &TrimPoint) -> String {
     }
     line(String::new());
     line("  controls".into());
+    // A surface in degrees; a pilot's command (a fraction of travel) as it is.
+    let surface = |name: &str, x: f64| match aircraft.controls.get(name).map(|d| d.unit) {
+        Ok(ControlUnit::Fraction) => format!("{x:>9.4}    "),
+        _ => format!("{:>9.4} deg", deg(x)),
+    };
     line(format!(
-        "    elevator {:>9.4} deg  aileron {:>9.4} deg  rudder {:>9.4} deg  throttle {:.4}",
-        deg(c.elevator),
-        deg(c.aileron),
-        deg(c.rudder),
+        "    elevator {}  aileron {}  rudder {}  throttle {:.4}",
+        surface("elevator", c.elevator),
+        surface("aileron", c.aileron),
+        surface("rudder", c.rudder),
         c.throttle
     ));
     for d in aircraft.controls.defs().iter().filter(|d| d.role.is_none()) {

@@ -398,12 +398,10 @@ fn aerosurface_scale(compiler: &mut Compiler, node: Node, u: Expr) -> Result<Exp
     let y = if zero_centered {
         // An end of the domain at 0 scales nothing on its side (JSBSim divides by it).
         let scale = |r: f64, d: f64| if d == 0.0 { 0.0 } else { r / d };
+        // At 0 both sides give 0; the slope there is the positive side's.
         Expr::piecewise(
-            vec![
-                (c(0.0).lt(u.clone()), u.clone() * c(scale(r_max, d_max))),
-                (u.clone().lt(c(0.0)), u * c(scale(r_min, d_min))),
-            ],
-            c(0.0),
+            vec![(u.clone().lt(c(0.0)), u.clone() * c(scale(r_min, d_min)))],
+            u * c(scale(r_max, d_max)),
         )
     } else {
         if d_max == d_min {

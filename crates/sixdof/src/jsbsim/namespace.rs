@@ -11,7 +11,8 @@
 //!    feather positions; FGFCS keeps a surface's position in radians, degrees and its
 //!    magnitude together (`fcs/elevator-pos-deg` is `fcs/elevator-pos-rad` in degrees
 //!    where a component sets that, `fcs/mag-elevator-pos-rad` its magnitude); a surface
-//!    position no component sets in any form is FGFCS's own property, which stays 0;
+//!    position no component sets in any form is FGFCS's own property, which stays 0
+//!    (the gear's `gear/gear-pos-norm` 1, down, as FGFCS starts it);
 //! 5. a quantity of the flight ([`super::properties::standard`]);
 //! 6. else it is refused ("a property no component defines").
 //!
@@ -42,7 +43,7 @@ pub struct Command {
     /// Limits, as JSBSim's commands go.
     pub limits: [f64; 2],
     /// Where a control without a role is held unless set (a pilot flies with the
-    /// mixture rich).
+    /// mixture rich, and FGFCS starts with the gear down).
     pub setting: f64,
 }
 
@@ -118,7 +119,7 @@ pub const COMMANDS: [Command; 15] = [
         0.0,
     ),
     command("fcs/spoiler-cmd-norm", "spoiler", None, [0.0, 1.0], 0.0),
-    command("gear/gear-cmd-norm", "gear", None, [0.0, 1.0], 0.0),
+    command("gear/gear-cmd-norm", "gear", None, [0.0, 1.0], 1.0),
     command("fcs/steer-cmd-norm", "steer", None, [-1.0, 1.0], 0.0),
     command("fcs/mixture-cmd-norm", "mixture", None, [0.0, 1.0], 1.0),
     command("fcs/advance-cmd-norm", "advance", None, [0.0, 1.0], 0.0),

@@ -155,6 +155,16 @@ pub(crate) fn system_file(dir: &Path, name: &str) -> Result<PathBuf, String> {
         })
 }
 
+/// Where FGFCS holds a surface position no component sets: the gear down (1), the
+/// rest 0.
+fn fcs_default(name: &str) -> f64 {
+    if name == "gear/gear-pos-norm" {
+        1.0
+    } else {
+        0.0
+    }
+}
+
 /// Compiles the aerodynamics with the flight control system and systems (module docs;
 /// the namespace of [`super::namespace`]). A refused component is reported in
 /// `refusals` and its properties become inputs of the graph.
@@ -225,7 +235,7 @@ pub(crate) fn vehicle_of(
                 if !zero.iter().any(|z| z == name) {
                     zero.push(name.to_string());
                 }
-                Ok(Expr::Const(0.0))
+                Ok(Expr::Const(fcs_default(name)))
             }
             Some(Property::Refused(why)) => Err(format!("{name}: {why}")),
             None if name.starts_with("propulsion/") && engines => Err(format!(
@@ -331,8 +341,9 @@ pub(crate) fn vehicle_of(
     all.extend(unavailable.iter().cloned());
     for z in &zero {
         notes.push(format!(
-            "{}: the aerodynamics read {z}, which no component sets: FGFCS holds it at 0",
-            src.place(aero)
+            "{}: the aerodynamics read {z}, which no component sets: FGFCS holds it at {}",
+            src.place(aero),
+            fcs_default(z)
         ));
     }
     let graph = Vehicle::compile(&definitions, &all).map_err(|e| match &e {
@@ -348,6 +359,35 @@ pub(crate) fn vehicle_of(
         }
         other => src.error(aero, &other.to_string()),
     })?;
+    // Each state starts at rest for the commands at their settings (the flight at
+    // zero): where trim starts it and a simulation starts it without one. A rate-limited
+    // state started far from rest would give trim a rate that does not change with it.
+    let mut x: Vec<f64> = all
+        .iter()
+        .map(|n| {
+            commands
+                .iter()
+                .find(|c| c.control == n)
+                .map(|c| c.setting)
+                .or_else(|| parameters.iter().find(|(p, _)| p == n).map(|(_, v)| *v))
+                .unwrap_or(0.0)
+        })
+        .collect();
+    let mut w = graph.workspace::<f64>();
+    for _ in 0..=dynamics.len() {
+        graph.eval(&x, &mut w);
+        for d in &dynamics {
+            let (Ok(k), Ok(rest)) = (graph.input(&d.state.input), graph.index(&d.steady)) else {
+                continue;
+            };
+            x[k] = Some(w.value(rest)).filter(|v| v.is_finite()).unwrap_or(0.0);
+        }
+    }
+    for d in &mut dynamics {
+        if let Ok(k) = graph.input(&d.state.input) {
+            d.state.initial = x[k];
+        }
+    }
     Ok(Vehicle {
         definitions,
         inputs: all,

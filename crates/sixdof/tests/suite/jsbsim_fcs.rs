@@ -269,9 +269,8 @@ fn every_dynamic_component_follows_jsbsim_in_time() {
         ("fcs/rudder-sensor", 2.0 * 8.0 * dtc),
     ];
     let mut worst = vec![0.0f64; tolerance.len()];
-    for k in 1..rows.len() {
-        // The commands of row k were applied before JSBSim's step k: held over it.
-        let row = &rows[k];
+    for row in &rows[1..] {
+        // The commands of a row were applied before JSBSim's step to it: held over it.
         let k1 = rates(row, &x, &mut w);
         let x2: Vec<f64> = x.iter().zip(&k1).map(|(a, b)| a + 0.5 * dt * b).collect();
         let k2 = rates(row, &x2, &mut w);
