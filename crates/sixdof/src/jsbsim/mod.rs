@@ -311,6 +311,11 @@ impl Airframe {
             let set_by = set_by
                 .or_else(|| defined.get(name).map(|at| format!("the component at {at}")))
                 .or_else(|| {
+                    namespace::command_of(name)
+                        .or_else(|| namespace::tied_command(name))
+                        .map(|c| format!("the pilot's command {}", c.property))
+                })
+                .or_else(|| {
                     let prefix = name.split('/').next().unwrap_or("");
                     (prefix == "propulsion" && engines)
                         .then(|| "the engines of <propulsion>".to_string())
