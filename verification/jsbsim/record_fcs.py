@@ -30,7 +30,12 @@ import xml.etree.ElementTree as ET
 import jsbsim
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-AIRCRAFT = {"737": (200.0, 800.0), "T38": (200.0, 900.0), "pa28": (80.0, 250.0)}
+AIRCRAFT = {
+    "737": (200.0, 800.0),
+    "T38": (200.0, 900.0),
+    "pa28": (80.0, 250.0),
+    "f16": (250.0, 1500.0),
+}
 STATES = 60
 SETTLE_S = 40.0
 FLIGHT = [
@@ -61,6 +66,7 @@ COMMANDS = [
     ("fcs/spoiler-cmd-norm", 0.0, 1.0),
     ("gear/gear-cmd-norm", 0.0, 1.0),
     ("fcs/throttle-cmd-norm", 0.0, 1.0),
+    ("fcs/steer-cmd-norm", -1.0, 1.0),
 ]
 FREEZE = [
     "simulation/integrator/rate/rotational",
@@ -80,7 +86,7 @@ def components(path):
     """The property of every component of the file's <flight_control>."""
     root = ET.parse(path).getroot()
     out = []
-    for fcs in root.iter("flight_control"):
+    for fcs in [*root.iter("flight_control"), *root.iter("system")]:
         for channel in fcs.iter("channel"):
             for c in channel:
                 if c.get("name"):

@@ -49,7 +49,9 @@
 //! kinematic (FGKinemat)             u scaled by the last <position> (unless <noscale/>)
 //!     and held within the first and last positions; x' = clamp((u - x) / dt, -r, r)
 //!     with r = (p_i - p_(i-1)) / t_i of the setting x lies in, in the direction it
-//!     moves (a time of 0 is no limit)
+//!     moves (a time of 0 is no limit); where an earlier component writes the
+//!     kinematic's <output>, FGKinemat starts each step from that value, so its output
+//!     is that value moved one step, o + clamp(u - o, -r dt, r dt), and it has no state
 //! pid (FGPID, parallel)             y = kp u + I + kd u'; I' = ki u while the trigger is
 //!     0, held while it is positive, I' = -I / dt (reset) while negative; u' is
 //!     (u - w) / dt with w' = (u - w) / dt, JSBSim's backward difference
@@ -287,7 +289,17 @@ pub(crate) fn component(
                 c(0.0),
             )
         }
-        "kinematic" => kinematic(compiler, node, &name, u(), out)?,
+        "kinematic" => {
+            // FGKinemat starts each step from its output property: where an earlier
+            // component writes that property, it moves from that value, one step.
+            let prior = defines(node).get(1).and_then(|o| {
+                out.definitions
+                    .iter()
+                    .find(|(n, _)| n == o)
+                    .map(|(_, e)| e.clone())
+            });
+            kinematic(compiler, node, &name, u(), prior, out)?
+        }
         "actuator" => actuator(compiler, node, &name, u(), out)?,
         "sensor" => {
             let x = match child(node, "lag") {
@@ -557,6 +569,7 @@ fn kinematic(
     node: Node,
     name: &str,
     u: Expr,
+    prior: Option<Expr>,
     out: &mut Channels,
 ) -> Result<Expr, JsbsimError> {
     let src = compiler.src;
@@ -593,7 +606,9 @@ fn kinematic(
             (p - settings[i - 1].0) / t
         }
     };
-    let input = Expr::var(&format!("{name}#state"));
+    let input = prior
+        .clone()
+        .unwrap_or_else(|| Expr::var(&format!("{name}#state")));
     // Moving up from x: the setting above x; moving down: the one at or above x.
     let n = settings.len();
     let up = Expr::piecewise(
@@ -614,6 +629,11 @@ fn kinematic(
         c(rate(n - 1)),
     );
     let gap = target.clone() - input.clone();
+    if prior.is_some() {
+        // One step of JSBSim's from the value written before it (static, dt-dependent).
+        let step = clamp(gap, -down * c(JSBSIM_DT), up * c(JSBSIM_DT));
+        return Ok(input + step);
+    }
     let rate = clamp(gap * c(1.0 / JSBSIM_DT), -down, up);
     Ok(out.state(name, "1", rate, target))
 }

@@ -95,19 +95,50 @@ fn static_check(name: &str) {
             .map(|n| {
                 flight_input(n, &at)
                     .or_else(|| v.parameters.iter().find(|(p, _)| p == n).map(|(_, x)| *x))
+                    // What sixdof does not compute (a refused component) is JSBSim's.
+                    .or_else(|| {
+                        let k = columns.iter().position(|c| c == n)?;
+                        v.unavailable.contains(n).then(|| row[k])
+                    })
                     .unwrap_or(0.0)
             })
             .collect();
-        // The states at rest: each at its steady value, repeated down the chains.
-        for _ in 0..=v.dynamics.len() {
-            g.eval(&x, &mut w);
-            for d in &v.dynamics {
+        // The states at rest: each at its steady value, repeated down the chains; an
+        // integral has no unique rest: it holds JSBSim's history (the f16's PIDs
+        // integrate in the first steps after run_ic, before the airspeed their trigger
+        // reads is computed), so it is taken from JSBSim's output, affine in it.
+        for _ in 0..3 {
+            for _ in 0..=v.dynamics.len() {
+                g.eval(&x, &mut w);
+                for d in v
+                    .dynamics
+                    .iter()
+                    .filter(|d| !d.state.name.ends_with("/integral"))
+                {
+                    let k = g.input(&d.state.input).unwrap();
+                    x[k] = w.value(g.index(&d.steady).unwrap());
+                }
+            }
+            for d in v
+                .dynamics
+                .iter()
+                .filter(|d| d.state.name.ends_with("/integral"))
+            {
+                let pid = d.state.name.trim_end_matches("/integral");
+                let Some(theirs) = columns.iter().position(|c| c == pid).map(|k| row[k]) else {
+                    continue;
+                };
+                g.eval(&x, &mut w);
                 let k = g.input(&d.state.input).unwrap();
-                x[k] = w.value(g.index(&d.steady).unwrap());
+                x[k] += theirs - w.value(g.index(pid).unwrap());
             }
         }
         g.eval(&x, &mut w);
-        for d in &v.dynamics {
+        for d in v
+            .dynamics
+            .iter()
+            .filter(|d| !d.state.name.ends_with("/integral"))
+        {
             let rate = w.value(g.index(&d.state.derivative).unwrap());
             assert!(
                 rate.abs() < 1e-9,
@@ -147,6 +178,15 @@ fn boeing_737_flight_control_matches_jsbsim() {
 #[test]
 fn t38_flight_control_matches_jsbsim() {
     static_check("T38");
+}
+
+/// The f16's flight control system: what it reads that sixdof has not (calibrated
+/// airspeed, ground speed, the pilot's load factors, weight on wheels) is refused and
+/// taken from JSBSim's record; everything computed from it and from the rest equals
+/// JSBSim's.
+#[test]
+fn f16_flight_control_matches_jsbsim() {
+    static_check("f16");
 }
 
 #[test]
