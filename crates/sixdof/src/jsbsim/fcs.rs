@@ -37,8 +37,10 @@
 //! washout_filter s/(s + c1)         x' = c1 (u - x), y = u - x
 //! lead_lag_filter (c1 s + c2)/(c3 s + c4)
 //!                                   x' = -(c4/c3) x + (c2/c3 - c1 c4/c3^2) u, y = (c1/c3) u + x
-//! second_order_filter (c1 s^2 + c2 s + c3)/(c4 s^2 + c5 s + c6), with b = (c1, c2, c3)/c4,
-//!     a = (c5, c6)/c4:             x1' = x2, x2' = u - a1 x2 - a0 x1... (controllable form)
+//! second_order_filter (c1 s^2 + c2 s + c3)/(c4 s^2 + c5 s + c6), with
+//!     (b2, b1, b0) = (c1, c2, c3)/c4, (a1, a0) = (c5, c6)/c4, controllable form:
+//!                                   x1' = x2, x2' = u - a1 x2 - a0 x1,
+//!                                   y = (b0 - a0 b2) x1 + (b1 - a1 b2) x2 + b2 u
 //! integrator c1/s                   x' = c1 u (0 while a <trigger> is non-zero);
 //!                                   the clip acts on the output, not on x (FGFilter)
 //! actuator (FGActuator)             lag, then rate limit, deadband, hysteresis, bias, clip:
