@@ -587,7 +587,7 @@ impl Airframe {
                     .map(|(n, x)| (n.as_str(), *x))
                     .collect();
                 fcs_lines.push(format!(
-                    "  flight control: {} components; {} internal states the forces need, of {}",
+                    "  flight control: {} components; internal states the forces need: {} of {}",
                     v.components.len(),
                     states.len(),
                     v.dynamics.len()

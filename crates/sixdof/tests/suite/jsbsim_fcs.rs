@@ -576,3 +576,43 @@ fn the_chosen_aircraft_read_their_systems_or_name_what_is_refused() {
         .iter()
         .all(|r| r.to_string().contains("engines are not read")));
 }
+
+#[test]
+fn fgfcs_ties_a_surface_s_forms_and_the_throttle_position_to_its_command() {
+    // A component sets the elevator in degrees; the aerodynamics read radians and the
+    // magnitude; the throttle position no component sets is the command.
+    let fcs = r#"<flight_control name="f"> <channel name="c">
+      <aerosurface_scale name="fcs/elevator-control">
+        <input>fcs/elevator-cmd-norm</input>
+        <range> <min>-20</min> <max>10</max> </range>
+        <output>fcs/elevator-pos-deg</output>
+      </aerosurface_scale>
+      <fcs_function name="fcs/check">
+        <function> <sum>
+          <property>fcs/elevator-pos-rad</property>
+          <product> <value>1000</value> <property>fcs/mag-elevator-pos-rad</property> </product>
+          <product> <value>1e6</value> <property>fcs/throttle-pos-norm[1]</property> </product>
+        </sum> </function>
+      </fcs_function>
+    </channel> </flight_control>"#;
+    let a = Airframe::parse(&body(fcs, "fcs/check"), "t.xml").unwrap();
+    assert!(a.refusals.is_empty(), "{:?}", a.refusals);
+    let v = a.vehicle.as_ref().unwrap();
+    let g = &v.graph;
+    let mut w = g.workspace::<f64>();
+    let x: Vec<f64> = g
+        .inputs()
+        .iter()
+        .map(|n| match n.as_str() {
+            "elevator" => -0.5,
+            "throttle" => 0.25,
+            _ => 0.0,
+        })
+        .collect();
+    g.eval(&x, &mut w);
+    // -0.5 of the -20 deg side: -10 deg = -0.174533 rad, magnitude 0.174533.
+    let rad = (-10.0f64).to_radians();
+    let expected = rad + 1000.0 * rad.abs() + 1e6 * 0.25;
+    let got = w.value(g.index("fcs/check").unwrap());
+    assert!((got - expected).abs() < 1e-9, "{got} vs {expected}");
+}
