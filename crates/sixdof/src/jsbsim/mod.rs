@@ -22,6 +22,8 @@ pub mod engine;
 pub mod function;
 pub mod mass;
 pub mod metrics;
+pub mod piston;
+pub mod propeller;
 pub mod properties;
 pub mod units;
 mod xml;

@@ -12,6 +12,9 @@
 //! velocities/mach            mach                         velocities/vt-fps   V
 //! velocities/u-aero-fps, v-, w-   V (cos a cos b, sin b, sin a cos b)  (and u-fps ...)
 //! atmosphere/rho-slugs_ft3   density                      atmosphere/a-fps   speed of sound
+//! atmosphere/P-psf           p = density a^2 / 1.4        atmosphere/T-R     T = a^2 / (1.4 R)
+//! propulsion/pt-lbs_sqft     pitot total pressure: p (1 + 0.2 M^2)^3.5, from Mach 1
+//!                            p 166.92 M^7 / (7 M^2 - 1)^2.5 (Rayleigh, as JSBSim)
 //! metrics/Sw-sqft, bw-ft, cbarw-ft, Sh-sqft, lh-ft, Sv-sqft, lv-ft   the geometry
 //! position/h-sl-ft, -meters  altitude                     position/h-agl-ft   h
 //! attitude/phi-rad, theta-, psi- (roll-, pitch-, heading-true-; -deg)   Euler angles
@@ -39,6 +42,9 @@ use super::units::LBF;
 
 /// 1 lbf/ft^2, Pa.
 pub const PSF: f64 = LBF / (FOOT * FOOT);
+
+/// Air's specific gas constant in sixdof's atmospheres (US 1976: R* / M0), J/(kg K).
+const R_AIR: f64 = 8_314.32 / 28.9644;
 
 /// The parameter giving the ground's altitude, m.
 pub const GROUND_ELEVATION: &str = "ground_elevation";
@@ -111,6 +117,8 @@ pub fn standard(name: &str, r: &Reference) -> Option<Property> {
     let (sb, cb) = (v("beta").unary(Unary::Sin), v("beta").unary(Unary::Cos));
     let fps = |e: Expr| e * c(1.0 / FOOT);
     let h = || v("altitude") - v(GROUND_ELEVATION);
+    // p = rho R T with T = a^2 / (1.4 R), Pa.
+    let pressure = || v("density") * v("speed_of_sound") * v("speed_of_sound") * c(1.0 / 1.4);
     let s_ft2 = r.wing_area / (FOOT * FOOT);
     let tail = |k: usize, f: f64| r.tail[k].map(|x| Property::Flight(c(x / f), vec![]));
     let surfaces: [(&str, &'static str, ControlUnit); 8] = [
@@ -190,6 +198,22 @@ pub fn standard(name: &str, r: &Reference) -> Option<Property> {
             flight(v("density") * c(FOOT * FOOT * FOOT / SLUG), &["density"])
         }
         "atmosphere/a-fps" => flight(fps(v("speed_of_sound")), &["speed_of_sound"]),
+        "atmosphere/P-psf" => flight(pressure() * c(1.0 / PSF), &["density", "speed_of_sound"]),
+        "atmosphere/T-R" => flight(
+            v("speed_of_sound") * v("speed_of_sound") * c(1.8 / (1.4 * R_AIR)),
+            &["speed_of_sound"],
+        ),
+        "propulsion/pt-lbs_sqft" => {
+            let m2 = v("mach") * v("mach");
+            let sub = (c(1.0) + c(0.2) * m2.clone()).pow(c(3.5));
+            // ((gamma + 1) / 2)^(gamma / (gamma - 1)) ((gamma + 1) / (gamma - 1))^(1 / (gamma - 1)).
+            let rayleigh = 1.2_f64.powf(3.5) * 6.0_f64.powf(2.5);
+            let sup = c(rayleigh) * v("mach").pow(c(7.0)) / (c(7.0) * m2 - c(1.0)).pow(c(2.5));
+            flight(
+                pressure() * Expr::piecewise(vec![(v("mach").lt(c(1.0)), sub)], sup) * c(1.0 / PSF),
+                &["density", "speed_of_sound", "mach"],
+            )
+        }
         "metrics/Sw-sqft" => flight(c(s_ft2), &[]),
         "metrics/bw-ft" => flight(c(r.span / FOOT), &[]),
         "metrics/cbarw-ft" => flight(c(r.chord / FOOT), &[]),
