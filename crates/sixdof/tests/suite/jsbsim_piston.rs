@@ -17,12 +17,18 @@
 //! the distance JSBSim's own remaining rates put it from its equilibrium (one Newton step
 //! with sixdof's Jacobian).
 //!
-//! Dynamics: a throttle step from a settled point, JSBSim stepping Euler at dt 1/120 s
-//! against sixdof's rates integrated with RK4 at the same step. Euler's global error on
-//! a contracting system is at most `(dt / 2) \int |x''| dt` (each step's local error
-//! `dt^2 |x''| / 2`, not amplified), estimated from JSBSim's own trajectory; the
-//! tolerance is twice that, for JSBSim's order within a step (the manifold pressure
-//! moves first, the power is taken at the moved pressure), an error of the same order.
+//! Dynamics: a throttle step from a settled point, JSBSim stepping at dt 1/120 s against
+//! sixdof's rates integrated with RK4 at the same step. JSBSim's step is Euler's, except
+//! that it moves the manifold pressure first and the blade angle next and steps the
+//! propeller's speed at the moved ones. Euler's global error on a contracting system is
+//! at most `(dt / 2) \int |x''| dt` (each step's local error `dt^2 |x''| / 2`, not
+//! amplified); the order within the step adds `dt \int |(d rate_x / d y) y'| dt` for
+//! each `y` moved before `x`. Both are estimated from JSBSim's own trajectory (with
+//! sixdof's Jacobian), and the tolerance is twice their sum (RK4's own error is smaller
+//! by orders).
+//!
+//! Bad input: a propeller table whose rows do not match its breakpoints, a missing
+//! thruster file and an unknown engine element are refused with `file:line`.
 
 use std::path::PathBuf;
 
@@ -397,4 +403,316 @@ fn the_c310_engine_and_governed_propeller_equal_jsbsims() {
 #[test]
 fn the_pa28_engine_and_governed_propeller_equal_jsbsims() {
     steady("pa28");
+}
+
+/// A throttle step from 0.5 to 1 (module docs): sixdof's states integrated with RK4 at
+/// JSBSim's step against JSBSim's Euler steps.
+fn step(aircraft: &str) {
+    let Some(root) = root() else { return };
+    let at = installation(&root, aircraft);
+    let (graph, model) = build(&at).unwrap();
+    let rec = Record::read(&format!("piston_{aircraft}_step"));
+    let dt = rec.dt;
+    let start = &rec.rows[0];
+    let r0 = |c: &str| rec.at(start, c);
+    // The states, their JSBSim properties and rates.
+    let states: Vec<(String, String, String)> = model
+        .states
+        .iter()
+        .map(|s| {
+            let property = s.name.clone();
+            (s.input.clone(), property, s.derivative.clone())
+        })
+        .collect();
+    let mut ev = Eval::new(&graph);
+    let mut rates = |x: &[f64]| -> Vec<f64> {
+        ev.at(&|n: &str| {
+            if let Some(i) = states.iter().position(|s| s.0 == n) {
+                x[i]
+            } else if n == "fcs/throttle-pos-norm[0]" {
+                1.0
+            } else {
+                r0(n)
+            }
+        });
+        states.iter().map(|s| ev.get(&s.2)).collect()
+    };
+    let mut x: Vec<f64> = states.iter().map(|s| r0(&s.1)).collect();
+    let n = x.len();
+    // JSBSim moves the manifold pressure first and the blade angle next, and steps the
+    // propeller's speed at the moved ones: the speed's step differs from Euler's by
+    // dt^2 (d rate / d y) y' for each y moved before it.
+    let order = |name: &str| match name.rsplit('/').next().unwrap() {
+        "map-pa" => 0,
+        "blade-angle" => 1,
+        _ => 2,
+    };
+    let mut t = 0.0;
+    let h = rec.at(&rec.rows[1], "t") - rec.at(&rec.rows[0], "t");
+    let mut bound = vec![0.0; n];
+    let mut worst = vec![0.0f64; n];
+    for (k, row) in rec.rows.iter().enumerate().skip(1) {
+        let time = rec.at(row, "t");
+        while t < time - 0.5 * dt {
+            let k1 = rates(&x);
+            let mid = |k: &[f64], f: f64| -> Vec<f64> {
+                x.iter().zip(k).map(|(a, b)| a + f * dt * b).collect()
+            };
+            let k2 = rates(&mid(&k1, 0.5));
+            let k3 = rates(&mid(&k2, 0.5));
+            let k4 = rates(&mid(&k3, 1.0));
+            for i in 0..n {
+                x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+            t += dt;
+        }
+        let jsbsim = |j: usize, i: usize| rec.at(&rec.rows[j], &states[i].1);
+        if k + 1 < rec.rows.len() {
+            // sixdof's Jacobian at JSBSim's state, by central differences.
+            let here: Vec<f64> = (0..n).map(|i| jsbsim(k, i)).collect();
+            let mut jac = vec![vec![0.0; n]; n];
+            for c in 0..n {
+                let d = 1e-4 * here[c].abs().max(1.0);
+                let (mut up, mut down) = (here.clone(), here.clone());
+                up[c] += d;
+                down[c] -= d;
+                let (fu, fd) = (rates(&up), rates(&down));
+                for i in 0..n {
+                    jac[i][c] = (fu[i] - fd[i]) / (2.0 * d);
+                }
+            }
+            for i in 0..n {
+                let second = (jsbsim(k + 1, i) - 2.0 * jsbsim(k, i) + jsbsim(k - 1, i)) / (h * h);
+                let mut b = dt / 2.0 * second.abs();
+                for y in 0..n {
+                    if order(&states[y].1) < order(&states[i].1) {
+                        let rate = (jsbsim(k + 1, y) - jsbsim(k - 1, y)) / (2.0 * h);
+                        b += dt * (jac[i][y] * rate).abs();
+                    }
+                }
+                bound[i] += b * h;
+            }
+        }
+        for i in 0..n {
+            let j = jsbsim(k, i);
+            let tol = 2.0 * bound[i] + 1e-6 * j.abs();
+            let error = (x[i] - j).abs();
+            assert!(
+                error <= tol,
+                "{} at t = {time} s: sixdof {}, JSBSim {j} (tolerance {tol:e})",
+                states[i].1,
+                x[i]
+            );
+            worst[i] = worst[i].max(error / tol);
+        }
+    }
+    let first = &rec.rows[0];
+    let last = rec.rows.last().unwrap();
+    for (i, s) in states.iter().enumerate() {
+        eprintln!(
+            "{aircraft}: {} from {} to {}; the largest error {:.2} of its tolerance",
+            s.1,
+            rec.at(first, &s.1),
+            rec.at(last, &s.1),
+            worst[i]
+        );
+    }
+}
+
+#[test]
+fn the_c172x_engine_follows_a_throttle_step_as_jsbsims() {
+    step("c172x");
+}
+
+#[test]
+fn the_c310_engine_follows_a_throttle_step_as_jsbsims() {
+    step("c310");
+}
+
+#[test]
+fn the_pa28_engine_follows_a_throttle_step_as_jsbsims() {
+    step("pa28");
+}
+
+/// A fixed-pitch propeller with constant coefficients, in a file.
+fn constant_propeller(ct: f64, cp: f64) -> String {
+    format!(
+        r#"<?xml version="1.0"?>
+<propeller name="test">
+  <ixx> 2.0 </ixx>
+  <diameter unit="IN"> 72 </diameter>
+  <numblades> 2 </numblades>
+  <minpitch> 20 </minpitch>
+  <maxpitch> 20 </maxpitch>
+  <table name="C_THRUST" type="internal">
+    <tableData>
+      0.0 {ct}
+      5.0 {ct}
+    </tableData>
+  </table>
+  <table name="C_POWER" type="internal">
+    <tableData>
+      0.0 {cp}
+      5.0 {cp}
+    </tableData>
+  </table>
+</propeller>
+"#
+    )
+}
+
+/// The propeller's graph alone, with the engine's shaft power a graph input `power`.
+fn propeller_graph(p: &Propeller, sense: f64) -> Graph {
+    let air = sixdof::jsbsim::propeller::Air {
+        velocity: VELOCITY.map(Expr::var),
+        density: Expr::var("rho"),
+        sound: Expr::var("a"),
+    };
+    let (defs, states) = p.model(0, &air, Expr::var("power"), None, sense, 0.0, 1000.0);
+    let mut b = GraphBuilder::new();
+    for n in VELOCITY.iter().chain(&["rho", "a", "power"]) {
+        b.input(n);
+    }
+    for s in &states {
+        b.input(&s.input);
+    }
+    for (n, e) in defs {
+        b.define(&n, e);
+    }
+    b.compile().unwrap()
+}
+
+#[test]
+fn a_propeller_gives_thrust_power_and_torque_as_its_coefficients_say() {
+    // D = 6 ft at 2400 rpm (n = 40 /s), rho = 0.002377 slug/ft^3, 100 ft/s:
+    // J = 100 / (40 6) = 0.41667; T = 0.1 40^2 6^4 0.002377 = 492.93 lbf;
+    // P = 0.05 40^3 6^5 0.002377 = 295 715 ft lbf/s.
+    let p = Propeller::parse(&constant_propeller(0.1, 0.05), "test.xml").unwrap();
+    let g = propeller_graph(&p, -1.0);
+    let mut ev = Eval::new(&g);
+    let engine = 300_000.0;
+    ev.at(&|n: &str| match n {
+        "velocities/u-aero-fps" => 100.0,
+        "rho" => 0.002377,
+        "a" => 1116.0,
+        "power" => engine,
+        "propulsion/engine[0]/propeller-rpm" => 2400.0,
+        _ => 0.0,
+    });
+    let get = |q: &str| ev.get(&format!("{E}{q}"));
+    assert!((get("advance-ratio") - 100.0 / 240.0).abs() < 1e-15);
+    let thrust = 0.1 * 1600.0 * 1296.0 * 0.002377;
+    assert!((get("thrust-lbs") - thrust).abs() < 1e-9 * thrust);
+    let power = 0.05 * 64_000.0 * 7776.0 * 0.002377;
+    assert!((get("propeller-power-ftlbps") - power).abs() < 1e-9 * power);
+    // The engine gives more than the propeller takes: the propeller speeds up at
+    // (P_e - P) / (omega I_xx), in rpm/s 60 / (2 pi) of it.
+    let omega = 80.0 * std::f64::consts::PI;
+    let rate = (engine - power) / (omega * 2.0) * 60.0 / (2.0 * std::f64::consts::PI);
+    assert!(rate > 0.0);
+    assert!((get("propeller-rpm-rate") - rate).abs() < 1e-9 * rate.abs());
+    // Turning counter-clockwise (sense -1), the engine's reaction on the airframe is
+    // positive about the thruster's axis: -sense P_e / omega.
+    assert!((get("propeller-torque-ftlb") - engine / omega).abs() < 1e-9 * engine / omega);
+    // Momentum theory: T = 2 rho A v_i (V + v_i).
+    let vi = get("prop-induced-velocity_fps");
+    let area = std::f64::consts::PI * 9.0;
+    let momentum = 2.0 * 0.002377 * area * vi * (100.0 + vi);
+    assert!(
+        (momentum - thrust).abs() < 1e-9 * thrust,
+        "{momentum} {thrust}"
+    );
+    // The other sense turns the reaction around.
+    let g = propeller_graph(&p, 1.0);
+    let mut ev = Eval::new(&g);
+    ev.at(&|n: &str| match n {
+        "velocities/u-aero-fps" => 100.0,
+        "rho" => 0.002377,
+        "a" => 1116.0,
+        "power" => engine,
+        "propulsion/engine[0]/propeller-rpm" => 2400.0,
+        _ => 0.0,
+    });
+    assert!((ev.get(&format!("{E}propeller-torque-ftlb")) + engine / omega).abs() < 1e-6);
+}
+
+#[test]
+fn a_propeller_table_whose_rows_do_not_match_is_refused_with_its_line() {
+    let text = constant_propeller(0.1, 0.05).replace("      5.0 0.05\n", "      5.0 0.05 0.07\n");
+    let e = Propeller::parse(&text, "bad_prop.xml")
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("bad_prop.xml:17: <tableData>"), "{e}");
+    assert!(e.contains("a breakpoint and a value, got 3 numbers"), "{e}");
+    // A variable pitch wants a column per blade angle.
+    let text = constant_propeller(0.1, 0.05)
+        .replace("<maxpitch> 20", "<maxpitch> 30")
+        .replace("</maxpitch>", "</maxpitch>\n  <maxrpm> 2700 </maxrpm>");
+    let e = Propeller::parse(&text, "bad_prop.xml")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("bad_prop.xml:"), "{e}");
+    assert!(e.contains("column breakpoints"), "{e}");
+}
+
+#[test]
+fn a_missing_thruster_file_is_refused_at_the_aircraft_line() {
+    let dir = std::env::temp_dir().join(format!("sixdof-piston-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let engine = dir.join("eng.xml");
+    std::fs::write(
+        &engine,
+        "<piston_engine name=\"test\">\n  <displacement unit=\"IN3\"> 320 </displacement>\n</piston_engine>\n",
+    )
+    .unwrap();
+    let file = |path: PathBuf, line: u32, element: &str| FileRef {
+        path,
+        file: "aircraft/test/test.xml".into(),
+        line,
+        element: element.into(),
+    };
+    let at = Installation {
+        index: 0,
+        engine: file(engine, 40, "engine file=\"eng\""),
+        thruster: file(
+            dir.join("no_such_prop.xml"),
+            43,
+            "thruster file=\"no_such_prop\"",
+        ),
+        sense: 1.0,
+        p_factor: 0.0,
+        velocity: VELOCITY.map(Expr::var),
+    };
+    let e = build(&at).unwrap_err().to_string();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(
+        e.starts_with("aircraft/test/test.xml:43: <thruster file=\"no_such_prop\">: cannot read"),
+        "{e}"
+    );
+    assert!(e.contains("no_such_prop.xml"), "{e}");
+}
+
+#[test]
+fn an_unknown_engine_element_is_refused_with_its_line() {
+    let text = "<piston_engine name=\"test\">\n  <maxhp> 160 </maxhp>\n  <turbocharger> 1 </turbocharger>\n</piston_engine>\n";
+    let e = PistonEngine::parse(text, "bad_engine.xml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with(
+            "bad_engine.xml:3: <turbocharger>: 'turbocharger' is not an element of <piston_engine>"
+        ),
+        "{e}"
+    );
+    let text = text.replace(
+        "<turbocharger> 1 </turbocharger>",
+        "<numboostspeeds> 1 </numboostspeeds>",
+    );
+    let e = PistonEngine::parse(&text, "bad_engine.xml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("bad_engine.xml:3:") && e.contains("supercharging is not read"),
+        "{e}"
+    );
 }
