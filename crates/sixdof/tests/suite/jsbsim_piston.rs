@@ -716,3 +716,69 @@ fn an_unknown_engine_element_is_refused_with_its_line() {
         "{e}"
     );
 }
+
+#[test]
+fn the_atmosphere_properties_an_engine_reads_equal_jsbsims() {
+    use sixdof::jsbsim::properties::{standard, Property, Reference};
+    use sixdof::units::SLUG;
+    let reference = Reference {
+        wing_area: 1.0,
+        span: 1.0,
+        chord: 1.0,
+        incidence: 0.0,
+        tail: [None; 4],
+        rp_body: [0.0; 3],
+    };
+    let mut b = GraphBuilder::new();
+    b.input("density").input("speed_of_sound").input("mach");
+    for p in [
+        "atmosphere/P-psf",
+        "atmosphere/T-R",
+        "propulsion/pt-lbs_sqft",
+    ] {
+        match standard(p, &reference) {
+            Some(Property::Flight(e, _)) => b.define(p, e),
+            other => panic!("{p}: {other:?}"),
+        };
+    }
+    let g = b.compile().unwrap();
+    let mut ev = Eval::new(&g);
+    // JSBSim 1.3.3's gas constant R* / M_air with M_air = 28.9645 kg/kmol against
+    // sixdof's (US 1976, 28.9644): the temperature from the speed of sound differs by
+    // their ratio, 3.5e-6.
+    let jsbsim_r: f64 = 8314.32 / 28.9645;
+    let sixdof_r = 8314.32 / 28.9644;
+    let gas = (jsbsim_r / sixdof_r - 1.0).abs();
+    for aircraft in ["c172x", "c310", "pa28"] {
+        let rec = Record::read(&format!("piston_{aircraft}"));
+        for (k, row) in rec.rows.iter().enumerate() {
+            let r = |c: &str| rec.at(row, c);
+            ev.at(&|n: &str| match n {
+                "density" => r("atmosphere/rho-slugs_ft3") * SLUG / FOOT.powi(3),
+                "speed_of_sound" => r("atmosphere/a-fps") * FOOT,
+                _ => r("velocities/mach"),
+            });
+            close(
+                "P-psf",
+                ev.get("atmosphere/P-psf"),
+                r("atmosphere/P-psf"),
+                1.0,
+                k,
+            );
+            close(
+                "pt",
+                ev.get("propulsion/pt-lbs_sqft"),
+                r("propulsion/pt-lbs_sqft"),
+                1.0,
+                k,
+            );
+            let t = r("atmosphere/T-R");
+            let tol = (gas + 1e-12) * t;
+            assert!(
+                (ev.get("atmosphere/T-R") - t).abs() <= tol,
+                "T-R at {k}: {} {t} {tol}",
+                ev.get("atmosphere/T-R")
+            );
+        }
+    }
+}
