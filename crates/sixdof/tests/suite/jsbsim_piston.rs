@@ -199,12 +199,15 @@ fn state_input(model: &EngineModel, name: &str) -> Option<String> {
         .map(|s| s.input.clone())
 }
 
-fn close(what: &str, sixdof: f64, jsbsim: f64, floor: f64, row: usize) {
+/// Checks `sixdof` against `jsbsim` to 1e-6 of `max(|jsbsim|, floor)`; the error as a
+/// fraction of that scale.
+fn close(what: &str, sixdof: f64, jsbsim: f64, floor: f64, row: usize) -> f64 {
     let tol = 1e-6 * jsbsim.abs().max(floor);
     assert!(
         (sixdof - jsbsim).abs() <= tol,
         "{what} at point {row}: sixdof {sixdof}, JSBSim {jsbsim} (tolerance {tol:e})"
     );
+    (sixdof - jsbsim).abs() / jsbsim.abs().max(floor)
 }
 
 fn steady(aircraft: &str) {
@@ -221,6 +224,7 @@ fn steady(aircraft: &str) {
     assert_eq!(pitch_in.is_some(), propeller.governor.is_some());
     let mut ev = Eval::new(&graph);
     let mut worst_rpm: f64 = 0.0;
+    let mut worst: f64 = 0.0;
     for (k, row) in rec.rows.iter().enumerate() {
         let r = |c: &str| rec.at(row, c);
         let flight = |n: &str| -> Option<f64> {
@@ -263,7 +267,7 @@ fn steady(aircraft: &str) {
             ("map-inhg", 1.0),
         ] {
             let name = format!("{E}{p}");
-            close(p, ev.get(&name), r(&name), floor, k);
+            worst = worst.max(close(p, ev.get(&name), r(&name), floor, k));
         }
         close(
             "thrust (N)",
@@ -385,7 +389,7 @@ fn steady(aircraft: &str) {
         worst_rpm = worst_rpm.max((x[0] - settled).abs());
     }
     eprintln!(
-        "{aircraft}: {} points; steady rpm within {worst_rpm:e} rpm of JSBSim's",
+        "{aircraft}: {} points; the loads within {worst:e} of JSBSim's (relative); steady rpm within {worst_rpm:e} rpm",
         rec.rows.len()
     );
 }
