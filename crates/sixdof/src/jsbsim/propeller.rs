@@ -110,6 +110,30 @@ pub struct Air {
     pub sound: Expr,
 }
 
+/// JSBSim's `localAeroVel` of a thruster at `location` (m, body axes from the CG)
+/// whose axes `to_body` turns into body axes (columns: the thruster's x, y, z in body
+/// axes): `T^T (uvw + pqr x r)`, ft/s, over the graph inputs `airspeed`, `alpha`,
+/// `beta`, `p`, `q`, `r` ([`Air::velocity`]).
+pub fn inflow(location: [f64; 3], to_body: [[f64; 3]; 3]) -> [Expr; 3] {
+    use crate::graph::Unary::{Cos, Sin};
+    let v = Expr::var;
+    let (sa, ca) = (v("alpha").unary(Sin), v("alpha").unary(Cos));
+    let (sb, cb) = (v("beta").unary(Sin), v("beta").unary(Cos));
+    let [x, y, z] = location;
+    let body = [
+        v("airspeed") * ca * cb.clone() + v("q") * c(z) - v("r") * c(y),
+        v("airspeed") * sb + v("r") * c(x) - v("p") * c(z),
+        v("airspeed") * sa * cb + v("p") * c(y) - v("q") * c(x),
+    ];
+    [0, 1, 2].map(|k| {
+        Expr::Sum(
+            (0..3)
+                .map(|i| body[i].clone() * c(to_body[i][k] / FOOT))
+                .collect(),
+        )
+    })
+}
+
 /// The name of property `name` of engine `i`.
 pub(crate) fn engine_property(i: usize, name: &str) -> String {
     format!("propulsion/engine[{i}]/{name}")

@@ -786,3 +786,55 @@ fn the_atmosphere_properties_an_engine_reads_equal_jsbsims() {
         }
     }
 }
+
+#[test]
+fn the_air_at_a_propeller_adds_the_bodys_rotation() {
+    // A thruster 2 m ahead of and 1 m below the CG, along the body's x axis: at 50 m/s,
+    // alpha 0.1, pitching up at q = 0.5 rad/s, the air meets it at u + q z along the
+    // shaft and w - q x across it; yawed 90 degrees (its x along the body's y), the
+    // shaft sees the body's v.
+    let identity = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let yawed = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+    let inputs = ["airspeed", "alpha", "beta", "p", "q", "r"];
+    let value = |n: &str| match n {
+        "airspeed" => 50.0,
+        "alpha" => 0.1,
+        "beta" => 0.05,
+        "q" => 0.5,
+        _ => 0.0,
+    };
+    for (axes, expect) in [
+        (
+            identity,
+            [
+                50.0 * 0.1f64.cos() * 0.05f64.cos() + 0.5,
+                50.0 * 0.05f64.sin(),
+                50.0 * 0.1f64.sin() * 0.05f64.cos() - 1.0,
+            ],
+        ),
+        (
+            yawed,
+            [
+                50.0 * 0.05f64.sin(),
+                -(50.0 * 0.1f64.cos() * 0.05f64.cos() + 0.5),
+                50.0 * 0.1f64.sin() * 0.05f64.cos() - 1.0,
+            ],
+        ),
+    ] {
+        let velocity = sixdof::jsbsim::propeller::inflow([2.0, 0.0, 1.0], axes);
+        let mut b = GraphBuilder::new();
+        for n in inputs {
+            b.input(n);
+        }
+        for (k, e) in velocity.into_iter().enumerate() {
+            b.define(&format!("v{k}"), e);
+        }
+        let g = b.compile().unwrap();
+        let mut ev = Eval::new(&g);
+        ev.at(&value);
+        for (k, want) in expect.iter().enumerate() {
+            let got = ev.get(&format!("v{k}")) * FOOT;
+            assert!((got - want).abs() < 1e-12, "{k}: {got} {want}");
+        }
+    }
+}
