@@ -54,7 +54,7 @@ use super::xml::{elements, is_documentation, JsbsimError, Source};
 use crate::aircraft::graph::GraphState;
 use crate::graph::table::{Breakpoints, Dimension, Extrapolation, Table};
 use crate::graph::{Binary, Expr};
-use crate::units::{FOOT, SLUG_FT2};
+use crate::units::FOOT;
 
 /// The governor of a constant-speed propeller: the speed range the pilot's advance
 /// lever spans, rpm.
@@ -353,6 +353,10 @@ impl Propeller {
                         src.place(e)
                     ));
                 }
+                "sense" | "p_factor" => notes.push(format!(
+                    "{}: <{tag}> in a propeller file is not read: JSBSim takes it from the aircraft's <thruster>",
+                    src.place(e)
+                )),
                 "ct_factor" => factors[0] = number(&src, e, None)?,
                 "cp_factor" => factors[1] = number(&src, e, None)?,
                 "table" => {
@@ -453,11 +457,6 @@ impl Propeller {
             sense_multiplier,
             notes,
         })
-    }
-
-    /// The propeller's inertia, kg m^2.
-    pub fn inertia(&self) -> f64 {
-        self.ixx * SLUG_FT2
     }
 
     /// The propeller of engine `i` in the graph: its definitions (JSBSim's

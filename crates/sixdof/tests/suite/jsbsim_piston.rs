@@ -269,6 +269,14 @@ fn steady(aircraft: &str) {
             let name = format!("{E}{p}");
             worst = worst.max(close(p, ev.get(&name), r(&name), floor, k));
         }
+        // The fuel consumption JSBSim derives where the file gives none.
+        worst = worst.max(close(
+            "bsfc",
+            engine.isfc,
+            r(&format!("{E}bsfc-lbs_hphr")),
+            1.0,
+            k,
+        ));
         close(
             "thrust (N)",
             ev.get("thrust_N"),
@@ -837,4 +845,40 @@ fn the_air_at_a_propeller_adds_the_bodys_rotation() {
             assert!((got - want).abs() < 1e-12, "{k}: {got} {want}");
         }
     }
+}
+
+#[test]
+fn every_shipped_piston_engine_and_propeller_is_read_or_refused_with_its_line() {
+    let Some(root) = root() else { return };
+    let mut read = [0, 0];
+    let mut refused = Vec::new();
+    let mut files: Vec<PathBuf> = std::fs::read_dir(root.join("engine"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "xml"))
+        .collect();
+    files.sort();
+    for path in files {
+        let text = std::fs::read_to_string(&path).unwrap_or_default();
+        let result = if text.contains("<piston_engine") {
+            read[0] += 1;
+            PistonEngine::read(&path).map(|_| ())
+        } else if text.contains("<propeller") {
+            read[1] += 1;
+            Propeller::read(&path).map(|_| ())
+        } else {
+            continue;
+        };
+        if let Err(e) = result {
+            let e = e.to_string();
+            let name = path.display().to_string();
+            assert!(e.starts_with(&format!("{name}:")), "{e}");
+            refused.push(e);
+        }
+    }
+    assert!(read[0] >= 3 && read[1] >= 3, "{read:?}");
+    eprintln!(
+        "{} piston engines and {} propellers; refused: {refused:#?}",
+        read[0], read[1]
+    );
 }
