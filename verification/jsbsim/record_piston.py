@@ -15,8 +15,8 @@ steps the speed. The mixture is what the aircraft's own systems set. Points wher
 JSBSim's engine has stopped are left out.
 
 dynamics (`piston_<aircraft>_step.csv`): from a settled point at throttle 0.5, the
-throttle steps to 1 (at t = 0) and JSBSim runs 8 s at dt 1/120 s; every step's states
-are recorded.
+throttle steps to 1 (at t = 0) and JSBSim runs 8 s at dt 1/120 s; the states after
+every fourth step are recorded, with the time.
 
 Regenerate (from the repository's root, with the PyPI package `jsbsim==1.3.3`):
 
@@ -167,9 +167,9 @@ def step(name):
         rows.append([(k + 1) * DT] + [fdm[p] for p in columns[1:]])
     out = os.path.join(HERE, "data", f"piston_{name}_step.csv")
     with open(out, "w") as f:
-        header(f, name, "throttle 0.5 to 1 at t = 0, flight frozen; row k holds the states after k steps")
+        header(f, name, "throttle 0.5 to 1 at t = 0, flight frozen; the states at time t")
         f.write(",".join(columns) + "\n")
-        for r in rows[::4] if len(rows) > 400 else rows:
+        for r in rows[::4]:
             f.write(",".join(repr(float(x)) for x in r) + "\n")
     print(f"{name}: step, {len(rows)} steps -> {out}")
 

@@ -18,7 +18,9 @@
 //! propeller shaft carries `gearratio` times the engine's torque. JSBSim steps this with
 //! Euler at its time step (`n += dt (P_engine - P) / (omega I_xx) / (2 pi)`) and keeps
 //! `n >= 0`; sixdof integrates the same rate as an ODE (RK4) and holds the rate at zero
-//! where `n <= 0` would go lower. The torque the engine puts on the airframe, about the
+//! where `n <= 0` would go lower. JSBSim's trim finds the speed by stepping the engine
+//! until its thrust changes by less than 1e-4 lbf for 120 steps; sixdof's solves the
+//! rate for zero, the root that stepping approaches. The torque the engine puts on the airframe, about the
 //! thruster's axis, is `-sense P_engine / max(omega, 0.01)` (ft lbf): JSBSim takes the
 //! engine's torque, not the propeller's absorbed one (they are equal in steady state).
 //!
@@ -399,6 +401,10 @@ impl Propeller {
             }
             None
         } else if constant_speed {
+            notes.push(format!(
+                "{}: the propeller is never feathered (a piston engine's governor keeps it turning)",
+                src.place(root)
+            ));
             Some(Governor {
                 min_rpm: rpm[0].unwrap_or(0.0),
                 max_rpm: rpm[1].unwrap_or(0.0),
