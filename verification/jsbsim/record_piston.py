@@ -4,14 +4,17 @@ propeller against: the c172x (eng_io320, fixed-pitch prop_75in2f), the c310 (eng
 constant-speed propC10v) and the pa28 (engIO360C, constant-speed propC8v).
 
 steady (`piston_<aircraft>.csv`): at 100 points over the running range (airspeed,
-altitude, angle of attack, throttle, the governor's advance lever) the flight is frozen
+altitude, angles of attack and sideslip, throttle, the governor's advance lever) the
+flight is frozen
 (every integrator of `FGPropagate` set to none), the engines are started
 (`propulsion/set-running`) and JSBSim runs 40 s at dt 1/120 s so that the manifold
 pressure, the propeller's speed and a governed propeller's blade angle settle. What
 engine 0 holds before one more step (`*_before`: its states) and what it computed in
 that step is recorded: in that step JSBSim first moves the manifold pressure, then
 computes the power at that pressure and the propeller's speed before the step, then
-steps the speed. The mixture is what the aircraft's own systems set. Points where
+steps the speed. The mixture is what the aircraft's own systems set. With the moments
+of all engines about the CG (`moments/[lmn]-prop-lbsft`: the engine's torque, the
+gyroscopic moment at the inertial body rates, the P-factor) and the CG. Points where
 JSBSim's engine has stopped are left out.
 
 dynamics (`piston_<aircraft>_step.csv`): from a settled point at throttle 0.5, the
@@ -64,6 +67,12 @@ INPUTS = [
     "velocities/v-aero-fps",
     "velocities/w-aero-fps",
     "velocities/mach",
+    "velocities/pi-rad_sec",
+    "velocities/qi-rad_sec",
+    "velocities/ri-rad_sec",
+    "inertia/cg-x-in",
+    "inertia/cg-y-in",
+    "inertia/cg-z-in",
 ]
 OUTPUTS = [
     E + "power-hp",
@@ -77,6 +86,9 @@ OUTPUTS = [
     E + "prop-induced-velocity_fps",
     E + "fuel-flow-rate-pps",
     E + "bsfc-lbs_hphr",
+    "moments/l-prop-lbsft",
+    "moments/m-prop-lbsft",
+    "moments/n-prop-lbsft",
 ]
 
 
@@ -94,11 +106,11 @@ def settle(fdm, seconds):
         fdm.run()
 
 
-def place(fdm, kts, h, alpha, throttle, advance):
+def place(fdm, kts, h, alpha, beta, throttle, advance):
     fdm["ic/h-sl-ft"] = h
     fdm["ic/vc-kts"] = kts
     fdm["ic/alpha-deg"] = alpha
-    fdm["ic/beta-deg"] = 0.0
+    fdm["ic/beta-deg"] = beta
     for p in ["ic/p-rad_sec", "ic/q-rad_sec", "ic/r-rad_sec"]:
         fdm[p] = 0.0
     if not fdm.run_ic():
@@ -132,6 +144,7 @@ def steady(name):
             rng.uniform(v_lo, v_hi),
             rng.uniform(0.0, h_max),
             rng.uniform(-4.0, 12.0),
+            rng.uniform(-10.0, 10.0),
             rng.uniform(0.15, 1.0),
             rng.uniform(0.0, 1.0),
         )
@@ -154,7 +167,7 @@ def steady(name):
 def step(name):
     (v_lo, v_hi), h_max = AIRCRAFT[name]
     fdm = start(name)
-    place(fdm, 0.5 * (v_lo + v_hi), 0.3 * h_max, 2.0, 0.5, 1.0)
+    place(fdm, 0.5 * (v_lo + v_hi), 0.3 * h_max, 2.0, 0.0, 0.5, 1.0)
     settle(fdm, SETTLE_S)
     columns = ["t"] + STATES + INPUTS + [E + "power-hp", E + "thrust-lbs"]
     rows = [[0.0] + [fdm[p] for p in columns[1:]]]

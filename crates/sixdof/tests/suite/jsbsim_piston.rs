@@ -12,7 +12,10 @@
 //! states (the propeller's speed, the manifold pressure, the blade angle) equals sixdof's
 //! at the same states to 1e-6, and the states' rates equal JSBSim's steps over `dt`. The
 //! floor of each comparison is 1e-6 of the size of the terms whose difference the value
-//! is (the propeller's power over `omega I_xx` for the speed's rate ...). sixdof's steady
+//! is (the propeller's power over `omega I_xx` for the speed's rate ...). For the
+//! single-engine c172x and pa28 the engine's moments about the CG follow from the
+//! torque, the angular momentum and the P-factor shift as `<propulsion>` places them,
+//! against JSBSim's `moments/[lmn]-prop-lbsft`. sixdof's steady
 //! state, the root of its rates, lies where JSBSim settled within 1e-6 rpm plus twice
 //! the distance JSBSim's own remaining rates put it from its equilibrium (one Newton step
 //! with sixdof's Jacobian).
@@ -138,6 +141,15 @@ fn installation(root: &std::path::Path, aircraft: &str) -> Installation {
         sense,
         p_factor,
         velocity: VELOCITY.map(Expr::var),
+    }
+}
+
+/// The structural location (in) of a single-engine aircraft's thruster.
+fn location(aircraft: &str) -> Option<[f64; 3]> {
+    match aircraft {
+        "c172x" => Some([-37.7, 0.0, 26.6]),
+        "pa28" => Some([4.0, 0.0, 0.0]),
+        _ => None,
     }
 }
 
@@ -291,6 +303,29 @@ fn steady(aircraft: &str) {
             POUND_FORCE * FOOT,
             k,
         );
+        // A single engine's moments about the CG, as `<propulsion>` will place it (the
+        // thruster along the body's x axis at its structural location): the torque, the
+        // gyroscopic moment at the inertial rates and the thrust at its shifted point.
+        if let Some([x, y, z]) = location(aircraft) {
+            let thrust = ev.get(&format!("{E}thrust-lbs"));
+            let h = ev.get(&format!("{E}angular-momentum-slugft2_sec"));
+            let sy = ev.get(&format!("{E}p-factor-shift-y-in"));
+            let sz = ev.get(&format!("{E}p-factor-shift-z-in"));
+            // JSBSim's inchtoft.
+            let k_in = 0.083_333_33;
+            let arm = |at: f64, cg: &str| (at - r(cg)) * k_in;
+            let l = ev.get(&format!("{E}propeller-torque-ftlb"));
+            let m = r("velocities/ri-rad_sec") * h - arm(z + sz, "inertia/cg-z-in") * thrust;
+            let n = -r("velocities/qi-rad_sec") * h - arm(y + sy, "inertia/cg-y-in") * thrust;
+            let scale = thrust.abs() * (x * x + y * y + z * z).sqrt() * k_in + l.abs();
+            for (what, s, j) in [
+                ("l-prop", l, r("moments/l-prop-lbsft")),
+                ("m-prop", m, r("moments/m-prop-lbsft")),
+                ("n-prop", n, r("moments/n-prop-lbsft")),
+            ] {
+                worst = worst.max(close(what, s, j, scale, k));
+            }
+        }
         // The speed's rate: JSBSim's Euler step over dt, against the terms it differs.
         let rpm0 = r(&format!("{E}propeller-rpm_before"));
         let rate = (r(&format!("{E}propeller-rpm")) - rpm0) / dt;
