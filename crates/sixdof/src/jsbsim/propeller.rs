@@ -39,12 +39,14 @@
 //! (the blade angle set by a system) is refused.
 //!
 //! What the propeller adds beyond thrust and torque, for `<propulsion>` to place:
-//! the P-factor as a shift of the thrust's point of action (structural inches, along the
-//! thruster's y and z: `factor w` and `factor v`, `factor = sense p_factor
+//! the P-factor as a shift of the thrust's point of action, in structural inches added
+//! to the thruster's structural y and z location (JSBSim adds them there whatever the
+//! thruster's orientation): `factor w` and `factor v`, `factor = sense p_factor
 //! atan2(sqrt(v^2 + w^2), V + v_i) / sqrt(v^2 + w^2)` where that speed exceeds 1e-4 ft/s
-//! and `p_factor` 1e-4, else 0): `propulsion/engine[i]/p-factor-shift-y-in`, `-z-in`;
-//! and the angular momentum `I_xx omega sense` (times -1 for a file of `version` above
-//! 1), slug ft^2/s along the thruster's axis, whose gyroscopic moment is `pqr x h`:
+//! and `p_factor` 1e-4, else 0 (`v`, `w` the air's velocity across the shaft):
+//! `propulsion/engine[i]/p-factor-shift-y-in`, `-z-in`; and the angular momentum
+//! `I_xx omega sense` (times -1 for a file of `version` above 1), slug ft^2/s along the
+//! thruster's axis, whose gyroscopic moment is `pqr_inertial x h` in body axes:
 //! `propulsion/engine[i]/angular-momentum-slugft2_sec`.
 
 use std::path::Path;
