@@ -213,6 +213,9 @@ pub struct GraphAerodynamics {
     description: Vec<String>,
     /// What each parameter is, in words, where given.
     parameter_descriptions: Vec<(String, String)>,
+    /// Values kept for people to read (a surface's position, an engine's spool speed),
+    /// by name, and their value slots ([`GraphAerodynamics::observe`]).
+    observed: Vec<(String, usize)>,
 }
 
 impl GraphAerodynamics {
@@ -248,6 +251,28 @@ impl GraphAerodynamics {
         data_range: DataRange,
         controls: Option<&ControlSet>,
         states: &[GraphState],
+    ) -> Result<Self, GraphAerodynamicsError> {
+        Self::observing(
+            graph,
+            outputs,
+            parameters,
+            data_range,
+            controls,
+            states,
+            &[],
+        )
+    }
+
+    /// [`GraphAerodynamics::with_states`] that also keeps the graph values named in
+    /// `observed` for [`GraphAerodynamics::observe`].
+    pub fn observing(
+        graph: Graph,
+        outputs: GraphOutputs,
+        parameters: &[(&str, f64)],
+        data_range: DataRange,
+        controls: Option<&ControlSet>,
+        states: &[GraphState],
+        observed: &[&str],
     ) -> Result<Self, GraphAerodynamicsError> {
         let parameter_error = |name: &str, reason: String| GraphAerodynamicsError::Parameter {
             name: name.to_string(),
@@ -354,15 +379,31 @@ impl GraphAerodynamics {
                     .enumerate()
                     .all(|(j, &i)| j == k || !graph.depends_on(i, slot))
         });
-        // Only what the six outputs and the states' rates need is evaluated.
+        let observed_slots = observed
+            .iter()
+            .map(|name| {
+                graph.index(name).map_err(|_| GraphError::Missing {
+                    what: "observed value",
+                    name: name.to_string(),
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        // Only what the six outputs, the states' rates and the observed values need is
+        // evaluated.
         let keep: Vec<usize> = output_slots
             .iter()
             .chain(&derivative_slots)
+            .chain(&observed_slots)
             .copied()
             .collect();
         let (graph, kept) = graph.pruned(&keep);
         let output_slots = std::array::from_fn(|k| kept[k]);
-        let derivative_slots = kept[6..].to_vec();
+        let derivative_slots = kept[6..6 + states.len()].to_vec();
+        let observed = observed
+            .iter()
+            .zip(&kept[6 + states.len()..])
+            .map(|(name, &slot)| (name.to_string(), slot))
+            .collect();
         let reads_attitude = sources
             .iter()
             .any(|s| matches!(s, Source::Flight(Flight::Phi | Flight::Theta | Flight::Psi)));
@@ -397,6 +438,27 @@ impl GraphAerodynamics {
             data_range,
             description: Vec::new(),
             parameter_descriptions: Vec::new(),
+            observed,
+        })
+    }
+
+    /// The observed values ([`GraphAerodynamics::observing`]) at a flight state, in the
+    /// order declared, each in its own unit.
+    pub fn observe(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<f64>,
+        controls: &Controls<f64>,
+        internal: &[f64],
+    ) -> Vec<(&str, f64)> {
+        let g = &self.graph;
+        with_workspace(g.value_count(), g.cell_count(), |values, cells| {
+            self.fill(values, geometry, flight, controls, internal);
+            g.eval_in(values, cells);
+            self.observed
+                .iter()
+                .map(|(name, slot)| (name.as_str(), values[*slot]))
+                .collect()
         })
     }
 

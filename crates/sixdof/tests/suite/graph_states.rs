@@ -173,3 +173,49 @@ fn an_affine_lag_settles_at_its_command_in_closed_form_and_an_integrator_does_no
     assert!(!known[0]);
     assert_eq!(held[0], 0.25);
 }
+
+#[test]
+fn an_observed_value_is_read_back_at_a_flight_state() {
+    // The lag's state x and the force X = 100 x it gives, observed at x = 0.25: 0.25 and
+    // 25 N, whatever the flight; a name the graph lacks is refused.
+    let aircraft = sphere_with_a_lag(0.5).unwrap();
+    let Aerodynamics::Graph(model) = &aircraft.aerodynamics else {
+        unreachable!("built as a graph")
+    };
+    let mut g = GraphBuilder::new();
+    g.input("elevator")
+        .input("x")
+        .define("x_rate", Expr::var("elevator") - Expr::var("x"))
+        .define("X", Expr::var("x") * 100.0.into());
+    for out in ["Y", "Z", "L", "M", "N"] {
+        g.define(out, 0.0.into());
+    }
+    let state = GraphState {
+        name: "x".into(),
+        input: "x".into(),
+        unit: "rad".into(),
+        initial: 0.0,
+        derivative: "x_rate".into(),
+    };
+    let observing = |names: &[&str]| {
+        GraphAerodynamics::observing(
+            g.compile().unwrap(),
+            GraphOutputs::BodyLoads,
+            &[],
+            model.data_range(),
+            None,
+            std::slice::from_ref(&state),
+            names,
+        )
+    };
+    let observed = observing(&["X", "x_rate"]).unwrap();
+    let flight =
+        sixdof::eom::flight_state(&aircraft, &[50.0, 0.0, 2.0], &[0.0; 3], 1000.0, &[0.0; 3]);
+    let controls = Controls {
+        elevator: 0.1,
+        ..Controls::zero()
+    };
+    let values = observed.observe(&aircraft.geometry, &flight, &controls, &[0.25]);
+    assert_eq!(values, vec![("X", 25.0), ("x_rate", 0.1 - 0.25)]);
+    assert!(observing(&["thrust"]).is_err());
+}
