@@ -176,8 +176,8 @@ pub fn dynamics<T: Scalar>(
             &motion.attitude,
         )
     };
-    let loads = aircraft.loads(&flight, controls, internal);
-    let internal_dot = aircraft.internal_derivatives(&flight, controls, internal);
+    let (loads, internal_dot) =
+        aircraft.loads_and_internal_derivatives(&flight, controls, internal);
     let inv_mass = 1.0 / aircraft.mass.mass;
     let [u, v, w] = motion.velocity;
     let [p, q, r] = motion.omega;

@@ -611,6 +611,33 @@ impl GraphAerodynamics {
         }
     }
 
+    /// The loads of a graph just evaluated at `values` (with `alpha_dot` 0): its outputs,
+    /// and, where it reads `alpha_dot`, their change per unit of it (a second evaluation).
+    fn loads_in<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        values: &mut [T],
+        cells: &mut [usize],
+    ) -> Loads<T> {
+        let out = self.output_slots.map(|s| values[s]);
+        let (force, moment) = self.loads_of(geometry, flight.dynamic_pressure, out);
+        let mut loads = Loads {
+            force,
+            moment,
+            ..Loads::zero()
+        };
+        if let Some(input) = self.alpha_dot {
+            values[input] = T::one();
+            self.graph.eval_in(values, cells);
+            let per = std::array::from_fn(|k| values[self.output_slots[k]] - out[k]);
+            let (force, moment) = self.loads_of(geometry, flight.dynamic_pressure, per);
+            loads.force_per_alpha_dot = force;
+            loads.moment_per_alpha_dot = moment;
+        }
+        loads
+    }
+
     /// Forces and moments of the six output values.
     fn loads_of<T: Scalar>(&self, geometry: &Geometry, qbar: T, out: [T; 6]) -> ([T; 3], [T; 3]) {
         let [x, y, z, l, m, n] = out;
@@ -667,22 +694,27 @@ impl ForceModel for GraphAerodynamics {
         with_workspace(g.value_count(), g.cell_count(), |values, cells| {
             self.fill(values, geometry, flight, controls, internal);
             g.eval_in(values, cells);
-            let out = self.output_slots.map(|s| values[s]);
-            let (force, moment) = self.loads_of(geometry, flight.dynamic_pressure, out);
-            let mut loads = Loads {
-                force,
-                moment,
-                ..Loads::zero()
-            };
-            if let Some(input) = self.alpha_dot {
-                values[input] = T::one();
-                g.eval_in(values, cells);
-                let per = std::array::from_fn(|k| values[self.output_slots[k]] - out[k]);
-                let (force, moment) = self.loads_of(geometry, flight.dynamic_pressure, per);
-                loads.force_per_alpha_dot = force;
-                loads.moment_per_alpha_dot = moment;
+            self.loads_in(geometry, flight, values, cells)
+        })
+    }
+
+    fn loads_and_derivatives<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T],
+        out: &mut [T],
+    ) -> Loads<T> {
+        let g = &self.graph;
+        with_workspace(g.value_count(), g.cell_count(), |values, cells| {
+            self.fill(values, geometry, flight, controls, internal);
+            g.eval_in(values, cells);
+            // The rates are taken with alpha_dot at 0 (they do not read it, checked).
+            for (o, &slot) in out.iter_mut().zip(&self.derivative_slots) {
+                *o = values[slot];
             }
-            loads
+            self.loads_in(geometry, flight, values, cells)
         })
     }
 

@@ -371,6 +371,20 @@ pub trait ForceModel {
     ) {
     }
 
+    /// [`ForceModel::loads`] and [`ForceModel::internal_derivatives`] at once, for a
+    /// model that computes both from one evaluation (a function graph).
+    fn loads_and_derivatives<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T],
+        out: &mut [T],
+    ) -> Loads<T> {
+        self.internal_derivatives(geometry, flight, controls, internal, out);
+        self.loads(geometry, flight, controls, internal)
+    }
+
     /// Where the model determines its internal states' steady values from the flight
     /// state and the controls (an engine's power settles at the commanded power), writes
     /// them to `out` and returns `true`: trim then uses them, and the small-disturbance
@@ -547,6 +561,25 @@ impl ForceModel for Aerodynamics {
                 a.internal_derivatives(geometry, flight, controls, internal, out)
             }
             _ => {}
+        }
+    }
+
+    fn loads_and_derivatives<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T],
+        out: &mut [T],
+    ) -> Loads<T> {
+        match self {
+            Aerodynamics::Graph(a) => {
+                a.loads_and_derivatives(geometry, flight, controls, internal, out)
+            }
+            Aerodynamics::Custom(a) => {
+                a.loads_and_derivatives(geometry, flight, controls, internal, out)
+            }
+            _ => self.loads(geometry, flight, controls, internal),
         }
     }
 
@@ -827,6 +860,42 @@ impl Aircraft {
         }
         let adjustment = &self.adjustment;
         adjustment.about_cg(adjustment.aerodynamic(aero).add(&prop))
+    }
+
+    /// [`Aircraft::loads`] and [`Aircraft::internal_derivatives`] together, each model
+    /// evaluated once.
+    pub fn loads_and_internal_derivatives<T: Scalar>(
+        &self,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T; MAX_INTERNAL_STATES],
+    ) -> (Loads<T>, [T; MAX_INTERNAL_STATES]) {
+        let mut out = [T::zero(); MAX_INTERNAL_STATES];
+        let (n_aero, n_prop) = self.internal_split();
+        let (aero_internal, prop_internal) = internal.split_at(n_aero);
+        let prop_internal = &prop_internal[..n_prop];
+        let (aero_out, prop_out) = out.split_at_mut(n_aero);
+        let aero = self.aerodynamics.loads_and_derivatives(
+            &self.geometry,
+            flight,
+            controls,
+            aero_internal,
+            aero_out,
+        );
+        let prop = self.propulsion.loads_and_derivatives(
+            &self.geometry,
+            flight,
+            controls,
+            prop_internal,
+            &mut prop_out[..n_prop],
+        );
+        let loads = if self.adjustment.is_identity() {
+            aero.add(&prop)
+        } else {
+            let adjustment = &self.adjustment;
+            adjustment.about_cg(adjustment.aerodynamic(aero).add(&prop))
+        };
+        (loads, out)
     }
 
     /// Time derivatives of the internal states.

@@ -219,3 +219,34 @@ fn an_observed_value_is_read_back_at_a_flight_state() {
     assert_eq!(values, vec![("X", 25.0), ("x_rate", 0.1 - 0.25)]);
     assert!(observing(&["thrust"]).is_err());
 }
+
+#[test]
+fn one_evaluation_gives_the_loads_and_the_rates_of_two() {
+    // The combined evaluation the equations of motion use equals the loads and the rates
+    // asked for apart: X = 100 x, x' = (elevator - x) / tau.
+    let aircraft = sphere_with_a_lag(0.5).unwrap();
+    let flight = sixdof::eom::flight_state(
+        &aircraft,
+        &[50.0, 1.0, 2.0],
+        &[0.1, 0.0, 0.0],
+        1000.0,
+        &[0.0; 3],
+    );
+    let controls = Controls {
+        elevator: 0.1,
+        ..Controls::zero()
+    };
+    let mut internal = [0.0f64; sixdof::state::MAX_INTERNAL_STATES];
+    internal[0] = 0.3;
+    let (loads, rates) = aircraft.loads_and_internal_derivatives(&flight, &controls, &internal);
+    assert_eq!(
+        loads.force,
+        aircraft.loads(&flight, &controls, &internal).force
+    );
+    assert_eq!(loads.force[0], 30.0);
+    assert_eq!(
+        rates,
+        aircraft.internal_derivatives(&flight, &controls, &internal)
+    );
+    assert!((rates[0] - (0.1 - 0.3) / 0.5).abs() < 1e-15);
+}
