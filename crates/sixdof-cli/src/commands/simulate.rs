@@ -486,7 +486,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         let title = format!("{}: {}", aircraft.name, start);
         plot::time_history(path, &title, &history)?;
     }
-    let tables = table_units(&args.inputs, &inputs)?;
+    let tables = table_units(&aircraft, &args.inputs, &inputs)?;
     if args.json {
         crate::emit_json(&summary_json(
             &aircraft,
@@ -529,18 +529,18 @@ pub fn warn_unstable(aircraft: &Aircraft, point: &TrimPoint, duration: f64) {
 }
 
 /// The unit each table input's values are read in, as a sentence.
-fn table_units(args: &[InputArg], inputs: &[Input]) -> Result<Vec<String>> {
+fn table_units(aircraft: &Aircraft, args: &[InputArg], inputs: &[Input]) -> Result<Vec<String>> {
     let mut out = Vec::new();
     for (arg, input) in args.iter().zip(inputs) {
         let parts: Vec<&str> = arg.text.split(':').map(str::trim).collect();
-        let Some(kind) = input.control.unit().kind() else {
+        let Some(kind) = input.control.unit_on(Some(&aircraft.controls)).kind() else {
             continue;
         };
         if parts.get(1) != Some(&"table") {
             continue;
         }
         let (scale, source) = table_unit(
-            &input.control,
+            Some(kind),
             std::path::Path::new(parts[2]),
             parts.get(3).copied(),
         )

@@ -107,8 +107,15 @@ impl Control {
         }
     }
 
-    fn amplitude_kind(&self) -> Option<Kind> {
-        self.unit().kind()
+    /// The unit of its position on an aircraft with these controls: a role's control
+    /// may declare its own (an FCS's normalized stick command is a fraction).
+    pub fn unit_on(&self, controls: Option<&ControlSet>) -> ControlUnit {
+        match self {
+            Control::Other { unit, .. } => *unit,
+            role => controls
+                .and_then(|c| c.get(role.name()).ok())
+                .map_or(role.unit(), |d| d.unit),
+        }
     }
 }
 
@@ -288,7 +295,8 @@ impl Input {
         })?;
         let shape_name = parts.get(1).copied().unwrap_or("");
         let args = parts.get(2..).unwrap_or(&[]);
-        let amplitude = |s: &str| match control.amplitude_kind() {
+        let kind = control.unit_on(controls).kind();
+        let amplitude = |s: &str| match kind {
             Some(kind) => parse(s, kind).map_err(|e| fail(e.to_string())),
             None => s
                 .parse::<f64>()
@@ -369,7 +377,7 @@ impl Input {
                     return Err(fail("table takes FILE or FILE:UNIT (deg or rad)".into()));
                 }
                 let path = Path::new(args[0]);
-                let (scale, _) = table_unit(&control, path, args.get(1).copied()).map_err(fail)?;
+                let (scale, _) = table_unit(kind, path, args.get(1).copied()).map_err(fail)?;
                 let points = read_table(path).map_err(fail)?;
                 Shape::Table(points.into_iter().map(|(t, v)| (t, v * scale)).collect())
             }
@@ -395,14 +403,15 @@ pub enum UnitSource {
 }
 
 /// The factor to SI (rad, or throttle units) and the unit's name of the values of the
-/// table `path` on `control`, with the unit `given` in the input text (module docs).
+/// table `path` on a control whose position is of `kind` (`None`: a fraction, a plain
+/// number), with the unit `given` in the input text (module docs).
 pub fn table_unit(
-    control: &Control,
+    kind: Option<Kind>,
     path: &Path,
     given: Option<&str>,
 ) -> Result<(f64, UnitSource), String> {
     let name = path.display();
-    let Some(kind) = control.amplitude_kind() else {
+    let Some(kind) = kind else {
         return match given {
             None | Some("1") => Ok((1.0, UnitSource::Default)),
             Some(unit) => Err(format!(
@@ -515,6 +524,25 @@ mod tests {
         assert_relative_eq!(input.shape.value(1.5), 2.0 * DEGREE);
         assert_relative_eq!(input.shape.value(2.5), -2.0 * DEGREE);
         assert_eq!(input.shape.value(3.5), 0.0);
+    }
+
+    #[test]
+    fn a_stick_command_declared_as_a_fraction_is_read_as_one() {
+        // A flight control system's elevator is the pilot's normalized command: 0.1 is a
+        // tenth of the stick's travel, not 0.1 deg.
+        let mut controls = ControlSet::default();
+        for role in ControlRole::ALL {
+            controls
+                .declare(role.name(), ControlUnit::Fraction, [-1.0, 1.0], Some(role))
+                .unwrap();
+        }
+        let input = Input::parse_for("elevator:doublet:0.1:1s:1s", &controls).unwrap();
+        assert_eq!(input.control, Control::Elevator);
+        assert_eq!(input.shape.value(1.5), 0.1);
+        assert!(Input::parse_for("elevator:step:2deg:1s", &controls).is_err());
+        // Without the aircraft's controls, the elevator is an angle.
+        let input: Input = "elevator:step:0.1:1s".parse().unwrap();
+        assert_relative_eq!(input.shape.value(1.5), 0.1 * DEGREE);
     }
 
     #[test]
