@@ -99,9 +99,11 @@ pub struct SimulateArgs {
     /// glide or climb at that throttle).
     #[arg(long, value_parser = crate::args::number, allow_hyphen_values = true)]
     pub throttle: Option<f64>,
-    /// Untrimmed start: initial elevator (default 0).
-    #[arg(long, value_parser = angle, allow_hyphen_values = true)]
-    pub elevator: Option<f64>,
+    /// Untrimmed start: initial elevator (default 0), an angle (bare numbers are
+    /// degrees), or a fraction where the aircraft's elevator is a normalized command
+    /// (a JSBSim flight control system's stick).
+    #[arg(long, allow_hyphen_values = true)]
+    pub elevator: Option<String>,
     /// Length of the simulation, e.g. 60s.
     #[arg(long, value_parser = time, default_value = "60s")]
     pub duration: f64,
@@ -571,6 +573,20 @@ struct Start {
     inertial_rates: bool,
 }
 
+/// `--elevator`, read in the unit of the aircraft's elevator.
+fn elevator_position(aircraft: &Aircraft, text: &str) -> Result<f64> {
+    let unit = aircraft
+        .controls
+        .role(ControlRole::Elevator)
+        .map_or(sixdof::aircraft::ControlUnit::Angle, |d| d.unit);
+    match unit.kind() {
+        Some(kind) => {
+            sixdof::units::parse(text, kind).map_err(|e| anyhow::anyhow!("--elevator: {e}"))
+        }
+        None => crate::args::number(text).map_err(|e| anyhow::anyhow!("--elevator: {e}")),
+    }
+}
+
 /// The start of a run: a trim (over the round Earth of `planet`, at its start, where it
 /// is one), perturbed by the start options, or the untrimmed state they give.
 fn initial_state(aircraft: &Aircraft, args: &SimulateArgs, planet: &World) -> Result<Start> {
@@ -656,7 +672,10 @@ fn initial_state(aircraft: &Aircraft, args: &SimulateArgs, planet: &World) -> Re
     }
     let default_throttle = if has(ControlRole::Throttle) { 0.5 } else { 0.0 };
     let controls = Controls {
-        elevator: args.elevator.unwrap_or(0.0),
+        elevator: match &args.elevator {
+            Some(text) => elevator_position(aircraft, text)?,
+            None => 0.0,
+        },
         throttle: args.throttle.unwrap_or(default_throttle),
         ..aircraft.controls.settings()
     };
