@@ -39,6 +39,17 @@ pub enum AircraftCommand {
         #[arg(long)]
         json: bool,
     },
+    /// Read every JSBSim aircraft under a JSBSim root directory (`ROOT/aircraft/NAME/NAME.xml`,
+    /// as the PyPI package `jsbsim` installs them) and say whether each loads, trims (wings
+    /// level at its reference condition) and linearizes, and why not.
+    Survey {
+        /// The JSBSim root directory (holding `aircraft/`, `engine/` and `systems/`).
+        root: std::path::PathBuf,
+        /// Print one JSON document: `{"root", "aircraft": [{"name", "loads", "trims",
+        /// "linearizes", "note"}, ...]}`.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 pub fn run(command: AircraftCommand) -> Result<()> {
@@ -77,6 +88,7 @@ pub fn run(command: AircraftCommand) -> Result<()> {
             }
         }
         AircraftCommand::Check { file, json } => check(&file, json),
+        AircraftCommand::Survey { root, json } => super::survey::survey(&root, json),
     }
 }
 

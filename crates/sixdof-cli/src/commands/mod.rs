@@ -8,6 +8,7 @@ pub mod modes;
 pub mod montecarlo;
 pub mod response;
 pub mod simulate;
+pub mod survey;
 pub mod sweep;
 pub mod tf;
 pub mod trim;
