@@ -23,6 +23,8 @@ pub mod function;
 pub mod mass;
 pub mod metrics;
 pub mod properties;
+pub mod propulsion;
+pub mod turbine;
 pub mod units;
 mod xml;
 

@@ -12,6 +12,8 @@
 //! velocities/mach            mach                         velocities/vt-fps   V
 //! velocities/u-aero-fps, v-, w-   V (cos a cos b, sin b, sin a cos b)  (and u-fps ...)
 //! atmosphere/rho-slugs_ft3   density                      atmosphere/a-fps   speed of sound
+//! atmosphere/sigma           density / JSBSim's sea-level density
+//! atmosphere/density-altitude   the standard altitude of the density, ft ([`density_altitude_ft`])
 //! metrics/Sw-sqft, bw-ft, cbarw-ft, Sh-sqft, lh-ft, Sv-sqft, lv-ft   the geometry
 //! position/h-sl-ft, -meters  altitude                     position/h-agl-ft   h
 //! attitude/phi-rad, theta-, psi- (roll-, pitch-, heading-true-; -deg)   Euler angles
@@ -190,6 +192,14 @@ pub fn standard(name: &str, r: &Reference) -> Option<Property> {
             flight(v("density") * c(FOOT * FOOT * FOOT / SLUG), &["density"])
         }
         "atmosphere/a-fps" => flight(fps(v("speed_of_sound")), &["speed_of_sound"]),
+        "atmosphere/sigma" => flight(
+            v("density") * c(FOOT * FOOT * FOOT / SLUG / sea_level_density()),
+            &["density"],
+        ),
+        "atmosphere/density-altitude" => flight(
+            density_altitude_ft(v("density") * c(FOOT * FOOT * FOOT / SLUG)),
+            &["density"],
+        ),
         "metrics/Sw-sqft" => flight(c(s_ft2), &[]),
         "metrics/bw-ft" => flight(c(r.span / FOOT), &[]),
         "metrics/cbarw-ft" => flight(c(r.chord / FOOT), &[]),
@@ -220,6 +230,83 @@ pub fn standard(name: &str, r: &Reference) -> Option<Property> {
         }
         _ => None,
     }
+}
+
+/// JSBSim's standard atmosphere (`FGStandardAtmosphere`): geopotential altitude (ft)
+/// and temperature (R) at the base of each layer, to 86 km.
+const LAYERS: [(f64, f64); 8] = [
+    (0.0, 518.67),
+    (36_089.238_8, 389.97),
+    (65_616.797_9, 389.97),
+    (104_986.876_6, 411.57),
+    (154_199.475_1, 487.17),
+    (167_322.834_6, 487.17),
+    (232_939.632_5, 386.37),
+    (278_385.826_8, 336.502_8),
+];
+/// Its sea-level pressure, psf.
+const SEA_LEVEL_PRESSURE: f64 = 2116.228;
+/// Its gas constant of air, ft lbf / (slug R): `R* / M_air` = 8.31432 J/(mol K) /
+/// 28.9645 g/mol.
+const GAS_CONSTANT: f64 = 8.31432 / 28.9645e-3 / (FOOT * FOOT) / 1.8;
+/// Its standard gravity, ft/s^2.
+const G0: f64 = 9.80665 / FOOT;
+/// The radius of its geopotential altitude, ft.
+const EARTH_RADIUS: f64 = 6_356_766.0 / FOOT;
+
+/// The lapse rate of layer `b`, R/ft.
+fn lapse(b: usize) -> f64 {
+    (LAYERS[b + 1].1 - LAYERS[b].1) / (LAYERS[b + 1].0 - LAYERS[b].0)
+}
+
+/// The density at the base of each layer, slug/ft^3, from the pressures the
+/// hydrostatic equation gives from sea level up.
+fn base_densities() -> [f64; 8] {
+    let mut p = SEA_LEVEL_PRESSURE;
+    let mut out = [0.0; 8];
+    for b in 0..8 {
+        let (h, t) = LAYERS[b];
+        if b > 0 {
+            let (h0, t0) = LAYERS[b - 1];
+            let l = lapse(b - 1);
+            p *= if l == 0.0 {
+                (-G0 * (h - h0) / (GAS_CONSTANT * t0)).exp()
+            } else {
+                (t / t0).powf(-G0 / (GAS_CONSTANT * l))
+            };
+        }
+        out[b] = p / (GAS_CONSTANT * t);
+    }
+    out
+}
+
+/// JSBSim's sea-level density, slug/ft^3 (`atmosphere/rho-sl-slugs_ft3`).
+fn sea_level_density() -> f64 {
+    SEA_LEVEL_PRESSURE / (GAS_CONSTANT * LAYERS[0].1)
+}
+
+/// JSBSim's density altitude (`FGStandardAtmosphere::CalculateDensityAltitude`), ft, of
+/// a density `rho` (slug/ft^3): in the layer of the standard atmosphere whose base
+/// density is the first at or below `rho`, `H = H_b + (T_b / L) ((rho / rho_b)^(-1 /
+/// (1 + g0 / (R L))) - 1)` (`H = H_b - R T_b / g0 ln(rho / rho_b)` where `L = 0`), as a
+/// geometric altitude `H r / (r - H)`.
+pub fn density_altitude_ft(rho: Expr) -> Expr {
+    let d = base_densities();
+    let layer = |b: usize| {
+        let (h, t) = LAYERS[b];
+        let l = lapse(b);
+        let ratio = rho.clone() * c(1.0 / d[b]);
+        if l == 0.0 {
+            c(h) - ratio.unary(Unary::Ln) * c(GAS_CONSTANT * t / G0)
+        } else {
+            c(h) + (ratio.pow(c(-1.0 / (1.0 + G0 / (GAS_CONSTANT * l)))) - c(1.0)) * c(t / l)
+        }
+    };
+    let pieces = (0..6)
+        .map(|b| (rho.clone().ge(c(d[b + 1])), layer(b)))
+        .collect();
+    let h = Expr::piecewise(pieces, layer(6));
+    h.clone() * c(EARTH_RADIUS) / (c(EARTH_RADIUS) - h)
 }
 
 #[cfg(test)]
@@ -296,5 +383,27 @@ mod tests {
             ],
         );
         assert!((h - (5.0 + 0.1f64.sin()) / 10.0).abs() < 1e-15, "{h}");
+    }
+
+    #[test]
+    fn the_density_altitude_of_the_standard_atmosphere_is_its_altitude() {
+        // sixdof's US 1976 atmosphere (its own constants) gives the density at each
+        // geometric altitude; JSBSim's formula takes it back to within a metre.
+        for h in [
+            0.0, 5_000.0, 11_000.0, 15_000.0, 25_000.0, 40_000.0, 49_000.0, 60_000.0,
+        ] {
+            let rho = crate::atmosphere::Atmosphere::Us1976.at(h).density;
+            let ft = eval(
+                standard("atmosphere/density-altitude", &R).unwrap(),
+                &[("density", rho)],
+            );
+            assert!((ft * FOOT - h).abs() < 1.0, "{h} m: {} m", ft * FOOT);
+        }
+        // Sea-level density is sigma 1, and JSBSim's 0.0023769 slug/ft^3 (1.22501 kg/m^3).
+        let s = eval(
+            standard("atmosphere/sigma", &R).unwrap(),
+            &[("density", 1.225_01)],
+        );
+        assert!((s - 1.0).abs() < 1e-5, "{s}");
     }
 }

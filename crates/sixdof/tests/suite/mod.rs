@@ -11,6 +11,7 @@ mod frames;
 mod graph;
 mod graph_states;
 mod jsbsim;
+mod jsbsim_engines;
 mod linearize;
 mod modes;
 mod montecarlo;
