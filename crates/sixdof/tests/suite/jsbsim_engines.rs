@@ -137,13 +137,14 @@ fn eval(g: &Graph, inputs: &HashMap<String, f64>) -> impl Fn(&str) -> f64 {
     move |n: &str| *values.get(n).unwrap_or_else(|| panic!("no value {n}"))
 }
 
-/// `|ours - theirs| <= 1e-6 |theirs| + floor`.
-fn close(what: &str, ours: f64, theirs: f64, floor: f64) {
+/// `|ours - theirs| <= 1e-6 |theirs| + floor`; the difference as a fraction of that.
+fn close(what: &str, ours: f64, theirs: f64, floor: f64) -> f64 {
     let tolerance = 1e-6 * theirs.abs() + floor;
     assert!(
         (ours - theirs).abs() <= tolerance,
         "{what}: sixdof {ours}, JSBSim {theirs} (tolerance {tolerance:e})"
     );
+    (ours - theirs).abs() / tolerance
 }
 
 const LBF: f64 = POUND_FORCE;
@@ -172,6 +173,7 @@ fn steady(name: &str) {
         .collect();
     assert_eq!(rows.len(), 100 * p.engines.len(), "{name}");
     let mut afterburning = 0;
+    let mut worst = [0.0f64; 2];
     for point in rows.chunks(p.engines.len()) {
         let at = |k: usize, c: &str| record.at(point[k], c);
         // sixdof's CG is JSBSim's, so the moments are about the same point.
@@ -222,14 +224,17 @@ fn steady(name: &str) {
                 "{what}"
             );
             let thrust = at(i, "thrust_lbs");
-            close(
+            let used = close(
                 &format!("{what} engine {i} thrust"),
                 e("thrust-lbs"),
                 thrust,
                 1e-6,
             );
+            worst[0] = worst[0].max(used);
+            // 25 m: beyond the farthest thruster from its CG (the B747's outer
+            // engines, 21 m out).
             scale[0] += thrust.abs() * LBF;
-            scale[1] += thrust.abs() * LBF * 100.0;
+            scale[1] += thrust.abs() * LBF * 25.0;
         }
         let theirs = [
             at(0, "fbx_lbs") * LBF,
@@ -242,7 +247,8 @@ fn steady(name: &str) {
         for (k, load) in loads.iter().enumerate() {
             // A component near zero is a difference of terms of the thrusts' size.
             let floor = 1e-6 * scale[k / 3] + 1e-9;
-            close(&format!("{what} {load}"), v(load), theirs[k], floor);
+            let used = close(&format!("{what} {load}"), v(load), theirs[k], floor);
+            worst[1] = worst[1].max(used);
         }
     }
     let augmented = p
@@ -253,6 +259,11 @@ fn steady(name: &str) {
         augmented,
         afterburning > 0,
         "{name}: the afterburner points"
+    );
+    eprintln!(
+        "{name}: largest difference as a fraction of the tolerance: thrust {:.1e}, loads \
+         {:.1e}; {afterburning} engine points afterburning",
+        worst[0], worst[1]
     );
 }
 
