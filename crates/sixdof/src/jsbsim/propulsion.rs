@@ -2,9 +2,10 @@
 //! its engine file, with its `<thruster file="NAME">`, and their loads summed into body
 //! axes about the CG.
 //!
-//! Files are found as JSBSim's `FGPropulsion` finds them: `NAME.xml` in the aircraft's
-//! folder, then in its `Engines/` folder, then in the engine folder (JSBSim's engine
-//! path: `../../engine` from the aircraft file unless given).
+//! Files are found as JSBSim's `FGPropulsion` (1.3.3) finds them: `NAME.xml` in the
+//! aircraft folder's `Engines/`, `engines/`, `Engine/` or `engine/`, in that order, then
+//! in the engine folder (JSBSim's engine path: `../../engine` from the aircraft file
+//! unless given); not in the aircraft folder itself.
 //!
 //! A thruster acts at its `<location>` (structural frame, inches by default) along its
 //! x axis, turned by `<orient>` (roll, pitch, yaw, radians by default) as `FGForce`
@@ -82,8 +83,10 @@ pub(crate) fn read(
 ) -> Result<Propulsion, JsbsimError> {
     let aircraft_dir = Path::new(src.file).parent().unwrap_or(Path::new("."));
     let dirs = [
-        aircraft_dir.to_path_buf(),
         aircraft_dir.join("Engines"),
+        aircraft_dir.join("engines"),
+        aircraft_dir.join("Engine"),
+        aircraft_dir.join("engine"),
         engine_dir.to_path_buf(),
     ];
     let mut engines = Vec::new();

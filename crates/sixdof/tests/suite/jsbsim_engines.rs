@@ -12,7 +12,8 @@ use std::path::{Path, PathBuf};
 use sixdof::graph::{Expr, Graph, GraphBuilder};
 use sixdof::jsbsim::engine::EngineModel;
 use sixdof::jsbsim::properties::{standard, Property, Reference};
-use sixdof::jsbsim::{propulsion, turbine, Airframe, JsbsimError};
+use sixdof::jsbsim::propulsion::{self, Propulsion};
+use sixdof::jsbsim::{turbine, Airframe, JsbsimError};
 use sixdof::units::{FOOT, POUND_FORCE, SLUG};
 
 /// JSBSim's root directory, or `None` (with a message) to skip.
@@ -150,6 +151,8 @@ fn close(what: &str, ours: f64, theirs: f64, floor: f64) -> f64 {
 const LBF: f64 = POUND_FORCE;
 const SLUG_FT3: f64 = SLUG / (FOOT * FOOT * FOOT);
 const INCH: f64 = 0.0254;
+/// JSBSim's sea-level density (2116.228 psf at 518.67 R), kg/m^3: density altitude 0.
+const SEA_LEVEL: f64 = 2116.228 / (1_716.557_158_204_35 * 518.67) * SLUG_FT3;
 
 fn steady(name: &str) {
     let Some(root) = root() else { return };
@@ -591,7 +594,7 @@ fn a_turbine_by_hand_on_a_turned_thruster() {
         .collect();
     let g = graph(&p.engines, extra);
     // Sea level (density altitude 0), Mach 0.5, throttle 0.5, N2 at 80 % (n2 = 0.5).
-    let rho = 2116.228 / (1_716.557_158_204_35 * 518.67) * SLUG_FT3;
+    let rho = SEA_LEVEL;
     let inputs: HashMap<String, f64> = [
         ("mach", 0.5),
         ("density", rho),
@@ -644,4 +647,45 @@ fn a_turbine_by_hand_on_a_turned_thruster() {
     assert!((n2_rate + 3.0 * r).abs() < 1e-9, "{n2_rate} {r}");
     let n1_rate = eval(&g, &idle)("propulsion/engine[0]/n1-rate");
     assert!((n1_rate + 2.4 * r).abs() < 1e-9, "{n1_rate} {r}");
+}
+
+/// JSBSim 1.3.3 takes an engine file from the aircraft folder's `Engines/` before the
+/// engine folder, and never from the aircraft folder itself.
+#[test]
+fn engine_files_are_found_where_jsbsim_finds_them() {
+    let dir = scratch("lookup");
+    let (aircraft, engines) = (dir.join("aircraft"), dir.join("engine"));
+    std::fs::create_dir_all(aircraft.join("Engines")).unwrap();
+    std::fs::create_dir_all(&engines).unwrap();
+    direct(&engines);
+    let path = write(&aircraft, "a.xml", &AIRCRAFT.replace("ENGINE", "eng"));
+    let milthrust = |p: &Propulsion| {
+        let g = graph(&p.engines, vec![]);
+        let inputs: HashMap<String, f64> = [
+            ("mach", 0.0),
+            ("density", SEA_LEVEL),
+            ("throttle[0]", 0.0),
+            ("propulsion/engine[0]/n1", 30.0),
+            ("propulsion/engine[0]/n2", 60.0),
+        ]
+        .iter()
+        .map(|(n, x)| (n.to_string(), *x))
+        .collect();
+        // At idle the thrust is milthrust IdleThrust, IdleThrust(0, sea level) = 0.1.
+        eval(&g, &inputs)("propulsion/engine[0]/thrust-lbs") / 0.1
+    };
+    let read = || propulsion::read_file(&path, &engines, [0.0; 3], &mut resolve).unwrap();
+    write(&engines, "eng.xml", ENGINE);
+    write(
+        &aircraft,
+        "eng.xml",
+        &ENGINE.replace("<milthrust> 1000", "<milthrust> 3000"),
+    );
+    assert!((milthrust(&read()) - 1000.0).abs() < 1e-6);
+    write(
+        &aircraft.join("Engines"),
+        "eng.xml",
+        &ENGINE.replace("<milthrust> 1000", "<milthrust> 2000"),
+    );
+    assert!((milthrust(&read()) - 2000.0).abs() < 1e-6);
 }
