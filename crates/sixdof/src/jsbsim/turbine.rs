@@ -340,9 +340,16 @@ pub(crate) fn read(
         initial,
         derivative: prop(&format!("{s}-rate")),
     };
+    // Started at half throttle's targets, where trim starts the throttle: trim's first
+    // steps are then on the settling line, not the slew, whose rate is flat in the
+    // throttle.
+    let half = |idle: f64, max: f64| idle + 0.5 * (max - idle);
     Ok(EngineModel {
         definitions,
-        states: vec![state("n1", p.idle_n1), state("n2", p.idle_n2)],
+        states: vec![
+            state("n1", half(p.idle_n1, p.max_n1)),
+            state("n2", half(p.idle_n2, p.max_n2)),
+        ],
         thrust: var("thrust-lbs") * c(LBF),
         torque: c(0.0),
         notes,

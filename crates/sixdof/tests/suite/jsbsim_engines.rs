@@ -610,7 +610,10 @@ fn a_turbine_by_hand_on_a_turned_thruster() {
     // idle = 1000 * 0.15 = 150; dry = 150 + 850 * 1.1 * 0.25 = 383.75 lbf.
     let thrust = v("propulsion/engine[0]/thrust-lbs");
     assert!((thrust - 383.75).abs() < 1e-9, "{thrust}");
-    // At their targets (N1 30 + 0.5 * 70, N2 60 + 0.5 * 40) the spools rest.
+    // At their targets (N1 30 + 0.5 * 70, N2 60 + 0.5 * 40) the spools rest; the
+    // spools start there, at half throttle, where trim starts the throttle.
+    let initial: Vec<f64> = p.engines[0].states.iter().map(|s| s.initial).collect();
+    assert_eq!(initial, [65.0, 80.0]);
     assert_eq!(v("propulsion/engine[0]/n1-rate"), 0.0);
     assert_eq!(v("propulsion/engine[0]/n2-rate"), 0.0);
     // Along (cos 10 cos 5, cos 10 sin 5, -sin 10) in body axes, roll aside.
