@@ -25,6 +25,8 @@ pub mod metrics;
 pub mod piston;
 pub mod propeller;
 pub mod properties;
+pub mod propulsion;
+pub mod turbine;
 pub mod units;
 mod xml;
 
