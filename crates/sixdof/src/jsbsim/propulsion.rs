@@ -134,16 +134,22 @@ pub(crate) fn read(
         let thruster = thruster.ok_or_else(|| src.error(e, "<thruster> is missing"))?;
         let engine_file = find(src, e, &dirs)?;
         let thruster_file = find(src, thruster, &dirs)?;
-        let (at, turn) = placement(src, thruster)?;
-        let model = engine(src, e, &engine_file, &thruster_file, index, resolve)?;
-        let [x, y, z] = mass::to_body(at, cg);
+        let place = placement(src, thruster)?;
+        let r = mass::to_body(place.at, cg);
+        let axes = thruster_axes(place.turn);
+        let model = engine(
+            src,
+            e,
+            &engine_file,
+            &thruster_file,
+            index,
+            &place,
+            r,
+            resolve,
+        )?;
+        let [x, y, z] = r;
         // The roll turns the thruster about its own x axis: the thrust's line stays.
-        let [_, pitch, yaw] = turn;
-        let d = [
-            pitch.cos() * yaw.cos(),
-            pitch.cos() * yaw.sin(),
-            -pitch.sin(),
-        ];
+        let d = [axes[0][0], axes[1][0], axes[2][0]];
         let f = |k: usize| model.thrust.clone() * Expr::Const(d[k]);
         // r x F, and the thruster's torque about its own axis.
         let moment = [
@@ -157,6 +163,9 @@ pub(crate) fn read(
                 model.thrust.clone() * Expr::Const(moment[k])
                     + model.torque.clone() * Expr::Const(d[k]),
             );
+        }
+        if place.sense.is_some() {
+            propeller_moments(&mut loads, index, &d, &model.thrust);
         }
         notes.extend(model.notes.iter().cloned());
         engines.push(model);
@@ -195,14 +204,40 @@ fn orientation(src: &Source, node: Node) -> Result<[f64; 3], JsbsimError> {
     Ok(out)
 }
 
-/// A thruster's `<location>` (required, as JSBSim requires it) and `<orient>`.
-fn placement(src: &Source, thruster: Node) -> Result<(Structural, [f64; 3]), JsbsimError> {
+/// Where a thruster is and how it turns: `<location>` (required, as JSBSim requires
+/// it), `<orient>`, and a propeller's `<sense>` (1 clockwise seen from behind, -1
+/// counter; the sign is what counts) and `<p_factor>` (structural inches per radian,
+/// at least 0 as JSBSim requires).
+struct Placement {
+    at: Structural,
+    turn: [f64; 3],
+    sense: Option<f64>,
+    p_factor: Option<f64>,
+}
+
+/// A thruster's placement ([`Placement`]).
+fn placement(src: &Source, thruster: Node) -> Result<Placement, JsbsimError> {
     let mut at = None;
     let mut turn = [0.0; 3];
+    let (mut sense, mut p_factor) = (None, None);
     for c in elements(thruster) {
         match c.tag_name().name() {
             "location" => at = Some(location(src, c)?),
             "orient" => turn = orientation(src, c)?,
+            "sense" => {
+                let x = src.number(c)?;
+                if x == 0.0 {
+                    return Err(src.error(c, "a propeller's sense is 1 or -1, not 0"));
+                }
+                sense = Some(x.signum());
+            }
+            "p_factor" => {
+                let x = src.number(c)?;
+                if x < 0.0 {
+                    return Err(src.error(c, "the P-factor must not be negative"));
+                }
+                p_factor = Some(x);
+            }
             _ if is_documentation(c) => {}
             other => {
                 return Err(src.error(
@@ -213,7 +248,25 @@ fn placement(src: &Source, thruster: Node) -> Result<(Structural, [f64; 3]), Jsb
         }
     }
     let at = at.ok_or_else(|| src.error(thruster, "<location> of the thruster is missing"))?;
-    Ok((at, turn))
+    Ok(Placement {
+        at,
+        turn,
+        sense,
+        p_factor,
+    })
+}
+
+/// The thruster's axes in body axes, as `FGForce` turns them by roll, pitch and yaw:
+/// `m[i][k]` is body component `i` of the thruster's axis `k`.
+fn thruster_axes([roll, pitch, yaw]: [f64; 3]) -> [[f64; 3]; 3] {
+    let (sr, cr) = roll.sin_cos();
+    let (sp, cp) = pitch.sin_cos();
+    let (sy, cy) = yaw.sin_cos();
+    [
+        [cp * cy, sr * sp * cy - cr * sy, cr * sp * cy + sr * sy],
+        [cp * sy, sr * sp * sy + cr * cy, cr * sp * sy - sr * cy],
+        [-sp, sr * cp, cr * cp],
+    ]
 }
 
 /// The file the element's `file=` names, in the folders JSBSim looks in.
@@ -240,13 +293,40 @@ fn find(src: &Source, node: Node, dirs: &[PathBuf]) -> Result<PathBuf, JsbsimErr
         })
 }
 
+/// A propeller's moments beyond its thrust's and torque's ([`super::propeller`]): the
+/// P-factor, which moves the thrust's point of action by the shift JSBSim adds to the
+/// structural y and z of the thruster (inches; body `dr = (0, y, -z)`), `dr x F`; and
+/// the gyroscopic moment of its angular momentum `h` along the thruster's axis `d`,
+/// `pqr x (h d)`, as `FGPropeller` takes it (slug ft^2/s times rad/s: ft lbf).
+fn propeller_moments(loads: &mut [Vec<Expr>; 6], index: usize, d: &[f64; 3], thrust: &Expr) {
+    let c = Expr::Const;
+    let property = |name: &str| Expr::var(&super::propeller::engine_property(index, name));
+    let inch = 0.0254;
+    let dy = property("p-factor-shift-y-in") * c(inch);
+    let dz = -(property("p-factor-shift-z-in") * c(inch));
+    let force = d.map(|dk| thrust.clone() * c(dk));
+    // dr = (0, dy, dz): dr x F.
+    loads[3].push(dy.clone() * force[2].clone() - dz.clone() * force[1].clone());
+    loads[4].push(dz * force[0].clone());
+    loads[5].push(-(dy * force[0].clone()));
+    let h = property("angular-momentum-slugft2_sec") * c(super::propeller::FOOT_POUND);
+    let [p, q, r] = ["p", "q", "r"].map(Expr::var);
+    let hv = d.map(|dk| h.clone() * c(dk));
+    loads[3].push(q.clone() * hv[2].clone() - r.clone() * hv[1].clone());
+    loads[4].push(r * hv[0].clone() - p.clone() * hv[2].clone());
+    loads[5].push(p * hv[1].clone() - q * hv[0].clone());
+}
+
 /// One engine with its thruster: the engine file's kind decides how it is read.
+#[allow(clippy::too_many_arguments)]
 fn engine(
     src: &Source,
     node: Node,
     engine_file: &Path,
     thruster_file: &Path,
     index: usize,
+    place: &Placement,
+    r_body: [f64; 3],
     resolve: &mut Resolver<'_>,
 ) -> Result<EngineModel, JsbsimError> {
     let read = |path: &Path| {
@@ -272,14 +352,40 @@ fn engine(
     let kind = eroot.tag_name().name();
     match kind {
         "turbine_engine" => {
+            if let Some(what) = [("sense", place.sense), ("p_factor", place.p_factor)]
+                .iter()
+                .find_map(|(what, x)| x.map(|_| what))
+            {
+                return Err(src.error(
+                    node,
+                    &format!("<{what}> is a propeller's; a turbine drives a direct thruster"),
+                ));
+            }
             direct(&tsrc, troot, kind)?;
             super::turbine::read(&esrc, eroot, index, resolve)
         }
-        "piston_engine" | "turboprop_engine" | "rocket_engine" | "electric_engine" => Err(src
-            .error(
-                node,
-                &format!("<{kind}> (in {engine_name}) is not read: only turbine engines are"),
-            )),
+        "piston_engine" => {
+            let file_ref = |path: &Path, element: &str, at: Node| super::piston::FileRef {
+                path: path.to_path_buf(),
+                file: src.file.to_string(),
+                line: src.line(at),
+                element: element.to_string(),
+            };
+            let thruster_node = child(node, "thruster").expect("placed above");
+            let installation = super::piston::Installation {
+                index,
+                engine: file_ref(engine_file, "engine", node),
+                thruster: file_ref(thruster_file, "thruster", thruster_node),
+                sense: place.sense.unwrap_or(1.0),
+                p_factor: place.p_factor.unwrap_or(0.0),
+                velocity: super::propeller::inflow(r_body, thruster_axes(place.turn)),
+            };
+            super::piston::read(&installation, resolve)
+        }
+        "turboprop_engine" | "rocket_engine" | "electric_engine" => Err(src.error(
+            node,
+            &format!("<{kind}> (in {engine_name}) is not read: turbine and piston engines are"),
+        )),
         other => Err(esrc.error(eroot, &format!("<{other}> is not a JSBSim engine"))),
     }
 }

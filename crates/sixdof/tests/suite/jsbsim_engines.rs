@@ -564,12 +564,12 @@ fn an_unknown_engine_element_and_an_engine_kind_not_read_are_refused() {
     write(
         &dir,
         "eng.xml",
-        "<?xml version=\"1.0\"?>\n<piston_engine name=\"p\"/>\n",
+        "<?xml version=\"1.0\"?>\n<rocket_engine name=\"p\"/>\n",
     );
     let (file, line, message) =
         invalid(propulsion::read_file(&path, &dir, [0.0; 3], &mut resolve).unwrap_err());
     assert_eq!((file.as_str(), line), (path.to_str().unwrap(), 4));
-    assert!(message.contains("<piston_engine>"), "{message}");
+    assert!(message.contains("<rocket_engine>"), "{message}");
 }
 
 /// The small engine by hand: thrust, spools, and the load of a thruster pitched up and
