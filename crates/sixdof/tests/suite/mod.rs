@@ -13,6 +13,7 @@ mod graph_states;
 mod jsbsim;
 mod jsbsim_engines;
 mod jsbsim_piston;
+mod jsbsim_fcs;
 mod linearize;
 mod modes;
 mod montecarlo;
