@@ -99,9 +99,11 @@ pub struct SimulateArgs {
     /// glide or climb at that throttle).
     #[arg(long, value_parser = crate::args::number, allow_hyphen_values = true)]
     pub throttle: Option<f64>,
-    /// Untrimmed start: initial elevator (default 0).
-    #[arg(long, value_parser = angle, allow_hyphen_values = true)]
-    pub elevator: Option<f64>,
+    /// Untrimmed start: initial elevator (default 0), an angle (bare numbers are
+    /// degrees), or a fraction where the aircraft's elevator is a normalized command
+    /// (a JSBSim flight control system's stick).
+    #[arg(long, allow_hyphen_values = true)]
+    pub elevator: Option<String>,
     /// Length of the simulation, e.g. 60s.
     #[arg(long, value_parser = time, default_value = "60s")]
     pub duration: f64,
@@ -486,7 +488,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         let title = format!("{}: {}", aircraft.name, start);
         plot::time_history(path, &title, &history)?;
     }
-    let tables = table_units(&args.inputs, &inputs)?;
+    let tables = table_units(&aircraft, &args.inputs, &inputs)?;
     if args.json {
         crate::emit_json(&summary_json(
             &aircraft,
@@ -529,18 +531,18 @@ pub fn warn_unstable(aircraft: &Aircraft, point: &TrimPoint, duration: f64) {
 }
 
 /// The unit each table input's values are read in, as a sentence.
-fn table_units(args: &[InputArg], inputs: &[Input]) -> Result<Vec<String>> {
+fn table_units(aircraft: &Aircraft, args: &[InputArg], inputs: &[Input]) -> Result<Vec<String>> {
     let mut out = Vec::new();
     for (arg, input) in args.iter().zip(inputs) {
         let parts: Vec<&str> = arg.text.split(':').map(str::trim).collect();
-        let Some(kind) = input.control.unit().kind() else {
+        let Some(kind) = input.control.unit_on(Some(&aircraft.controls)).kind() else {
             continue;
         };
         if parts.get(1) != Some(&"table") {
             continue;
         }
         let (scale, source) = table_unit(
-            &input.control,
+            Some(kind),
             std::path::Path::new(parts[2]),
             parts.get(3).copied(),
         )
@@ -569,6 +571,20 @@ struct Start {
     /// Whether the rates are relative to inertial space already: those of a trim over a
     /// round Earth (the rates that hold its attitude in the local frame).
     inertial_rates: bool,
+}
+
+/// `--elevator`, read in the unit of the aircraft's elevator.
+fn elevator_position(aircraft: &Aircraft, text: &str) -> Result<f64> {
+    let unit = aircraft
+        .controls
+        .role(ControlRole::Elevator)
+        .map_or(sixdof::aircraft::ControlUnit::Angle, |d| d.unit);
+    match unit.kind() {
+        Some(kind) => {
+            sixdof::units::parse(text, kind).map_err(|e| anyhow::anyhow!("--elevator: {e}"))
+        }
+        None => crate::args::number(text).map_err(|e| anyhow::anyhow!("--elevator: {e}")),
+    }
 }
 
 /// The start of a run: a trim (over the round Earth of `planet`, at its start, where it
@@ -656,7 +672,10 @@ fn initial_state(aircraft: &Aircraft, args: &SimulateArgs, planet: &World) -> Re
     }
     let default_throttle = if has(ControlRole::Throttle) { 0.5 } else { 0.0 };
     let controls = Controls {
-        elevator: args.elevator.unwrap_or(0.0),
+        elevator: match &args.elevator {
+            Some(text) => elevator_position(aircraft, text)?,
+            None => 0.0,
+        },
         throttle: args.throttle.unwrap_or(default_throttle),
         ..aircraft.controls.settings()
     };

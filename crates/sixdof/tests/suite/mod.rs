@@ -11,6 +11,8 @@ mod frames;
 mod graph;
 mod graph_states;
 mod jsbsim;
+mod jsbsim_engines;
+mod jsbsim_piston;
 mod jsbsim_fcs;
 mod linearize;
 mod modes;
