@@ -82,6 +82,11 @@ def parse_args():
                    help="never create a venv or pip install; time sixdof alone if "
                         "jsbsim is not importable")
     p.add_argument("--json", type=Path, help="also write every figure to this JSON file")
+    p.add_argument("--same-reps", type=int, default=20,
+                   help="JSBSim trims and linearizations of each aircraft timed in the "
+                        "same-aircraft comparison (20)")
+    p.add_argument("--no-same", action="store_true",
+                   help="skip the same-aircraft comparison (JSBSim's files in both tools)")
     return p.parse_args()
 
 
@@ -577,6 +582,123 @@ def report(info, jsb, jsb_note, sd):
         w("ratio: not available (JSBSim was not timed; see above)")
 
 
+# --------------------------------------------------------------------------- same files
+
+# The aircraft both tools read from JSBSim's files, with the condition of
+# `verification/jsbsim/record_flight.py` (level flight): altitude ft, true airspeed ft/s.
+# These must match AIRCRAFT in crates/sixdof/benches/jsbsim.rs.
+SAME = [("737", 30000.0, 750.0), ("B747", 35000.0, 800.0), ("A320", 20000.0, 600.0)]
+JSB_DT = 1.0 / 120.0
+BENCHER = re.compile(r"^test (\S+) \.\.\. bench:\s+([\d,]+) ns/iter", re.M)
+
+
+def jsbsim_same(jsbsim, aircraft_dir, reps):
+    """JSBSim on each SAME aircraft: do_trim(1) from a fresh initial condition,
+    FGLinearization at the trim, one step (fdm.run() at 1/120 s, the mean of 1200 from
+    the trim) and a 60 s flight (7200 steps), each the median of `reps` (the flight:
+    of 3)."""
+    root = Path(jsbsim.get_default_root_dir())
+    out = {}
+    for name, alt, vt in SAME:
+        res = out[name] = {"condition": f"{alt:.0f} ft, {vt:.2f} ft/s true, level"}
+        with quiet_fds():
+            fdm = jsbsim.FGFDMExec(str(root))
+            fdm.set_debug_level(0)
+            ok = fdm.load_model_with_paths(name, str(aircraft_dir), str(root / "engine"),
+                                           str(root / "systems"))
+        if not ok:
+            res["error"] = f"JSBSim could not load {name}"
+            continue
+        fdm.set_dt(JSB_DT)
+
+        def start():
+            fdm["ic/h-sl-ft"], fdm["ic/vt-fps"] = alt, vt
+            for p in ("ic/gamma-deg", "ic/beta-deg", "ic/phi-deg", "ic/psi-true-deg",
+                      "ic/lat-geod-deg", "ic/long-gc-deg"):
+                fdm[p] = 0.0
+            fdm.run_ic()
+            fdm["propulsion/set-running"] = -1
+            fdm["propulsion/fuel_freeze"] = 1
+            fdm.run()
+
+        trim_ns, lin_ns, step_ns, flight_ns = [], [], [], []
+        gc.disable()
+        try:
+            with quiet_fds():
+                for _ in range(reps):
+                    start()
+                    t0 = time.perf_counter_ns()
+                    fdm.do_trim(1)
+                    trim_ns.append(time.perf_counter_ns() - t0)
+                    t0 = time.perf_counter_ns()
+                    jsbsim.FGLinearization(fdm)
+                    lin_ns.append(time.perf_counter_ns() - t0)
+                for _ in range(3):
+                    start()
+                    fdm.do_trim(1)
+                    t0 = time.perf_counter_ns()
+                    for _ in range(1200):
+                        fdm.run()
+                    step_ns.append((time.perf_counter_ns() - t0) / 1200)
+                    start()
+                    fdm.do_trim(1)
+                    t0 = time.perf_counter_ns()
+                    for _ in range(7200):
+                        fdm.run()
+                    flight_ns.append(time.perf_counter_ns() - t0)
+        except jsbsim.TrimFailureError as e:
+            res["error"] = f"JSBSim's trim failed: {e}"
+            continue
+        finally:
+            gc.enable()
+        res.update(trim_ns=statistics.median(trim_ns), lin_ns=statistics.median(lin_ns),
+                   step_ns=statistics.median(step_ns),
+                   flight_ns=statistics.median(flight_ns))
+    return out
+
+
+def sixdof_same(jsbsim_root):
+    """sixdof's criterion benchmark `benches/jsbsim.rs` on the same files: its medians."""
+    env = dict(os.environ, JSBSIM_ROOT=str(jsbsim_root))
+    cmd = ["cargo", "bench", "-q", "-p", "sixdof", "--bench", "jsbsim", "--", "--noplot",
+           "--warm-up-time", "1", "--measurement-time", "3", "--output-format", "bencher"]
+    r = subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True)
+    if r.returncode != 0:
+        return {"error": f"`{' '.join(cmd)}` failed: "
+                + (r.stderr.strip().splitlines() or ["(no message)"])[-1]}
+    return {k: float(v.replace(",", "")) for k, v in BENCHER.findall(r.stdout)}
+
+
+def report_same(jsb, sd):
+    w = print
+    w("")
+    w("The same JSBSim aircraft files in both tools (JSBSim's own trim, linearization")
+    w("and step; sixdof's benches/jsbsim.rs, criterion medians)")
+    if "error" in sd:
+        w(f"  sixdof: NOT TIMED. {sd['error']}")
+        return
+    rows = [("trim", "trim_ns", "jsbsim_trim", "do_trim(1)", "trim::trim"),
+            ("linearization", "lin_ns", "jsbsim_jacobian", "FGLinearization",
+             "full_model (exact)"),
+            ("one step at 1/120 s", "step_ns", "jsbsim_rk4_step", "fdm.run()", "RK4 step"),
+            ("60 s flight", "flight_ns", "jsbsim_simulate_60s", "7200 fdm.run()",
+             "simulate, RK4")]
+    w(f"  {'aircraft':<8} {'':<20} {'JSBSim':>10} {'sixdof':>10} {'ratio':>8}")
+    for name, alt, vt in SAME:
+        r = jsb.get(name, {})
+        if "error" in r:
+            w(f"  {name:<8} JSBSim NOT TIMED: {r['error']}")
+            continue
+        for label, jk, sk, _, _ in rows:
+            s = sd.get(f"{sk}/{name}")
+            if s is None or jk not in r:
+                w(f"  {name:<8} {label:<20} {'-':>10} {'-':>10}")
+                continue
+            ratio = r[jk] / s
+            w(f"  {name:<8} {label:<20} {fmt_ms(r[jk] / 1e6):>10} {fmt_ms(s / 1e6):>10} "
+              f"{ratio:>7.0f}x")
+
+
 def split(total, rounds):
     """total spread over rounds as evenly as possible (at least one per round)."""
     total = max(total, rounds)
@@ -623,13 +745,24 @@ def main():
             sd.time_cli(clis[i])
         jsb = [m.result() for m in models]
         sdr = sd.result()
+        same = None
+        if jsbsim is not None and not args.no_same:
+            print("[run] the same aircraft files in both tools", file=sys.stderr)
+            root = jsbsim.get_default_root_dir()
+            same_dir = sanitized_aircraft_dir(root, [n for n, _, _ in SAME],
+                                              Path(tmp) / "same")
+            same = {"jsbsim": jsbsim_same(jsbsim, same_dir, args.same_reps),
+                    "sixdof": sixdof_same(root)}
     sdr["points"], sdr["rounds"] = args.points, rounds
     info["load_end"] = loadavg()
 
     report(info, jsb, jsb_note, sdr)
+    if same is not None:
+        report_same(same["jsbsim"], same["sixdof"])
     if args.json:
         args.json.write_text(json.dumps({"machine": info, "jsbsim": jsb,
-                                         "jsbsim_note": jsb_note, "sixdof": sdr},
+                                         "jsbsim_note": jsb_note, "sixdof": sdr,
+                                         "same_files": same},
                                         indent=2) + "\n")
 
 

@@ -644,6 +644,7 @@ fn state_of(
         unit: v.units.clone(),
         initial: v.initial.unwrap_or(0.0),
         derivative: format!("{}.{}.rate", c.name, v.id),
+        steady: None,
     };
     Ok((state, dx.factor / x.factor))
 }

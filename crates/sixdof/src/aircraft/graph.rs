@@ -142,6 +142,11 @@ pub struct GraphState {
     pub initial: f64,
     /// The graph value that is its time derivative (unit per second).
     pub derivative: String,
+    /// The graph value it rests at, where one is known (a lag's input, a spool's target):
+    /// trim then asks `x = steady` of it, a residual that stays smooth where the rate is
+    /// limited (a rate limit flattens the rate's slope). A value that reads the state
+    /// itself is not one (an integrator's), and the rate is asked to vanish.
+    pub steady: Option<String>,
 }
 
 /// Why a graph cannot be a force model.
@@ -216,6 +221,8 @@ pub struct GraphAerodynamics {
     /// Values kept for people to read (a surface's position, an engine's spool speed),
     /// by name, and their value slots ([`GraphAerodynamics::observe`]).
     observed: Vec<(String, usize)>,
+    /// The value slot of each state's steady value, where it has one ([`GraphState`]).
+    steady_slots: Vec<Option<usize>>,
 }
 
 impl GraphAerodynamics {
@@ -388,21 +395,37 @@ impl GraphAerodynamics {
                 })
             })
             .collect::<Result<Vec<_>, _>>()?;
-        // Only what the six outputs, the states' rates and the observed values need is
-        // evaluated.
+        let steady: Vec<Option<usize>> = states
+            .iter()
+            .zip(&state_inputs)
+            .map(|(st, &input)| {
+                let slot = graph.index(st.steady.as_deref()?).ok()?;
+                (!graph.depends_on(input, slot)).then_some(slot)
+            })
+            .collect();
+        let steady_keep: Vec<usize> = steady.iter().flatten().copied().collect();
+        // Only what the six outputs, the states' rates and steady values and the observed
+        // values need is evaluated.
         let keep: Vec<usize> = output_slots
             .iter()
             .chain(&derivative_slots)
             .chain(&observed_slots)
+            .chain(&steady_keep)
             .copied()
             .collect();
         let (graph, kept) = graph.pruned(&keep);
         let output_slots = std::array::from_fn(|k| kept[k]);
         let derivative_slots = kept[6..6 + states.len()].to_vec();
+        let n_observed = observed.len();
         let observed = observed
             .iter()
             .zip(&kept[6 + states.len()..])
             .map(|(name, &slot)| (name.to_string(), slot))
+            .collect();
+        let mut new_steady = kept[6 + states.len() + n_observed..].iter();
+        let steady_slots = steady
+            .iter()
+            .map(|s| s.map(|_| *new_steady.next().expect("one slot each")))
             .collect();
         let reads_attitude = sources
             .iter()
@@ -439,6 +462,7 @@ impl GraphAerodynamics {
             description: Vec::new(),
             parameter_descriptions: Vec::new(),
             observed,
+            steady_slots,
         })
     }
 
@@ -715,6 +739,30 @@ impl ForceModel for GraphAerodynamics {
                 *o = values[slot];
             }
             self.loads_in(geometry, flight, values, cells)
+        })
+    }
+
+    fn internal_residuals<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T],
+        out: &mut [T],
+    ) {
+        if self.states.is_empty() {
+            return;
+        }
+        let g = &self.graph;
+        with_workspace(g.value_count(), g.cell_count(), |values, cells| {
+            self.fill(values, geometry, flight, controls, internal);
+            g.eval_in(values, cells);
+            for (k, o) in out.iter_mut().enumerate().take(self.states.len()) {
+                *o = match self.steady_slots[k] {
+                    Some(slot) => values[slot] - internal[k],
+                    None => values[self.derivative_slots[k]],
+                };
+            }
         })
     }
 

@@ -371,6 +371,20 @@ pub trait ForceModel {
     ) {
     }
 
+    /// What trim asks to vanish for each internal state (writes `out`): its rate, or
+    /// where the model knows the value the state rests at, that value less the state
+    /// (the same zero, and smooth where a rate limit makes the rate flat).
+    fn internal_residuals<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T],
+        out: &mut [T],
+    ) {
+        self.internal_derivatives(geometry, flight, controls, internal, out)
+    }
+
     /// [`ForceModel::loads`] and [`ForceModel::internal_derivatives`] at once, for a
     /// model that computes both from one evaluation (a function graph).
     fn loads_and_derivatives<T: Scalar>(
@@ -561,6 +575,22 @@ impl ForceModel for Aerodynamics {
                 a.internal_derivatives(geometry, flight, controls, internal, out)
             }
             _ => {}
+        }
+    }
+
+    fn internal_residuals<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T],
+        out: &mut [T],
+    ) {
+        match self {
+            Aerodynamics::Graph(a) => {
+                a.internal_residuals(geometry, flight, controls, internal, out)
+            }
+            _ => self.internal_derivatives(geometry, flight, controls, internal, out),
         }
     }
 
@@ -896,6 +926,34 @@ impl Aircraft {
             adjustment.about_cg(adjustment.aerodynamic(aero).add(&prop))
         };
         (loads, out)
+    }
+
+    /// What trim asks to vanish for each internal state ([`ForceModel::internal_residuals`]).
+    pub fn internal_residuals<T: Scalar>(
+        &self,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T; MAX_INTERNAL_STATES],
+    ) -> [T; MAX_INTERNAL_STATES] {
+        let mut out = [T::zero(); MAX_INTERNAL_STATES];
+        let (n_aero, n_prop) = self.internal_split();
+        let (aero_internal, prop_internal) = internal.split_at(n_aero);
+        let (aero_out, prop_out) = out.split_at_mut(n_aero);
+        self.aerodynamics.internal_residuals(
+            &self.geometry,
+            flight,
+            controls,
+            aero_internal,
+            aero_out,
+        );
+        self.propulsion.internal_residuals(
+            &self.geometry,
+            flight,
+            controls,
+            &prop_internal[..n_prop],
+            &mut prop_out[..n_prop],
+        );
+        out
     }
 
     /// Time derivatives of the internal states.

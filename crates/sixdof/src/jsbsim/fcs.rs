@@ -128,6 +128,7 @@ impl Channels {
                 unit: unit.to_string(),
                 initial: 0.0,
                 derivative,
+                steady: Some(rest.clone()),
             },
             steady: rest,
         });

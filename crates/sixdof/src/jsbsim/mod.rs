@@ -23,9 +23,9 @@ pub mod fcs;
 pub mod function;
 pub mod mass;
 pub mod metrics;
+pub mod namespace;
 pub mod piston;
 pub mod propeller;
-pub mod namespace;
 pub mod properties;
 pub mod propulsion;
 pub mod turbine;
@@ -112,18 +112,39 @@ pub fn load(path: &Path) -> Result<Aircraft, JsbsimError> {
     Airframe::read(path)?.aircraft()
 }
 
+/// [`load`] with the engine files of a JSBSim root directory (`ROOT/engine`), as
+/// JSBSim's `--root` gives them, rather than `../../engine` from the aircraft file.
+pub fn load_with(path: &Path, root: Option<&Path>) -> Result<Aircraft, JsbsimError> {
+    Airframe::read_with(path, root)?.aircraft()
+}
+
 impl Airframe {
     /// Reads a JSBSim aircraft file (size-capped).
     pub fn read(path: &Path) -> Result<Self, JsbsimError> {
-        let text = crate::io::read_capped(path).map_err(|e| JsbsimError::Read {
-            path: path.display().to_string(),
-            reason: e.to_string(),
-        })?;
-        Self::parse(&text, &path.display().to_string())
+        Self::read_with(path, None)
     }
 
     /// Parses the text of a JSBSim aircraft file; `file` names it in messages.
     pub fn parse(text: &str, file: &str) -> Result<Self, JsbsimError> {
+        Self::parse_with(text, file, None)
+    }
+
+    /// [`Airframe::read`] with the engine files found under a JSBSim root directory
+    /// (`ROOT/engine`) rather than `../../engine` from the aircraft file.
+    pub fn read_with(path: &Path, root: Option<&Path>) -> Result<Self, JsbsimError> {
+        let text = crate::io::read_capped(path).map_err(|e| JsbsimError::Read {
+            path: path.display().to_string(),
+            reason: e.to_string(),
+        })?;
+        Self::parse_with(&text, &path.display().to_string(), root)
+    }
+
+    /// [`Airframe::parse`] with the engine files under `engine_root/engine` where given.
+    pub fn parse_with(
+        text: &str,
+        file: &str,
+        engine_root: Option<&Path>,
+    ) -> Result<Self, JsbsimError> {
         let doc = xml::parse(text, file)?;
         let src = Source { file, doc: &doc };
         let root = doc.root_element();
@@ -178,13 +199,7 @@ impl Airframe {
             for c in elements(*p) {
                 match c.tag_name().name() {
                     "tank" => mass_balance.read_tank(&src, c)?,
-                    "engine" => {
-                        engines = true;
-                        refusals.push(src.error(
-                            c,
-                            "engines are not read: only an aircraft without engines (a glider) loads",
-                        ));
-                    }
+                    "engine" => engines = true,
                     _ if xml::is_documentation(c) => {}
                     other => refusals
                         .push(src.error(c, &format!("<{other}> of <propulsion> is not read"))),
@@ -404,13 +419,20 @@ impl Airframe {
                 other => src.error(aero, &other.to_string()),
             }
         })?;
-        let vehicle = if fcs_nodes.is_empty() {
+        let vehicle = if fcs_nodes.is_empty() && !engines {
             None
         } else {
+            let engine_dir = engine_root.map_or_else(
+                || propulsion::default_engine_dir(Path::new(file)),
+                |root| root.join("engine"),
+            );
+            let propulsion = child(root, "propulsion")
+                .filter(|_| engines)
+                .map(|n| (n, engine_dir.as_path(), total.cg));
             let compile = |notes: &mut Vec<String>, refusals: &mut Vec<JsbsimError>| {
                 vehicle::vehicle_of(
-                    &src, aero, &named, &reference, &declared, hysteresis, engines, &ns, &sections,
-                    rp_body, &metrics, notes, refusals,
+                    &src, aero, &named, &reference, &declared, hysteresis, propulsion, &ns,
+                    &sections, rp_body, &metrics, notes, refusals,
                 )
             };
             match compile(&mut notes, &mut refusals) {
@@ -606,13 +628,29 @@ impl Airframe {
                     };
                     fcs_lines.push(format!("  control {} = {}{all}", c.control, c.property));
                 }
-                GraphAerodynamics::with_states(
+                // For people: the surfaces' positions and the engines' speeds and thrust.
+                let mut observed: Vec<String> = [
+                    "fcs/elevator-pos-rad",
+                    "fcs/left-aileron-pos-rad",
+                    "fcs/rudder-pos-rad",
+                ]
+                .map(String::from)
+                .to_vec();
+                for i in 0..v.engines {
+                    for p in ["n1", "n2", "engine-rpm", "thrust-lbs"] {
+                        observed.push(format!("propulsion/engine[{i}]/{p}"));
+                    }
+                }
+                observed.retain(|n| graph.index(n).is_ok());
+                let observed: Vec<&str> = observed.iter().map(String::as_str).collect();
+                GraphAerodynamics::observing(
                     graph,
                     GraphOutputs::BodyLoads,
                     &parameters,
                     data_range,
                     Some(&self.aircraft_controls()?),
                     &states,
+                    &observed,
                 )
             }
         }
@@ -653,6 +691,8 @@ impl Airframe {
             lines.push(format!("  parameter {name} = {value}"));
         }
         lines.extend(self.notes.iter().map(|n| format!("  note: {n}")));
+        let symmetry = self.symmetry_notes().unwrap_or_default();
+        lines.extend(symmetry.iter().map(|n| format!("  note: {n}")));
         Ok(model.described(
             lines,
             vec![(
@@ -661,6 +701,35 @@ impl Airframe {
                     .to_string(),
             )],
         ))
+    }
+
+    /// The products of inertia out of the plane of symmetry that are left out, in notes:
+    /// the equations of motion take the x-z plane as one, so up to 1 % of the smallest
+    /// moment of inertia (a pilot or a tank off the centre line) they are dropped with a
+    /// note, and larger ones refused (the message).
+    fn symmetry_notes(&self) -> Result<Vec<String>, String> {
+        let j = self.total.inertia;
+        let least = j[0][0].min(j[1][1]).min(j[2][2]);
+        let mut notes = Vec::new();
+        for (name, value) in [("ixy", -j[0][1]), ("iyz", -j[1][2])] {
+            if value.abs() > 1e-2 * least {
+                return Err(format!(
+                    "{name} = {value} kg m^2: the equations of motion take the x-z plane as a \
+                     plane of symmetry (ixy = iyz = 0)"
+                ));
+            }
+            if value != 0.0 {
+                notes.push(format!(
+                    "{}:{}: {name} = {value:.3} kg m^2 left out (the equations of motion take \
+                     the x-z plane as a plane of symmetry), {:.1e} of the smallest moment of \
+                     inertia",
+                    self.file,
+                    self.mass_line,
+                    value.abs() / least
+                ));
+            }
+        }
+        Ok(notes)
     }
 
     /// The aircraft, where nothing refused stands in the way ([`Airframe::refusals`]).
@@ -675,15 +744,7 @@ impl Airframe {
             element: "mass_balance".into(),
             message,
         };
-        let scale = j[0][0].max(j[1][1]).max(j[2][2]);
-        for (name, value) in [("ixy", -j[0][1]), ("iyz", -j[1][2])] {
-            if value.abs() > 1e-9 * scale {
-                return Err(error(format!(
-                    "{name} = {value} kg m^2: the equations of motion take the x-z plane as a \
-                     plane of symmetry (ixy = iyz = 0)"
-                )));
-            }
-        }
+        self.symmetry_notes().map_err(error)?;
         let mass = MassProperties {
             mass: self.total.mass,
             ixx: j[0][0],

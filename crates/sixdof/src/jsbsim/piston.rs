@@ -529,6 +529,7 @@ pub fn model(
             unit: "Pa".into(),
             initial: 101_325.0,
             derivative: p("map-pa-rate"),
+            steady: Some(p("map-target-pa")),
         });
     } else {
         defs.push((p("map-pa"), var("map-target-pa")));

@@ -499,6 +499,7 @@ impl Propeller {
             unit: "rpm".into(),
             initial: initial_rpm,
             derivative: p("propeller-rpm-rate"),
+            steady: None,
         });
         match self.governor {
             None => defs.push((p("blade-angle"), c(self.pitch[0]))),
@@ -531,6 +532,7 @@ impl Propeller {
                     unit: "deg".into(),
                     initial: lo,
                     derivative: p("blade-angle-rate"),
+                    steady: None,
                 });
             }
         }

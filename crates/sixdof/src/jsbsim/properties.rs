@@ -42,6 +42,12 @@ use crate::units::{DEGREE, FOOT, SLUG};
 
 use super::units::LBF;
 
+/// JSBSim's sea-level density, 0.00237689 slug/ft^3, in kg/m^3.
+const RHO_SL: f64 = 0.002_376_89 * SLUG / (FOOT * FOOT * FOOT);
+
+/// A knot, m/s.
+const KNOT: f64 = 1852.0 / 3600.0;
+
 /// 1 lbf/ft^2, Pa.
 pub const PSF: f64 = LBF / (FOOT * FOOT);
 
@@ -187,6 +193,18 @@ pub fn standard(name: &str, r: &Reference) -> Option<Property> {
         "velocities/r-aero-rad_sec" | "velocities/r-rad_sec" => flight(v("r"), &["r"]),
         "velocities/mach" => flight(v("mach"), &["mach"]),
         "velocities/vt-fps" => flight(fps(v("airspeed")), &["airspeed"]),
+        // Equivalent airspeed, V sqrt(rho / rho_SL), JSBSim's sea-level density.
+        "velocities/ve-fps" | "velocities/ve-kts" => {
+            let unit = if name.ends_with("kts") { KNOT } else { FOOT };
+            flight(
+                v("airspeed") * (v("density") * c(1.0 / RHO_SL)).unary(Unary::Sqrt) * c(1.0 / unit),
+                &["airspeed", "density"],
+            )
+        }
+        // The aircraft flies clear of the ground: no wheel bears weight.
+        _ if name == "gear/wow" || (name.starts_with("gear/unit[") && name.ends_with("]/WOW")) => {
+            flight(c(0.0), &[])
+        }
         "velocities/u-aero-fps" | "velocities/u-fps" => {
             flight(fps(v("airspeed") * ca * cb), &["airspeed", "alpha", "beta"])
         }

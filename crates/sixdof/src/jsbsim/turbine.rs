@@ -271,8 +271,12 @@ pub(crate) fn read(
     let n2_range = p.max_n2 - p.idle_n2;
     let n2norm = (n2.clone() - c(p.idle_n2)) * c(1.0 / n2_range);
     let idle = c(p.mil_thrust) * var("IdleThrust");
+    // JSBSim's `N2norm^2`, as `N2norm |N2norm|`: the same where JSBSim runs (a running
+    // engine's N2 is never below idle, its throttle never negative), and rising with
+    // N2 below idle too, where trim's iterations may pass, rather than rising again as
+    // the square of a negative N2norm would.
     let dry = idle.clone()
-        + (c(p.mil_thrust) - idle) * var("MilThrust") * n2norm.clone() * n2norm.clone();
+        + (c(p.mil_thrust) - idle) * var("MilThrust") * n2norm.clone() * n2norm.clone().abs();
     let bled = dry.clone() * c(1.0 - p.bleed);
     let augmented = || c(p.max_thrust) * var("AugThrust");
     let thrust = match p.aug_method {
@@ -339,6 +343,7 @@ pub(crate) fn read(
         unit: "%".into(),
         initial,
         derivative: prop(&format!("{s}-rate")),
+        steady: Some(prop(&format!("{s}-target"))),
     };
     // Started at half throttle's targets, where trim starts the throttle: trim's first
     // steps are then on the settling line, not the slew, whose rate is flat in the

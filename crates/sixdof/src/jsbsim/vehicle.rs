@@ -10,7 +10,7 @@ use roxmltree::Node;
 use super::aero;
 use super::fcs::{self, Channels, Dynamic};
 use super::function::Compiler;
-use super::metrics::Metrics;
+use super::metrics::{Metrics, Structural};
 use super::namespace::{command_of, surface_form, tied_command, Command, Namespace};
 use super::properties::{self, Property, Reference, GROUND_ELEVATION};
 use super::xml::{elements, is_documentation, JsbsimError, Source};
@@ -39,6 +39,21 @@ pub struct Vehicle {
     /// Properties of components that were refused: inputs of the graph, so what else
     /// the file holds can still be checked.
     pub unavailable: Vec<String>,
+    /// The number of engines read.
+    pub engines: usize,
+}
+
+/// The other spellings of a property JSBSim takes as the same: `x[0]` for `x` (at each
+/// level of the path) and `x` for `x[0]`.
+fn indexed_forms(name: &str) -> impl Iterator<Item = String> + '_ {
+    let without = name.contains("[0]").then(|| name.replace("[0]", ""));
+    let with = name
+        .match_indices('/')
+        .map(|(i, _)| i)
+        .chain([name.len()])
+        .filter(move |&i| !name[..i].ends_with(']'))
+        .map(move |i| format!("{}[0]{}", &name[..i], &name[i..]));
+    without.into_iter().chain(with)
 }
 
 /// The names an expression reads.
@@ -176,7 +191,7 @@ pub(crate) fn vehicle_of(
     reference: &Reference,
     declared_aero: &[(String, f64)],
     hysteresis: Option<Node>,
-    engines: bool,
+    propulsion: Option<(Node, &Path, Structural)>,
     ns: &Namespace,
     sections: &[(Source, Node)],
     rp_body: [f64; 3],
@@ -188,6 +203,29 @@ pub(crate) fn vehicle_of(
     let mut commands: Vec<&'static Command> = Vec::new();
     let mut parameters: Vec<(String, f64)> = Vec::new();
     let mut zero: Vec<String> = Vec::new();
+    let engines = propulsion.is_some();
+    // The stall hysteresis' upper angle of attack, rad (`<hysteresis_limits>`).
+    let stall_limit = match hysteresis {
+        None => None,
+        Some(h) => {
+            let f = super::units::factor(h.attribute("unit"), "RAD", super::units::Quantity::Angle)
+                .map_err(|m| src.error(h, &m))?;
+            let max = super::xml::child(h, "max")
+                .ok_or_else(|| src.error(h, "<max> of <hysteresis_limits> is missing"))?;
+            let min = super::xml::child(h, "min")
+                .ok_or_else(|| src.error(h, "<min> of <hysteresis_limits> is missing"))?;
+            let (lo, hi) = (src.number(min)? * f, src.number(max)? * f);
+            notes.push(format!(
+                "{}: the stall hysteresis (aero/stall-hyst-norm) is taken as 1 above alpha \
+                 {:.2} deg and 0 below it: JSBSim's holds 1 after a stall until alpha falls \
+                 below {:.2} deg, a memory of the flight that is not kept",
+                src.place(h),
+                hi.to_degrees(),
+                lo.to_degrees()
+            ));
+            Some(hi)
+        }
+    };
     let mut resolve = |name: &str| -> Result<Expr, String> {
         let name = name.trim_start_matches('/');
         if named.iter().any(|(n, _)| n == name)
@@ -195,6 +233,10 @@ pub(crate) fn vehicle_of(
             || ns.defined.contains_key(name)
         {
             return Ok(Expr::var(name));
+        }
+        // JSBSim's property `x` is `x[0]`: `fcs/throttle-pos-norm` is engine 0's.
+        if let Some(same) = indexed_forms(name).find(|n| ns.defined.contains_key(n)) {
+            return Ok(Expr::var(&same));
         }
         if let Some(v) = ns.declared(name) {
             if !parameters.iter().any(|(n, _)| n == name) {
@@ -213,10 +255,17 @@ pub(crate) fn vehicle_of(
             return Ok(if magnitude { e.abs() } else { e });
         }
         if name == "aero/stall-hyst-norm" {
-            // The stall hysteresis is refused below; the graph reads it as an input.
-            return Ok(match hysteresis {
+            // JSBSim's latch: 1 once alpha passes the upper limit, 0 again once it falls
+            // below the lower; taken as 1 above the upper limit and 0 below it (below).
+            return Ok(match stall_limit {
                 None => Expr::Const(0.0),
-                Some(_) => Expr::var(name),
+                Some(max) => Expr::piecewise(
+                    vec![(
+                        Expr::var("alpha").binary(crate::graph::Binary::Gt, Expr::Const(max)),
+                        Expr::Const(1.0),
+                    )],
+                    Expr::Const(0.0),
+                ),
             });
         }
         if let Some((_, v)) = declared_aero.iter().find(|(n, _)| n == name) {
@@ -238,8 +287,9 @@ pub(crate) fn vehicle_of(
                 Ok(Expr::Const(fcs_default(name)))
             }
             Some(Property::Refused(why)) => Err(format!("{name}: {why}")),
-            None if name.starts_with("propulsion/") && engines => Err(format!(
-                "{name} is set by the engines of <propulsion>, which are not read"
+            // What an engine defines is checked when the graph is compiled.
+            None if name.starts_with("propulsion/engine") && engines => Ok(Expr::var(
+                &name.replacen("propulsion/engine/", "propulsion/engine[0]/", 1),
             )),
             None => Err(format!(
                 "a property no component defines: '{name}' is set by no component, function \
@@ -309,15 +359,30 @@ pub(crate) fn vehicle_of(
     definitions.extend(ns.engine_definitions.iter().cloned());
     let mut dynamics = channels.dynamics;
     dynamics.extend(ns.engine_states.iter().cloned());
-    let mut unavailable: Vec<String> = Vec::new();
-    if let Some(h) = hysteresis {
-        refusals.push(src.error(
-            h,
-            "the stall hysteresis (aero/stall-hyst-norm) is a state of the flight's history, \
-             which is not read",
-        ));
-        unavailable.push("aero/stall-hyst-norm".to_string());
+    let mut engine_models = Vec::new();
+    if let Some((node, dir, cg)) = propulsion {
+        match super::propulsion::read(src, node, dir, cg, &mut resolve) {
+            Ok(p) => {
+                for (output, load) in ["X", "Y", "Z", "L", "M", "N"].iter().zip(p.loads) {
+                    if let Some((_, e)) = definitions.iter_mut().find(|(n, _)| n == output) {
+                        *e = Expr::Sum(vec![e.clone(), load]);
+                    }
+                }
+                for m in &p.engines {
+                    definitions.extend(m.definitions.iter().cloned());
+                    // An engine's state rests where its rate is zero; trim solves it.
+                    dynamics.extend(m.states.iter().map(|s| Dynamic {
+                        state: s.clone(),
+                        steady: s.input.clone(),
+                    }));
+                }
+                notes.extend(p.notes);
+                engine_models = p.engines;
+            }
+            Err(e) => refusals.push(e),
+        }
     }
+    let mut unavailable: Vec<String> = Vec::new();
     for f in failed {
         if !definitions.iter().any(|(n, _)| *n == f) && !unavailable.contains(&f) {
             unavailable.push(f);
@@ -389,6 +454,7 @@ pub(crate) fn vehicle_of(
         }
     }
     Ok(Vehicle {
+        engines: engine_models.len(),
         definitions,
         inputs: all,
         graph,

@@ -7,7 +7,8 @@
 //! state. With the throttle held, gamma takes
 //! the throttle's place. The residuals are the six accelerations `u' v' w' p' q' r'`,
 //! six constraints of the condition (its kinematics, the flight-path angle, the sideslip
-//! rule, the given bank, rate or load factor), and the internal states' rates. Each
+//! rule, the given bank, rate or load factor), and the internal states' rates (or, where
+//! a model knows the value a state rests at, that value less the state). Each
 //! internal state is its own unknown, started from the steady value its model gives
 //! (or its declared initial value); controls without a role are held at their settings.
 
@@ -216,7 +217,8 @@ impl<'a> Problem<'a> {
         };
         out[..6].copy_from_slice(&[xdot.u, xdot.v, xdot.w, xdot.p, xdot.q, xdot.r]);
         out[6..BASE].copy_from_slice(&constraints);
-        out[BASE..self.unknowns()].copy_from_slice(&xdot.internal[..self.internal_count]);
+        let internal = self.aircraft.internal_residuals(&d.flight, &c, &x.internal);
+        out[BASE..self.unknowns()].copy_from_slice(&internal[..self.internal_count]);
         let n = self.unknowns();
         let end = out.len();
         out[n..].copy_from_slice(&z[n..end]);
@@ -252,7 +254,8 @@ impl<'a> Problem<'a> {
             out[5] = z[CONTROLS0 + 2];
         }
         out[6..BASE].copy_from_slice(&constraints);
-        out[BASE..self.unknowns()].copy_from_slice(&d.internal_dot[..self.internal_count]);
+        let internal = self.aircraft.internal_residuals(&d.flight, &c, &x.internal);
+        out[BASE..self.unknowns()].copy_from_slice(&internal[..self.internal_count]);
         let n = self.unknowns();
         let end = out.len();
         out[n..].copy_from_slice(&z[n..end]);

@@ -39,6 +39,7 @@ fn sphere_with_a_state(
         unit: "rad".into(),
         initial,
         derivative: "x_rate".into(),
+        steady: None,
     };
     let model = GraphAerodynamics::with_states(
         g.compile().unwrap(),
@@ -133,6 +134,7 @@ fn a_graph_state_that_cannot_be_one_is_refused() {
         unit: "1".into(),
         initial: 0.0,
         derivative: derivative.into(),
+        steady: None,
     };
     let refuse = |states: &[GraphState]| {
         GraphAerodynamics::with_states(
@@ -196,6 +198,7 @@ fn an_observed_value_is_read_back_at_a_flight_state() {
         unit: "rad".into(),
         initial: 0.0,
         derivative: "x_rate".into(),
+        steady: None,
     };
     let observing = |names: &[&str]| {
         GraphAerodynamics::observing(

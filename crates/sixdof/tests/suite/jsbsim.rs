@@ -22,7 +22,7 @@ use sixdof::units::{DEGREE, FOOT, POUND_FORCE, SLUG, SLUG_FT2};
 const RELATIVE: f64 = 1e-6;
 
 /// JSBSim's root directory, or `None` (with a message) to skip.
-fn root() -> Option<PathBuf> {
+pub(super) fn root() -> Option<PathBuf> {
     match std::env::var_os("JSBSIM_ROOT") {
         Some(dir) => Some(PathBuf::from(dir)),
         None if std::env::var("CI").is_ok_and(|v| v == "true") => {
@@ -522,8 +522,8 @@ fn bad_files_are_refused_with_the_file_and_line() {
 }
 
 #[test]
-fn an_engine_or_a_flight_control_output_keeps_the_file_from_loading_as_an_aircraft() {
-    let before = r#"<propulsion> <engine file="CFM56"> </engine> </propulsion>"#;
+fn a_missing_engine_file_is_refused_at_its_engine_and_a_flight_control_output_is_computed() {
+    let before = r#"<propulsion> <engine file="CFM56"> <thruster file="direct"> <location unit="IN"> <x>0</x> <y>0</y> <z>0</z> </location> </thruster> </engine> </propulsion>"#;
     let text = glider("", before);
     let a = Airframe::parse(&text, "jet.xml").unwrap();
     let e = a.aircraft().unwrap_err().to_string();
@@ -531,7 +531,7 @@ fn an_engine_or_a_flight_control_output_keeps_the_file_from_loading_as_an_aircra
         e.starts_with(&format!("jet.xml:{}:", line_of(&text, "<engine"))),
         "{e}"
     );
-    assert!(e.contains("engines are not read"), "{e}");
+    assert!(e.contains("'CFM56.xml' not found"), "{e}");
     // A property the flight control system sets is an input of the airframe's graph
     // (the aerodynamics alone); the aircraft's graph computes it from the pilot's
     // command.
@@ -551,21 +551,27 @@ fn an_engine_or_a_flight_control_output_keeps_the_file_from_loading_as_an_aircra
 }
 
 #[test]
-fn a_glider_without_engines_loads_as_an_aircraft_from_the_command_line_path() {
+fn jsbsim_aircraft_load_from_the_command_line_path() {
     let Some(root) = root() else { return };
     let path = root.join("aircraft/sgs233/sgs233.xml");
     let aircraft = sixdof::aircraft::builtin::load(path.to_str().unwrap()).unwrap();
     assert_eq!(aircraft.name, "sgs233");
     // Its flight control system is read: the pilot's speed-brake command is a control.
     assert!(aircraft.controls.get("speedbrake").is_ok());
-    // The 737 has engines: refused with the engine's line.
-    let e = sixdof::aircraft::builtin::load(root.join("aircraft/737/737.xml").to_str().unwrap())
-        .unwrap_err()
-        .to_string();
+    // The 737 with its engines, found in ../../engine: a spool speed each is a state.
+    let jet = sixdof::aircraft::builtin::load(root.join("aircraft/737/737.xml").to_str().unwrap())
+        .unwrap();
+    let states: Vec<String> = jet
+        .internal_states()
+        .iter()
+        .map(|(n, _)| n.to_string())
+        .collect();
     assert!(
-        e.contains("737.xml:") && e.contains("engines are not read"),
-        "{e}"
+        states.contains(&"propulsion/engine[0]/n2".to_string())
+            && states.contains(&"propulsion/engine[1]/n2".to_string()),
+        "{states:?}"
     );
+    assert!(jet.controls.get("throttle").is_ok());
 }
 
 #[test]

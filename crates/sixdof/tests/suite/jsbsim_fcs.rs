@@ -93,6 +93,14 @@ fn static_check(name: &str) {
             .inputs()
             .iter()
             .map(|n| {
+                // A command the record does not hold (the mixture an engine reads) is at
+                // its setting.
+                let unrecorded = sixdof::jsbsim::namespace::COMMANDS
+                    .iter()
+                    .find(|c| c.control == n && !columns.iter().any(|x| x == c.property));
+                if let Some(c) = unrecorded {
+                    return c.setting;
+                }
                 flight_input(n, &at)
                     .or_else(|| v.parameters.iter().find(|(p, _)| p == n).map(|(_, x)| *x))
                     // What sixdof does not compute (a refused component) is JSBSim's.
@@ -114,6 +122,9 @@ fn static_check(name: &str) {
                     .dynamics
                     .iter()
                     .filter(|d| !d.state.name.ends_with("/integral"))
+                    .filter(|d| !d.state.name.starts_with("propulsion/"))
+                    // The engines' states are the engine checks'.
+                    .filter(|d| !d.state.name.starts_with("propulsion/"))
                 {
                     let k = g.input(&d.state.input).unwrap();
                     x[k] = w.value(g.index(&d.steady).unwrap());
@@ -138,6 +149,8 @@ fn static_check(name: &str) {
             .dynamics
             .iter()
             .filter(|d| !d.state.name.ends_with("/integral"))
+            // The engines' states are the engine checks'.
+            .filter(|d| !d.state.name.starts_with("propulsion/"))
         {
             let rate = w.value(g.index(&d.state.derivative).unwrap());
             assert!(
