@@ -480,7 +480,9 @@ def fmt_ms(ms):
         return f"{ms:.0f} ms"
     if ms >= 1:
         return f"{ms:.2f} ms"
-    return f"{ms * 1000:.0f} us"
+    if ms >= 0.01:
+        return f"{ms * 1000:.0f} us"
+    return f"{ms * 1000:.2f} us"
 
 
 def report(info, jsb, jsb_note, sd):
@@ -695,8 +697,11 @@ def report_same(jsb, sd):
                 w(f"  {name:<8} {label:<20} {'-':>10} {'-':>10}")
                 continue
             ratio = r[jk] / s
+            shown = f"{ratio:.0f}x" if ratio >= 10 else f"{ratio:.2f}x"
             w(f"  {name:<8} {label:<20} {fmt_ms(r[jk] / 1e6):>10} {fmt_ms(s / 1e6):>10} "
-              f"{ratio:>7.0f}x")
+              f"{shown:>8}")
+    w("  one step: JSBSim's frame (one evaluation of the model, its integrators of")
+    w("  Adams-Bashforth or Euler kind); sixdof's RK4 step (four evaluations)")
 
 
 def split(total, rounds):

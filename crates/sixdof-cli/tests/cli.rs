@@ -595,3 +595,36 @@ fn a_declared_control_is_linearized_moved_and_held() {
         json_of(&["trim", "--aircraft", "f16", "--xcg", "0.3", "--json"])
     );
 }
+
+#[test]
+fn the_survey_of_jsbsims_aircraft_is_the_one_the_docs_show() {
+    // docs/jsbsim.md prints `sixdof aircraft survey $JSBSIM_ROOT` for JSBSim 1.3.3's
+    // aircraft: every line of it is the command's (the root's path written as the
+    // variable), so a change in what loads, trims or linearizes shows in the docs.
+    let root = match std::env::var("JSBSIM_ROOT") {
+        Ok(root) => root,
+        Err(_) if std::env::var("CI").is_ok_and(|v| v == "true") => {
+            panic!("JSBSIM_ROOT is unset under CI=true: the survey needs JSBSim's aircraft files")
+        }
+        Err(_) => {
+            eprintln!(
+                "skipping the survey: JSBSIM_ROOT is unset (the directory of JSBSim's aircraft/)"
+            );
+            return;
+        }
+    };
+    let out = common::stdout_of(&["aircraft", "survey", &root]).replace(&root, "$JSBSIM_ROOT");
+    let docs =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/jsbsim.md"))
+            .unwrap();
+    let shown: Vec<&str> = docs
+        .lines()
+        .skip_while(|l| !l.contains("$ sixdof aircraft survey $JSBSIM_ROOT"))
+        .skip(1)
+        .take_while(|l| l.starts_with("    ") || l.is_empty())
+        .map(|l| l.strip_prefix("    ").unwrap_or(l))
+        .collect();
+    let ours: Vec<&str> = out.lines().collect();
+    assert_eq!(shown.join("\n").trim_end(), ours.join("\n").trim_end());
+    assert!(ours[0].starts_with("60 JSBSim aircraft"), "{}", ours[0]);
+}
