@@ -628,3 +628,51 @@ fn the_survey_of_jsbsims_aircraft_is_the_one_the_docs_show() {
     assert_eq!(shown.join("\n").trim_end(), ours.join("\n").trim_end());
     assert!(ours[0].starts_with("60 JSBSim aircraft"), "{}", ours[0]);
 }
+
+#[test]
+fn a_stick_command_input_on_a_jsbsim_aircraft_is_a_fraction_of_travel() {
+    // The 737's elevator is the pilot's fcs/elevator-cmd-norm: a doublet of 0.1 is a
+    // tenth of the stick, and swings alpha about 1 deg as JSBSim's does (1.19 to 3.30
+    // deg in verification/jsbsim/data/flight_737.json); read as 0.1 deg it would move
+    // it by a hundredth of that.
+    let Ok(root) = std::env::var("JSBSIM_ROOT") else {
+        assert!(
+            !std::env::var("CI").is_ok_and(|v| v == "true"),
+            "JSBSIM_ROOT is unset under CI=true"
+        );
+        eprintln!("skipping: JSBSIM_ROOT is unset");
+        return;
+    };
+    let path = format!("{root}/aircraft/737/737.xml");
+    let out = common::stdout_of(&[
+        "simulate",
+        "--aircraft",
+        &path,
+        "--earth",
+        "wgs84",
+        "--latitude",
+        "0",
+        "--longitude",
+        "0",
+        "--altitude",
+        "30000ft",
+        "--speed",
+        "750ft/s",
+        "--duration",
+        "5s",
+        "--dt",
+        "0.005s",
+        "--input",
+        "elevator:doublet:0.1:1s:1s",
+    ]);
+    let alpha: Vec<f64> = out
+        .lines()
+        .find(|l| l.trim_start().starts_with("alpha"))
+        .unwrap()
+        .split_whitespace()
+        .skip(2)
+        .map(|x| x.parse().unwrap())
+        .collect();
+    let (min, max) = (alpha[2], alpha[3]);
+    assert!(min < 1.3 && max > 3.2, "alpha {min} to {max} deg");
+}

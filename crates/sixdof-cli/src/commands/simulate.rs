@@ -240,7 +240,10 @@ impl InputArg {
                         input.control.name()
                     );
                 }
-                Ok(input.clone())
+                // Read again in the unit the aircraft gives the control (a flight control
+                // system's stick command is a fraction, not an angle).
+                Ok(Input::parse_for(&self.text, &aircraft.controls)
+                    .with_context(|| format!("--input for {}", aircraft.name))?)
             }
             None => Ok(Input::parse_for(&self.text, &aircraft.controls)
                 .with_context(|| format!("--input for {}", aircraft.name))?),
