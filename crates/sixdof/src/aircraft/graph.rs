@@ -635,6 +635,33 @@ impl GraphAerodynamics {
         }
     }
 
+    /// Each state's rate, or where `residuals` and its steady value is known, that
+    /// value less the state ([`ForceModel::internal_residuals`]).
+    fn per_state<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T],
+        out: &mut [T],
+        residuals: bool,
+    ) {
+        if self.states.is_empty() {
+            return;
+        }
+        let g = &self.graph;
+        with_workspace(g.value_count(), g.cell_count(), |values, cells| {
+            self.fill(values, geometry, flight, controls, internal);
+            g.eval_in(values, cells);
+            for (k, o) in out.iter_mut().enumerate().take(self.states.len()) {
+                *o = match self.steady_slots[k].filter(|_| residuals) {
+                    Some(slot) => values[slot] - internal[k],
+                    None => values[self.derivative_slots[k]],
+                };
+            }
+        })
+    }
+
     /// The loads of a graph just evaluated at `values` (with `alpha_dot` 0): its outputs,
     /// and, where it reads `alpha_dot`, their change per unit of it (a second evaluation).
     fn loads_in<T: Scalar>(
@@ -750,20 +777,7 @@ impl ForceModel for GraphAerodynamics {
         internal: &[T],
         out: &mut [T],
     ) {
-        if self.states.is_empty() {
-            return;
-        }
-        let g = &self.graph;
-        with_workspace(g.value_count(), g.cell_count(), |values, cells| {
-            self.fill(values, geometry, flight, controls, internal);
-            g.eval_in(values, cells);
-            for (k, o) in out.iter_mut().enumerate().take(self.states.len()) {
-                *o = match self.steady_slots[k] {
-                    Some(slot) => values[slot] - internal[k],
-                    None => values[self.derivative_slots[k]],
-                };
-            }
-        })
+        self.per_state(geometry, flight, controls, internal, out, true)
     }
 
     fn internal_derivatives<T: Scalar>(
@@ -774,17 +788,7 @@ impl ForceModel for GraphAerodynamics {
         internal: &[T],
         out: &mut [T],
     ) {
-        if self.states.is_empty() {
-            return;
-        }
-        let g = &self.graph;
-        with_workspace(g.value_count(), g.cell_count(), |values, cells| {
-            self.fill(values, geometry, flight, controls, internal);
-            g.eval_in(values, cells);
-            for (o, &slot) in out.iter_mut().zip(&self.derivative_slots) {
-                *o = values[slot];
-            }
-        })
+        self.per_state(geometry, flight, controls, internal, out, false)
     }
 
     /// Where each state's rate is affine in it, `x' = a + b x`, and reads no other state

@@ -935,25 +935,7 @@ impl Aircraft {
         controls: &Controls<T>,
         internal: &[T; MAX_INTERNAL_STATES],
     ) -> [T; MAX_INTERNAL_STATES] {
-        let mut out = [T::zero(); MAX_INTERNAL_STATES];
-        let (n_aero, n_prop) = self.internal_split();
-        let (aero_internal, prop_internal) = internal.split_at(n_aero);
-        let (aero_out, prop_out) = out.split_at_mut(n_aero);
-        self.aerodynamics.internal_residuals(
-            &self.geometry,
-            flight,
-            controls,
-            aero_internal,
-            aero_out,
-        );
-        self.propulsion.internal_residuals(
-            &self.geometry,
-            flight,
-            controls,
-            &prop_internal[..n_prop],
-            &mut prop_out[..n_prop],
-        );
-        out
+        self.per_state(flight, controls, internal, true)
     }
 
     /// Time derivatives of the internal states.
@@ -963,24 +945,34 @@ impl Aircraft {
         controls: &Controls<T>,
         internal: &[T; MAX_INTERNAL_STATES],
     ) -> [T; MAX_INTERNAL_STATES] {
+        self.per_state(flight, controls, internal, false)
+    }
+
+    /// The internal states' rates, or trim's residuals of them, from each model's share.
+    fn per_state<T: Scalar>(
+        &self,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T; MAX_INTERNAL_STATES],
+        residuals: bool,
+    ) -> [T; MAX_INTERNAL_STATES] {
         let mut out = [T::zero(); MAX_INTERNAL_STATES];
         let (n_aero, n_prop) = self.internal_split();
         let (aero_internal, prop_internal) = internal.split_at(n_aero);
         let (aero_out, prop_out) = out.split_at_mut(n_aero);
-        self.aerodynamics.internal_derivatives(
-            &self.geometry,
-            flight,
-            controls,
-            aero_internal,
-            aero_out,
-        );
-        self.propulsion.internal_derivatives(
-            &self.geometry,
-            flight,
-            controls,
-            &prop_internal[..n_prop],
-            &mut prop_out[..n_prop],
-        );
+        let (prop_internal, prop_out) = (&prop_internal[..n_prop], &mut prop_out[..n_prop]);
+        let g = &self.geometry;
+        if residuals {
+            self.aerodynamics
+                .internal_residuals(g, flight, controls, aero_internal, aero_out);
+            self.propulsion
+                .internal_residuals(g, flight, controls, prop_internal, prop_out);
+        } else {
+            self.aerodynamics
+                .internal_derivatives(g, flight, controls, aero_internal, aero_out);
+            self.propulsion
+                .internal_derivatives(g, flight, controls, prop_internal, prop_out);
+        }
         out
     }
 

@@ -16,19 +16,7 @@ use sixdof::jsbsim::propulsion::{self, Propulsion};
 use sixdof::jsbsim::{turbine, Airframe, JsbsimError};
 use sixdof::units::{FOOT, POUND_FORCE, SLUG};
 
-/// JSBSim's root directory, or `None` (with a message) to skip.
-fn root() -> Option<PathBuf> {
-    match std::env::var_os("JSBSIM_ROOT") {
-        Some(dir) => Some(PathBuf::from(dir)),
-        None if std::env::var("CI").is_ok_and(|v| v == "true") => {
-            panic!("JSBSIM_ROOT is unset under CI=true: the JSBSim checks need JSBSim's aircraft files")
-        }
-        None => {
-            eprintln!("skipping the JSBSim engine checks: JSBSIM_ROOT is unset (the directory of JSBSim's aircraft/)");
-            None
-        }
-    }
-}
+use super::jsbsim::root;
 
 /// A recorded CSV: its columns, and its rows by aircraft.
 struct Record {

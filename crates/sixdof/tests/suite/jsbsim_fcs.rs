@@ -8,18 +8,7 @@ use std::path::{Path, PathBuf};
 use sixdof::jsbsim::Airframe;
 use sixdof::units::{FOOT, POUND_FORCE, SLUG};
 
-fn root() -> Option<PathBuf> {
-    match std::env::var_os("JSBSIM_ROOT") {
-        Some(r) => Some(PathBuf::from(r)),
-        None if std::env::var("CI").is_ok_and(|v| v == "true") => {
-            panic!("JSBSIM_ROOT is unset under CI=true: the JSBSim checks need JSBSim's aircraft files")
-        }
-        None => {
-            eprintln!("JSBSIM_ROOT is unset: the JSBSim flight control checks skip");
-            None
-        }
-    }
-}
+use super::jsbsim::root;
 
 fn airframe(name: &str) -> Option<Airframe> {
     let root = root()?;

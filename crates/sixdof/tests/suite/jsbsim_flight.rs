@@ -41,6 +41,8 @@ use sixdof::trim::{trim_over, Condition, EarthFrame, TrimPoint, TrimSpec};
 use sixdof::world::{Planet, RatesRelativeTo, World};
 use sixdof::{Aircraft, State};
 
+use super::jsbsim::root;
+
 const FOOT: f64 = 0.3048;
 
 /// The aircraft compared, as `record_flight.py` names them.
@@ -60,10 +62,6 @@ const KNOWN_MISSES: [(&str, &str); 6] = [
     ("A320", "theta"),
     ("A320", "q"),
 ];
-
-fn root() -> Option<PathBuf> {
-    super::jsbsim::root()
-}
 
 fn record(name: &str) -> Value {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))

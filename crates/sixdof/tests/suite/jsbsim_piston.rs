@@ -61,21 +61,7 @@ const VELOCITY: [&str; 3] = [
     "velocities/w-aero-fps",
 ];
 
-/// JSBSim's root directory, or `None` (with a message) to skip.
-fn root() -> Option<PathBuf> {
-    match std::env::var_os("JSBSIM_ROOT") {
-        Some(dir) => Some(PathBuf::from(dir)),
-        None if std::env::var("CI").is_ok_and(|v| v == "true") => {
-            panic!(
-                "JSBSIM_ROOT is unset under CI=true: the JSBSim checks need JSBSim's engine files"
-            )
-        }
-        None => {
-            eprintln!("skipping the JSBSim piston checks: JSBSIM_ROOT is unset (the directory of JSBSim's engine/)");
-            None
-        }
-    }
-}
+use super::jsbsim::root;
 
 struct Record {
     dt: f64,
