@@ -83,9 +83,11 @@ fn survey_one(name: String, file: &Path) -> Row {
     let model = full_model(&aircraft, &point, Axes::Stability);
     let roots = eigenvalues(&model.a);
     let linearized = if model.a.iter().all(|x| x.is_finite()) && !roots.is_empty() {
-        let unstable = roots.iter().filter(|r| r.re > 1e-9).count();
+        // Divergent modes: a real part above 1e-4 1/s (doubling in under two hours; the
+        // heading's and the position's roots are 0, the altitude's near it).
+        let unstable = roots.iter().filter(|r| r.re > 1e-4).count();
         Ok(format!(
-            "{} states, {} roots with a positive real part",
+            "{} states, {} divergent roots (real part above 1e-4 1/s)",
             model.states.len(),
             unstable
         ))

@@ -201,8 +201,11 @@ pub fn standard(name: &str, r: &Reference) -> Option<Property> {
                 &["airspeed", "density"],
             )
         }
-        // The aircraft flies clear of the ground: no wheel bears weight.
-        _ if name == "gear/wow" || (name.starts_with("gear/unit[") && name.ends_with("]/WOW")) => {
+        // The aircraft flies clear of the ground: no wheel bears weight or turns.
+        _ if name == "gear/wow"
+            || (name.starts_with("gear/unit[")
+                && (name.ends_with("]/WOW") || name.ends_with("]/wheel-speed-fps"))) =>
+        {
             flight(c(0.0), &[])
         }
         "velocities/u-aero-fps" | "velocities/u-fps" => {

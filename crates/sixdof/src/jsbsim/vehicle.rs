@@ -435,6 +435,14 @@ pub(crate) fn vehicle_of(
                 .find(|c| c.control == n)
                 .map(|c| c.setting)
                 .or_else(|| parameters.iter().find(|(p, _)| p == n).map(|(_, v)| *v))
+                // A state without a rest of its own (an engine's, an integral) keeps the
+                // start its model gives it (a propeller turning, not at rest).
+                .or_else(|| {
+                    dynamics
+                        .iter()
+                        .find(|d| d.state.input == *n)
+                        .map(|d| d.state.initial)
+                })
                 .unwrap_or(0.0)
         })
         .collect();
