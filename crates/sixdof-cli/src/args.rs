@@ -110,6 +110,11 @@ pub struct AircraftArgs {
     /// once. `sixdof aircraft show` lists both.
     #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
     pub set: Vec<String>,
+    /// For a JSBSim aircraft file: the JSBSim root directory whose `engine/` and
+    /// `systems/` hold its engine, thruster and system files (by default `../../engine`
+    /// and `../../systems` from the aircraft file, as JSBSim finds them).
+    #[arg(long, value_name = "DIR")]
+    pub jsbsim_root: Option<std::path::PathBuf>,
 }
 
 #[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -142,7 +147,19 @@ impl AircraftArgs {
     /// The aircraft with the atmosphere and settings applied, a range of `--xcg` left for
     /// the caller (a sweep) to apply.
     pub fn load_base(&self) -> Result<Aircraft> {
-        let mut aircraft = builtin::load(&self.aircraft)?;
+        let mut aircraft = match &self.jsbsim_root {
+            None => builtin::load(&self.aircraft)?,
+            Some(root) => {
+                let path = std::path::Path::new(&self.aircraft);
+                if !sixdof::jsbsim::is_jsbsim_file(path) {
+                    bail!(
+                        "--jsbsim-root is for a JSBSim aircraft file (.xml), not '{}'",
+                        self.aircraft
+                    );
+                }
+                sixdof::jsbsim::load_with(path, Some(root))?
+            }
+        };
         if let Some(atmosphere) = self.atmosphere {
             aircraft.environment.atmosphere = match atmosphere {
                 AtmosphereArg::Us1976 => Atmosphere::Us1976,

@@ -676,3 +676,44 @@ fn a_stick_command_input_on_a_jsbsim_aircraft_is_a_fraction_of_travel() {
     let (min, max) = (alpha[2], alpha[3]);
     assert!(min < 1.3 && max > 3.2, "alpha {min} to {max} deg");
 }
+
+#[test]
+fn a_jsbsim_root_gives_the_engine_files_of_an_aircraft_file_kept_elsewhere() {
+    // The 737's file copied out of JSBSim's tree: its CFM56 engines are not found next
+    // to it (refused at the <engine> with the folders looked in), and are with
+    // --jsbsim-root; the option is refused for an aircraft that is not a JSBSim file.
+    let Ok(root) = std::env::var("JSBSIM_ROOT") else {
+        assert!(
+            !std::env::var("CI").is_ok_and(|v| v == "true"),
+            "JSBSIM_ROOT is unset under CI=true"
+        );
+        eprintln!("skipping: JSBSIM_ROOT is unset");
+        return;
+    };
+    let copy = temp("elsewhere/737.xml");
+    std::fs::create_dir_all(copy.parent().unwrap()).unwrap();
+    std::fs::copy(format!("{root}/aircraft/737/737.xml"), &copy).unwrap();
+    let copy = copy.to_str().unwrap();
+    let condition = ["--altitude", "30000ft", "--speed", "750ft/s"];
+    sixdof()
+        .args(["trim", "--aircraft", copy])
+        .args(condition)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains(
+            "737.xml:124: <engine>: file 'CFM56.xml' not found",
+        ));
+    sixdof()
+        .args(["trim", "--aircraft", copy, "--jsbsim-root", &root])
+        .args(condition)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("throttle 0.9306"));
+    sixdof()
+        .args(["trim", "--aircraft", "navion", "--jsbsim-root", &root])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains(
+            "--jsbsim-root is for a JSBSim aircraft file",
+        ));
+}

@@ -112,8 +112,9 @@ pub fn load(path: &Path) -> Result<Aircraft, JsbsimError> {
     Airframe::read(path)?.aircraft()
 }
 
-/// [`load`] with the engine files of a JSBSim root directory (`ROOT/engine`), as
-/// JSBSim's `--root` gives them, rather than `../../engine` from the aircraft file.
+/// [`load`] with the engine and system files of a JSBSim root directory
+/// (`ROOT/engine`, `ROOT/systems`), as JSBSim's `--root` gives them, rather than
+/// `../../engine` and `../../systems` from the aircraft file.
 pub fn load_with(path: &Path, root: Option<&Path>) -> Result<Aircraft, JsbsimError> {
     Airframe::read_with(path, root)?.aircraft()
 }
@@ -129,8 +130,9 @@ impl Airframe {
         Self::parse_with(text, file, None)
     }
 
-    /// [`Airframe::read`] with the engine files found under a JSBSim root directory
-    /// (`ROOT/engine`) rather than `../../engine` from the aircraft file.
+    /// [`Airframe::read`] with the engine and system files found under a JSBSim root
+    /// directory (`ROOT/engine`, `ROOT/systems`) rather than `../../engine` and
+    /// `../../systems` from the aircraft file.
     pub fn read_with(path: &Path, root: Option<&Path>) -> Result<Self, JsbsimError> {
         let text = crate::io::read_capped(path).map_err(|e| JsbsimError::Read {
             path: path.display().to_string(),
@@ -139,7 +141,8 @@ impl Airframe {
         Self::parse_with(&text, &path.display().to_string(), root)
     }
 
-    /// [`Airframe::parse`] with the engine files under `engine_root/engine` where given.
+    /// [`Airframe::parse`] with the engine and system files under `engine_root` where
+    /// given ([`Airframe::read_with`]).
     pub fn parse_with(
         text: &str,
         file: &str,
@@ -230,7 +233,7 @@ impl Airframe {
                 at_file.push(None);
                 continue;
             };
-            match vehicle::system_file(&dir, f) {
+            match vehicle::system_file(&dir, f, engine_root) {
                 Err(tried) => {
                     at_file.push(None);
                     refusals.push(src.error(

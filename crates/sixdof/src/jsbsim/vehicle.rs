@@ -144,9 +144,10 @@ impl Vehicle {
 }
 
 /// The file a `<system file="name">` names, where JSBSim looks (FGFDMExec's system
-/// paths): the aircraft's `Systems/` folder, the aircraft's folder, then `../../systems`
-/// from it; `.xml` is added to a name without it. Gives the places looked at otherwise.
-pub(crate) fn system_file(dir: &Path, name: &str) -> Result<PathBuf, String> {
+/// paths): the aircraft's `Systems/` folder, the aircraft's folder, then the systems
+/// folder, `ROOT/systems` of a JSBSim root where given, else `../../systems` from the
+/// aircraft's; `.xml` is added to a name without it. Gives the places looked at otherwise.
+pub(crate) fn system_file(dir: &Path, name: &str, root: Option<&Path>) -> Result<PathBuf, String> {
     let file = if name.ends_with(".xml") {
         name.to_string()
     } else {
@@ -155,7 +156,8 @@ pub(crate) fn system_file(dir: &Path, name: &str) -> Result<PathBuf, String> {
     let candidates = [
         dir.join("Systems").join(&file),
         dir.join(&file),
-        dir.join("../../systems").join(&file),
+        root.map_or_else(|| dir.join("../../systems"), |r| r.join("systems"))
+            .join(&file),
     ];
     candidates
         .iter()
