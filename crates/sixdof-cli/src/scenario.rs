@@ -25,7 +25,7 @@ const SCENARIO: &str = "scenario";
 
 /// The sections of a scenario file and the options each holds.
 pub const SECTIONS: [(&str, &[&str]); 6] = [
-    ("vehicle", &["aircraft", "xcg", "set"]),
+    ("vehicle", &["aircraft", "xcg", "set", "jsbsim-root"]),
     (
         "world",
         &[
@@ -81,7 +81,7 @@ pub const SECTIONS: [(&str, &[&str]); 6] = [
 ];
 
 /// The options whose value is a path.
-const PATHS: [&str; 3] = ["aircraft", "csv", "plot"];
+const PATHS: [&str; 4] = ["aircraft", "csv", "plot", "jsbsim-root"];
 
 /// A scenario file as written: sections of keys, with their places in the text.
 type Sections = BTreeMap<Spanned<String>, BTreeMap<Spanned<String>, Spanned<Value>>>;
