@@ -101,6 +101,26 @@ pub struct Airframe {
     mass_line: u32,
 }
 
+/// The refused parts of the flight control system and systems: a refusal where the
+/// forces and moments (or a state they need) read a property the part defines, else a
+/// note, since nothing it computes changes the flight.
+fn refused_parts(v: &Vehicle, notes: &mut Vec<String>, refusals: &mut Vec<JsbsimError>) {
+    let Ok((graph, _)) = v.pruned() else {
+        refusals.extend(v.refused.iter().map(|r| r.error.clone()));
+        return;
+    };
+    for r in &v.refused {
+        if r.defines.is_empty() || r.defines.iter().any(|p| graph.index(p).is_ok()) {
+            refusals.push(r.error.clone());
+        } else {
+            notes.push(format!(
+                "{}; what it computes changes no force or moment, so it is left out",
+                r.error
+            ));
+        }
+    }
+}
+
 /// Whether a file is a JSBSim aircraft file: its name ends in `.xml`.
 pub fn is_jsbsim_file(path: &Path) -> bool {
     path.extension()
@@ -439,7 +459,10 @@ impl Airframe {
                 )
             };
             match compile(&mut notes, &mut refusals) {
-                Ok(v) => Some(v),
+                Ok(v) => {
+                    refused_parts(&v, &mut notes, &mut refusals);
+                    Some(v)
+                }
                 Err(e) => {
                     refusals.push(e);
                     None

@@ -41,6 +41,18 @@ pub struct Vehicle {
     pub unavailable: Vec<String>,
     /// The number of engines read.
     pub engines: usize,
+    /// The components, channels and system functions that were refused, with what they
+    /// define: they stop the load only where the forces need one of those properties.
+    pub refused: Vec<Refused>,
+}
+
+/// A part of the flight control system or systems that was refused.
+#[derive(Debug, Clone)]
+pub struct Refused {
+    /// Why, at its `file:line`.
+    pub error: JsbsimError,
+    /// The properties it defines.
+    pub defines: Vec<String>,
 }
 
 /// The other spellings of a property JSBSim takes as the same: `x[0]` for `x` (at each
@@ -183,8 +195,9 @@ fn fcs_default(name: &str) -> f64 {
 }
 
 /// Compiles the aerodynamics with the flight control system and systems (module docs;
-/// the namespace of [`super::namespace`]). A refused component is reported in
-/// `refusals` and its properties become inputs of the graph.
+/// the namespace of [`super::namespace`]). A refused component, channel or system
+/// function is kept in [`Vehicle::refused`] and its properties become inputs of the
+/// graph; what else stands in the way is reported in `refusals`.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn vehicle_of(
     src: &Source,
@@ -313,24 +326,30 @@ pub(crate) fn vehicle_of(
     )?;
     drop(compiler);
     let mut channels = Channels::default();
-    let mut failed: Vec<String> = Vec::new();
+    let mut refused: Vec<Refused> = Vec::new();
     for (s, section) in sections {
         let mut compiler = Compiler::new(s, &mut resolve);
         for ch in elements(*section) {
             match ch.tag_name().name() {
                 "channel" => {
+                    let components = || elements(ch).filter(|c| !is_documentation(*c));
                     if let Some(r) = ch.attribute("execrate").filter(|r| r.trim() != "1") {
-                        refusals.push(s.error(
-                            ch,
-                            &format!(
-                                "execrate=\"{r}\" (the channel run every {r} steps) is not read"
+                        refused.push(Refused {
+                            error: s.error(
+                                ch,
+                                &format!(
+                                    "execrate=\"{r}\" (the channel run every {r} steps) is not read"
+                                ),
                             ),
-                        ));
+                            defines: components().flat_map(fcs::defines).collect(),
+                        });
                     }
-                    for comp in elements(ch).filter(|c| !is_documentation(*c)) {
-                        if let Err(e) = fcs::component(&mut compiler, comp, &mut channels) {
-                            refusals.push(e);
-                            failed.extend(fcs::defines(comp));
+                    for comp in components() {
+                        if let Err(error) = fcs::component(&mut compiler, comp, &mut channels) {
+                            refused.push(Refused {
+                                error,
+                                defines: fcs::defines(comp),
+                            });
                         }
                     }
                 }
@@ -341,10 +360,10 @@ pub(crate) fn vehicle_of(
                     };
                     match compiler.function(ch) {
                         Ok(e) => channels.define(n.trim_start_matches('/'), e),
-                        Err(e) => {
-                            refusals.push(e);
-                            failed.push(n.trim_start_matches('/').to_string());
-                        }
+                        Err(error) => refused.push(Refused {
+                            error,
+                            defines: vec![n.trim_start_matches('/').to_string()],
+                        }),
                     }
                 }
                 "property" => {}
@@ -385,9 +404,9 @@ pub(crate) fn vehicle_of(
         }
     }
     let mut unavailable: Vec<String> = Vec::new();
-    for f in failed {
-        if !definitions.iter().any(|(n, _)| *n == f) && !unavailable.contains(&f) {
-            unavailable.push(f);
+    for f in refused.iter().flat_map(|r| &r.defines) {
+        if !definitions.iter().any(|(n, _)| n == f) && !unavailable.contains(f) {
+            unavailable.push(f.clone());
         }
     }
     let mut all: Vec<String> = Vec::new();
@@ -473,5 +492,6 @@ pub(crate) fn vehicle_of(
         parameters,
         components: channels.components,
         unavailable,
+        refused,
     })
 }

@@ -460,6 +460,44 @@ fn an_unknown_property_a_missing_system_file_and_a_bad_table_are_refused_with_th
 }
 
 #[test]
+fn a_refused_component_that_changes_no_force_is_a_note_and_one_that_does_is_refused() {
+    // A component sixdof does not read, and one reading a property nothing defines, each
+    // feeding a gain that nothing the forces need reads (as an autopilot's guidance).
+    let fcs = r#"<flight_control name="f"> <channel name="c">
+      <waypoint_heading name="guidance/wp-heading-rad" unit="RAD">
+        <target_latitude unit="RAD"> 0.1 </target_latitude>
+        <target_longitude unit="RAD"> 0.2 </target_longitude>
+        <source_latitude unit="RAD"> position/lat-geod-rad </source_latitude>
+        <source_longitude unit="RAD"> position/long-gc-rad </source_longitude>
+      </waypoint_heading>
+      <pure_gain name="fcs/g"> <input>fcs/nothing-sets-this</input> <gain>2</gain> </pure_gain>
+      <summer name="fcs/unused"> <input>guidance/wp-heading-rad</input> <input>fcs/g</input> </summer>
+      <pure_gain name="fcs/lift"> <input>fcs/elevator-cmd-norm</input> <gain>0.5</gain> </pure_gain>
+    </channel> </flight_control>"#;
+    let text = body(fcs, "fcs/lift");
+    let a = Airframe::parse(&text, "n.xml").unwrap();
+    assert!(a.refusals.is_empty(), "{:?}", a.refusals);
+    for needle in ["<waypoint_heading", "<input>fcs/nothing-sets-this"] {
+        let place = format!("n.xml:{}:", line_of(&text, needle));
+        assert!(
+            a.notes
+                .iter()
+                .any(|n| n.starts_with(&place) && n.contains("changes no force or moment")),
+            "{place} {:?}",
+            a.notes
+        );
+    }
+    assert!(a.aircraft().is_ok());
+    // Once the lift reads what they feed, each stands in the way, at its own line.
+    let a = Airframe::parse(&body(fcs, "fcs/unused"), "n.xml").unwrap();
+    let shown: Vec<String> = a.refusals.iter().map(|e| e.to_string()).collect();
+    assert_eq!(shown.len(), 2, "{shown:?}");
+    assert!(shown[0].contains("<waypoint_heading> is not a flight control component"));
+    assert!(shown[1].contains("a property no component defines"));
+    assert!(a.aircraft().is_err());
+}
+
+#[test]
 fn a_system_file_is_found_in_the_systems_folder_and_its_errors_name_it() {
     let dir = std::env::temp_dir().join(format!("sixdof-fcs-{}", std::process::id()));
     let plane = dir.join("aircraft/plane");
