@@ -6,7 +6,7 @@ use std::fmt;
 use super::problem::Problem;
 use super::solver::{max_abs, solve, CONVERGED};
 use super::{trim_point, TrimPoint, MIN_TRIM_AIRSPEED};
-use crate::aircraft::{Aircraft, ControlRole};
+use crate::aircraft::{Aircraft, ControlRole, ControlUnit};
 
 /// The quantity a limit bounds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -54,7 +54,7 @@ pub enum Side {
 pub struct Violation {
     /// The quantity: a control or alpha.
     pub quantity: LimitedQuantity,
-    /// Value the trim would need (rad or throttle units).
+    /// Value the trim would need, in `unit`.
     pub needed: f64,
     /// The limit it would pass.
     pub limit: f64,
@@ -62,6 +62,19 @@ pub struct Violation {
     pub side: Side,
     /// What it means physically.
     pub meaning: String,
+    /// The unit of `needed` and `limit`: rad for alpha, the control's own for a control
+    /// (a JSBSim stick command is a fraction of travel).
+    pub unit: ControlUnit,
+}
+
+/// A control's position (or alpha) for people, in its unit: an angle in degrees.
+pub(super) fn shown(x: f64, unit: ControlUnit) -> String {
+    match unit {
+        ControlUnit::Angle => format!("{:.2} deg", x.to_degrees()),
+        ControlUnit::Fraction => format!("{x:.3}"),
+        ControlUnit::Length => format!("{x:.1} m"),
+        ControlUnit::Speed => format!("{x:.2} m/s"),
+    }
 }
 
 impl fmt::Display for Violation {
@@ -70,13 +83,7 @@ impl fmt::Display for Violation {
             Side::Below => "minimum",
             Side::Above => "maximum",
         };
-        let show = |x: f64| {
-            if self.quantity == LimitedQuantity::Control(ControlRole::Throttle) {
-                format!("{x:.3}")
-            } else {
-                format!("{:.2} deg", x.to_degrees())
-            }
-        };
+        let show = |x: f64| shown(x, self.unit);
         write!(
             f,
             "{} would need {}, its {bound} is {}: {}",
@@ -134,6 +141,7 @@ pub(super) fn violations(problem: &Problem, point: &TrimPoint) -> Vec<Violation>
                     limit: lo,
                     side: Side::Below,
                     meaning: meaning(0),
+                    unit: def.unit,
                 },
             ));
         } else if value > hi + tolerance {
@@ -145,6 +153,7 @@ pub(super) fn violations(problem: &Problem, point: &TrimPoint) -> Vec<Violation>
                     limit: hi,
                     side: Side::Above,
                     meaning: meaning(1),
+                    unit: def.unit,
                 },
             ));
         }
@@ -192,6 +201,7 @@ pub(super) fn alpha_violation(problem: &Problem, point: &TrimPoint) -> Option<Vi
             limit: hi,
             side: Side::Above,
             meaning,
+            unit: ControlUnit::Angle,
         })
     } else if alpha < lo {
         Some(Violation {
@@ -204,6 +214,7 @@ pub(super) fn alpha_violation(problem: &Problem, point: &TrimPoint) -> Option<Vi
                  fast for this load factor",
                 lo.to_degrees()
             ),
+            unit: ControlUnit::Angle,
         })
     } else {
         None

@@ -38,7 +38,7 @@ use limits::{alpha_data, alpha_violation, violations};
 use problem::{Problem, Vector, ALPHA};
 use solver::{max_abs, solve, CONVERGED};
 
-use crate::aircraft::{Aircraft, ControlRole};
+use crate::aircraft::{Aircraft, ControlRole, ControlUnit};
 use crate::eom::{flight_path_angles, state_derivative_and_dynamics, Outputs};
 use crate::state::{Controls, State};
 
@@ -151,8 +151,8 @@ pub enum TrimError {
     /// The iteration did not converge.
     #[error(
         "trim did not converge after {iterations} iterations: the largest residual is {residual_name} = {residual:.3e}; \
-         best point alpha {:.2} deg, theta {:.2} deg, elevator {:.2} deg, throttle {:.3}{}",
-        best.outputs.alpha.to_degrees(), best.state.theta.to_degrees(), best.controls.elevator.to_degrees(),
+         best point alpha {:.2} deg, theta {:.2} deg, elevator {}, throttle {:.3}{}",
+        best.outputs.alpha.to_degrees(), best.state.theta.to_degrees(), limits::shown(best.controls.elevator, *elevator_unit),
         best.controls.throttle, diagnosis.as_ref().map_or(String::new(), |d| format!(": {d}"))
     )]
     NoConvergence {
@@ -167,6 +167,8 @@ pub enum TrimError {
         iterations: usize,
         /// The best point reached.
         best: Box<TrimPoint>,
+        /// The unit of the aircraft's elevator control (rad, or a fraction of travel).
+        elevator_unit: ControlUnit,
     },
 }
 
@@ -341,6 +343,10 @@ fn trim_solve(
             residual: value,
             iterations: total_iterations,
             best: Box::new(point),
+            elevator_unit: aircraft
+                .controls
+                .role(ControlRole::Elevator)
+                .map_or(ControlUnit::Angle, |d| d.unit),
         });
     }
     let violations = violations(&problem, &point);

@@ -6,7 +6,7 @@ use nalgebra::{Const, DimMin, SVector};
 use super::problem::{
     Problem, Vector, ALPHA, BASE, BETA, CONTROLS0, MAX_UNKNOWNS, THETA, THROTTLE,
 };
-use crate::aircraft::ControlRole;
+use crate::aircraft::{ControlRole, ControlUnit};
 
 /// The largest surface deflection the solver searches, rad (60 deg).
 pub(super) const SURFACE_SEARCH_LIMIT: f64 = 1.0471975511965976;
@@ -67,11 +67,16 @@ where
             if problem.fixed_throttle.is_some() {
                 trial[THROTTLE] = trial[THROTTLE].clamp(-1.4, 1.4);
             }
-            // Surfaces stay within twice their travel (and 60 deg): beyond that the
-            // tables' extrapolation has no meaning, and a limit is reported instead.
+            // Surfaces stay within twice their travel (and 60 deg for an angle): beyond
+            // that the tables' extrapolation has no meaning, and a limit is reported
+            // instead.
             for (i, role) in ControlRole::ALL[..3].iter().enumerate() {
                 let [lo, hi] = problem.aircraft.controls.limits(*role);
-                let reach = (2.0 * lo.abs().max(hi.abs())).min(SURFACE_SEARCH_LIMIT);
+                let twice = 2.0 * lo.abs().max(hi.abs());
+                let reach = match problem.aircraft.controls.role(*role).map(|d| d.unit) {
+                    Some(ControlUnit::Angle) | None => twice.min(SURFACE_SEARCH_LIMIT),
+                    Some(_) => twice,
+                };
                 trial[CONTROLS0 + i] = trial[CONTROLS0 + i].clamp(-reach, reach);
             }
             let mut r_trial = [0.0; N];

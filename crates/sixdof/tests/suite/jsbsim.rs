@@ -643,3 +643,25 @@ fn a_flight_control_system_that_feeds_back_the_flight_is_read() {
     assert!(v.graph.input("q").is_ok());
     assert!(a.aircraft().is_ok());
 }
+
+#[test]
+fn a_trim_that_fails_shows_a_stick_command_as_a_fraction_of_travel() {
+    // The 737's elevator is the pilot's fcs/elevator-cmd-norm (-1 to 1). At 60 m/s, far
+    // below its stall speed, the search ends at the lift's peak; the elevator it reached
+    // is shown as the fraction it is, not as an angle in degrees.
+    let Some(root) = root() else { return };
+    let aircraft = sixdof::jsbsim::load(&root.join("aircraft/737/737.xml")).unwrap();
+    let spec = sixdof::trim::TrimSpec {
+        altitude: 0.0,
+        airspeed: 60.0,
+        condition: sixdof::trim::Condition::WingsLevel { gamma: 0.0 },
+    };
+    let e = sixdof::trim::trim(&aircraft, &spec).unwrap_err();
+    let sixdof::trim::TrimError::NoConvergence { best, .. } = &e else {
+        panic!("{e}")
+    };
+    let shown = e.to_string();
+    let elevator = format!("elevator {:.3},", best.controls.elevator);
+    assert!(shown.contains(&elevator), "{shown}");
+    assert!(shown.contains("below the stall speed"), "{shown}");
+}
