@@ -665,3 +665,138 @@ fn a_trim_that_fails_shows_a_stick_command_as_a_fraction_of_travel() {
     assert!(shown.contains(&elevator), "{shown}");
     assert!(shown.contains("below the stall speed"), "{shown}");
 }
+
+/// The glider with a flight control system of one gain (so its aerodynamics are read
+/// with the systems' namespace) and a side force, in lbs, of `side` (a function's body).
+fn glider_with_side_force(side: &str, aero: &str) -> Airframe {
+    let fcs = r#"<flight_control name="f"> <channel name="c">
+      <pure_gain name="fcs/elevator-pos-rad"> <input>fcs/elevator-cmd-norm</input> <gain>0.3</gain> </pure_gain>
+    </channel> </flight_control>"#;
+    let extra = format!(
+        r#"{aero}
+    <axis name="SIDE"> <function name="aero/force/side"> {side} </function> </axis>"#
+    );
+    let a = Airframe::parse(&glider(&extra, fcs), "side.xml").unwrap();
+    assert!(a.refusals.is_empty(), "{:?}", a.refusals);
+    a
+}
+
+/// The side force (lbs) of the whole aircraft at alpha (rad), at the flight of
+/// [`flight_at`] with qbar 10 psf.
+fn side_force_lbs(a: &Airframe, alpha: f64) -> f64 {
+    use sixdof::aircraft::Aerodynamics;
+    let aircraft = a.aircraft().unwrap();
+    let Aerodynamics::Graph(model) = &aircraft.aerodynamics else {
+        panic!("a JSBSim aircraft is a function graph")
+    };
+    let internal = vec![0.0; aircraft.internal_count()];
+    let loads = model.loads(
+        &aircraft.geometry,
+        &flight_at(alpha, 10.0),
+        &Controls::zero(),
+        &internal,
+    );
+    // At beta 0 the wind axes' side force is the body's y force.
+    loads.force[1] / POUND_FORCE
+}
+
+#[test]
+fn equivalent_airspeed_and_the_wheels_in_flight_are_read_as_jsbsim_defines_them() {
+    // flight_at: V = 50 m/s, qbar 10 psf, so rho = 2 qbar / V^2. JSBSim's equivalent
+    // airspeed is V sqrt(rho / rho_SL), rho_SL = 0.00237689 slug/ft^3 (its sea level).
+    let q = 10.0 * POUND_FORCE / (FOOT * FOOT);
+    let rho = 2.0 * q / 2500.0;
+    let rho_sl = 0.002_376_89 * SLUG / (FOOT * FOOT * FOOT);
+    let ve = 50.0 * (rho / rho_sl).sqrt();
+    let knot = 1852.0 / 3600.0;
+    for (property, expected) in [
+        ("velocities/ve-kts", ve / knot),
+        ("velocities/ve-fps", ve / FOOT),
+    ] {
+        let a = glider_with_side_force(&format!("<property>{property}</property>"), "");
+        let side = side_force_lbs(&a, 0.05);
+        assert!(
+            (side - expected).abs() < 1e-9 * expected,
+            "{property}: {side} {expected}"
+        );
+    }
+    // In flight no wheel bears weight or turns: JSBSim's WOW and wheel speed are 0 (a
+    // 1 would give a side force of 1000 lbs).
+    let wheels = r#"<sum> <value>7</value>
+        <product> <value>1000</value> <property>gear/unit[0]/WOW</property> </product>
+        <product> <value>1000</value> <property>gear/unit[1]/wheel-speed-fps</property> </product>
+      </sum>"#;
+    let a = glider_with_side_force(wheels, "");
+    assert!((side_force_lbs(&a, 0.05) - 7.0).abs() < 1e-9);
+}
+
+#[test]
+fn the_stall_hysteresis_is_on_above_its_upper_angle_of_attack_with_a_note() {
+    // <hysteresis_limits> 10 to 15 deg: aero/stall-hyst-norm is taken as 1 above 15 deg,
+    // 0 below it (JSBSim's latch would hold 1 down to 10 deg after a stall).
+    let limits =
+        r#"<hysteresis_limits unit="DEG"> <min> 10 </min> <max> 15 </max> </hysteresis_limits>"#;
+    let body = "<product> <value>100</value> <property>aero/stall-hyst-norm</property> </product>";
+    let a = glider_with_side_force(body, limits);
+    for (alpha_deg, expected) in [
+        (5.0f64, 0.0),
+        (12.0, 0.0),
+        (14.9, 0.0),
+        (15.1, 100.0),
+        (20.0, 100.0),
+    ] {
+        let side = side_force_lbs(&a, alpha_deg.to_radians());
+        assert!((side - expected).abs() < 1e-9, "alpha {alpha_deg}: {side}");
+    }
+    assert!(
+        a.notes.iter().any(|n| n.contains("stall hysteresis")
+            && n.contains("15.00 deg")
+            && n.contains("10.00 deg")),
+        "{:?}",
+        a.notes
+    );
+}
+
+#[test]
+fn a_small_product_of_inertia_out_of_the_plane_of_symmetry_is_noted_a_large_one_refused() {
+    // Smallest moment of inertia 1000 slug ft^2: ixy = 5 (0.5 %) is left out with a
+    // note, ixy = 50 (5 %) refuses the aircraft, naming ixy.
+    let small = glider("", "").replace(
+        r#"<ixz unit="SLUG*FT2"> 50 </ixz>"#,
+        r#"<ixz unit="SLUG*FT2"> 50 </ixz> <ixy unit="SLUG*FT2"> 5 </ixy>"#,
+    );
+    let a = Airframe::parse(&small, "ixy.xml").unwrap();
+    let aircraft = a.aircraft().unwrap();
+    let sixdof::aircraft::Aerodynamics::Graph(model) = &aircraft.aerodynamics else {
+        panic!("a JSBSim aircraft is a function graph")
+    };
+    let notes = model.describe();
+    let expected = 5.0 * SLUG_FT2;
+    let note = notes
+        .iter()
+        .find(|n| n.contains("ixy ="))
+        .unwrap_or_else(|| panic!("{notes:?}"));
+    assert!(
+        note.contains(&format!("{expected:.3} kg m^2"))
+            || note.contains(&format!("{:.3} kg m^2", -expected)),
+        "{note}"
+    );
+    assert!(
+        note.contains("5.0e-3 of the smallest moment of inertia"),
+        "{note}"
+    );
+    assert_eq!(aircraft.mass.ixz, -50.0 * SLUG_FT2);
+    let large = small.replace(
+        r#"<ixy unit="SLUG*FT2"> 5 </ixy>"#,
+        r#"<ixy unit="SLUG*FT2"> 50 </ixy>"#,
+    );
+    let e = Airframe::parse(&large, "ixy.xml")
+        .unwrap()
+        .aircraft()
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("ixy.xml:") && e.contains("ixy = ") && e.contains("plane of symmetry"),
+        "{e}"
+    );
+}
