@@ -13,9 +13,14 @@ WGS-84 Earth, which rotates), with the engines running and the fuel frozen:
 - **linearization:** `jsbsim.FGLinearization` at that trim: its state and input names
   and its system matrix (the whole of it, row by row).
 - **doublet:** from the trim, `fcs/elevator-cmd-norm` is +0.1 from 1 s to 2 s and -0.1
-  from 2 s to 3 s, then 0, and JSBSim flies 30 s at its step of 1/120 s with every
-  integrator of `FGPropagate` set to fourth-order Adams-Bashforth (`INTEGRATOR`); the
-  flight is recorded every 0.1 s.
+  from 2 s to 3 s, then 0, and JSBSim flies 30 s at a step of 1/960 s (`DOUBLET_DT`) with
+  every integrator of `FGPropagate` set to fourth-order Adams-Bashforth (`INTEGRATOR`);
+  the flight is recorded every 0.1 s. The step is finer than JSBSim's usual 1/120 s
+  because its error at the doublet's steps in command is of first order in the step
+  (Adams-Bashforth restarts across a jump in the derivatives): on the 737, the pitch
+  rate 0.1 s after the reversal is -0.016677, -0.016442 and -0.016325 rad/s at 1/120,
+  1/240 and 1/480 s, differences that halve with the step, towards -0.01621. At 1/960 s
+  it is -0.01627, 6e-5 rad/s (0.13 % of the pitch rate's largest value) from that limit.
 
 Regenerate (from the repository's root, with the PyPI package `jsbsim==1.3.3`):
 
@@ -49,6 +54,7 @@ CONDITIONS = {
     "pa28": (3000.0, 150.0),
 }
 DT = 1.0 / 120.0
+DOUBLET_DT = 1.0 / 960.0
 # FGPropagate's eAdamsBashforth4.
 INTEGRATOR = 5
 INTEGRATORS = [
@@ -160,11 +166,13 @@ def record(name, altitude, speed):
     }
     # A fresh trim for the run: the linearization moves JSBSim's state.
     fdm = start(name, altitude, speed)
-    steps = int(round(DURATION / DT))
+    fdm.set_dt(DOUBLET_DT)
+    steps = int(round(DURATION / DOUBLET_DT))
+    every = int(round(EVERY * DT / DOUBLET_DT))
     history = {k: [] for k in ["t"] + FLIGHT}
     for n in range(steps + 1):
-        t = n * DT
-        if n % EVERY == 0:
+        t = n * DOUBLET_DT
+        if n % every == 0:
             history["t"].append(round(t, 6))
             for k in FLIGHT:
                 history[k].append(fdm[k])
@@ -172,7 +180,7 @@ def record(name, altitude, speed):
             break
         # The command for the step from t to t + dt, as sixdof's simulation holds a
         # step input from its time on (switching at the 1 s and 2 s and 3 s marks).
-        mid = t + 0.5 * DT
+        mid = t + 0.5 * DOUBLET_DT
         cmd = DOUBLET if 1.0 <= mid < 2.0 else -DOUBLET if 2.0 <= mid < 3.0 else 0.0
         fdm["fcs/elevator-cmd-norm"] = cmd
         fdm.run()
@@ -188,6 +196,7 @@ def record(name, altitude, speed):
             "longitude_deg": 0.0,
         },
         "dt": DT,
+        "doublet_dt": DOUBLET_DT,
         "integrators": {k.rsplit("/", 2)[-2] + "/" + k.rsplit("/", 1)[-1]: INTEGRATOR
                         for k in INTEGRATORS},
         "doublet": {"property": "fcs/elevator-cmd-norm", "amplitude": DOUBLET,

@@ -21,12 +21,26 @@
 //!   held. JSBSim's derivative is a fourth-order central difference of step 1e-4 in each
 //!   state's unit (ft/s, rad, rad/s), on rates that are themselves one-step differences
 //!   where a component has no analytic rate.
-//! - **Doublet:** from the trim, `elevator` (the pilot's `fcs/elevator-cmd-norm`) +0.1
-//!   from 1 s to 2 s and -0.1 from 2 s to 3 s; sixdof flies RK4 at JSBSim's 1/120 s over
-//!   the same Earth. JSBSim integrates with fourth-order Adams-Bashforth at 1/120 s and
-//!   runs its flight control system's filters in discrete time at that step. Every 0.1 s
-//!   the airspeed, alpha, theta, q and the altitude are within 0.5 % of JSBSim's, each
+//! - **Doublet:** from JSBSim's trimmed state, `elevator` (the pilot's
+//!   `fcs/elevator-cmd-norm`) +0.1 from 1 s to 2 s and -0.1 from 2 s to 3 s; sixdof flies
+//!   RK4 at 1/120 s over the same Earth. JSBSim integrates with fourth-order
+//!   Adams-Bashforth at 1/960 s (`record_flight.py` says why: at 1/120 s its error at the
+//!   doublet's jumps, of first order in the step, is 1 % of the pitch rate) and runs its
+//!   flight control system's filters in discrete time at that step. Every 0.1 s the
+//!   airspeed, alpha, theta, q and the altitude are within 0.5 % of JSBSim's, each
 //!   measured against the size of its own motion (module-level `DOUBLET_TOLERANCE`).
+//!
+//!   The run starts from JSBSim's trimmed state, not sixdof's, because the two trims
+//!   are different steady states over the round Earth. JSBSim's holds the body's rates
+//!   at zero relative to the Earth, and its lift balances the weight along a straight
+//!   path tangent to the Earth: the attitude then rises against the local horizon at
+//!   V/R (0.06 deg in 30 s for the 737). sixdof's trim flies level around the Earth: it
+//!   pitches at -V/R, and its lift falls short of the weight by the centripetal m V^2/R,
+//!   which is its 0.004 deg less alpha. From sixdof's own trim, theta drifts apart by
+//!   that V/R (1.2 % of its size in 30 s) while the rest agrees. JSBSim's state is its
+//!   trim's alpha, theta and airspeed with the rates zero relative to the Earth, and its
+//!   commands (elevator, pitch trim, aileron, rudder, throttle); the internal states are
+//!   sixdof's trim's, which are at rest within the commands' differences.
 
 use std::path::PathBuf;
 
@@ -37,6 +51,7 @@ use sixdof::linearize::{full_model, Axes};
 use sixdof::lti::eigen::eigenvalues;
 use sixdof::simulate::inputs::{Control, Input, Shape};
 use sixdof::simulate::{simulate_in, Method, Options};
+use sixdof::state::{Controls, CONTROLS};
 use sixdof::trim::{trim_over, Condition, EarthFrame, TrimPoint, TrimSpec};
 use sixdof::world::{Planet, RatesRelativeTo, World};
 use sixdof::{Aircraft, State};
@@ -52,16 +67,12 @@ const AIRCRAFT: [&str; 3] = ["737", "B747", "A320"];
 /// magnitude).
 const DOUBLET_TOLERANCE: f64 = 0.005;
 
+/// sixdof's step in the doublet, s (RK4; JSBSim's is the record's `doublet_dt`).
+const SIXDOF_DT: f64 = 1.0 / 120.0;
+
 /// The states that miss the doublet's tolerance, by aircraft: the test fails on a new
 /// miss and on a listed one that stops missing (module docs).
-const KNOWN_MISSES: [(&str, &str); 6] = [
-    ("737", "theta"),
-    ("737", "q"),
-    ("B747", "theta"),
-    ("B747", "q"),
-    ("A320", "theta"),
-    ("A320", "q"),
-];
+const KNOWN_MISSES: [(&str, &str); 0] = [];
 
 fn record(name: &str) -> Value {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -215,6 +226,41 @@ fn the_rigid_body_roots_agree_with_jsbsims_linearization() {
     }
 }
 
+/// JSBSim's trimmed state and commands, on sixdof's trim `point` (module docs): its
+/// alpha, theta and airspeed, wings level, the body's rates zero relative to the
+/// Earth, and its pilot's commands.
+fn jsbsims_trim(
+    aircraft: &Aircraft,
+    world: &World,
+    point: &TrimPoint,
+    trim: &Value,
+) -> (State<f64>, Controls<f64>) {
+    let alpha = num(&trim["aero/alpha-deg"]).to_radians();
+    let speed = num(&trim["velocities/vt-fps"]) * FOOT;
+    let level = State {
+        u: speed * alpha.cos(),
+        v: 0.0,
+        w: speed * alpha.sin(),
+        p: 0.0,
+        q: 0.0,
+        r: 0.0,
+        phi: 0.0,
+        theta: num(&trim["attitude/theta-deg"]).to_radians(),
+        ..point.state
+    };
+    // Rates zero relative to the Earth are the Earth's own rotation relative to space.
+    let [p, q, r] = world.inertial_rates(&level, RatesRelativeTo::Earth);
+    let mut controls = point.controls;
+    controls.elevator = num(&trim["fcs/elevator-cmd-norm"]);
+    controls.aileron = num(&trim["fcs/aileron-cmd-norm"]);
+    controls.rudder = num(&trim["fcs/rudder-cmd-norm"]);
+    controls.throttle = num(&trim["fcs/throttle-cmd-norm"]);
+    if let Ok(def) = aircraft.controls.get("pitch_trim") {
+        controls.other[def.slot() - CONTROLS] = num(&trim["fcs/pitch-trim-cmd-norm"]);
+    }
+    (State { p, q, r, ..level }, controls)
+}
+
 #[test]
 fn an_elevator_doublet_flies_as_in_jsbsim() {
     let Some(root) = root() else { return };
@@ -225,9 +271,10 @@ fn an_elevator_doublet_flies_as_in_jsbsim() {
         let series =
             |key: &str| -> Vec<f64> { h[key].as_array().unwrap().iter().map(num).collect() };
         let aircraft = load(&root, name);
-        let (point, frame) = trimmed(&aircraft, &rec);
+        let (point, _) = trimmed(&aircraft, &rec);
         let world = world(&aircraft);
-        let dt = num(&rec["dt"]);
+        let (start, controls) = jsbsims_trim(&aircraft, &world, &point, &rec["trim"]);
+        let dt = SIXDOF_DT;
         let amplitude = num(&rec["doublet"]["amplitude"]);
         let pulse = |amplitude: f64, start: f64| Input {
             control: Control::Elevator,
@@ -243,17 +290,9 @@ fn an_elevator_doublet_flies_as_in_jsbsim() {
             method: Method::Rk4,
             inputs: vec![pulse(amplitude, 1.0), pulse(-amplitude, 2.0)],
         };
-        let history = simulate_in(
-            &aircraft,
-            &world,
-            &point.state,
-            &point.controls,
-            &options,
-            None,
-        )
-        .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let history = simulate_in(&aircraft, &world, &start, &controls, &options, None)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(history.stop.is_none(), "{name}: {:?}", history.stop);
-        let _ = &frame;
         let times = series("t");
         let earth_q = |x: &State<f64>| {
             let rest = State {
