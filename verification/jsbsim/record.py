@@ -1,5 +1,5 @@
 """Records JSBSim's aerodynamic forces and moments and its mass properties for the
-aircraft that `crates/sixdof/tests/jsbsim.rs` checks the JSBSim reader against.
+aircraft that `crates/sixdof/tests/suite/jsbsim.rs` checks the JSBSim reader against.
 
 For each aircraft, 200 states spread over the data's range (angle of attack, sideslip,
 body rates, airspeed, altitude including heights in ground effect, attitude, and the
@@ -38,6 +38,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 AIRCRAFT = {
     "737": ((200.0, 800.0), 35000.0),
     "B747": ((200.0, 850.0), 35000.0),
+    "A320": ((200.0, 800.0), 35000.0),
     "c172p": ((60.0, 250.0), 12000.0),
     "c310": ((80.0, 350.0), 20000.0),
     "f16": ((250.0, 1600.0), 40000.0),

@@ -239,6 +239,11 @@ fn boeing_747_matches_jsbsim() {
 }
 
 #[test]
+fn airbus_a320_matches_jsbsim() {
+    check("A320");
+}
+
+#[test]
 fn cessna_172p_matches_jsbsim() {
     check("c172p");
 }
