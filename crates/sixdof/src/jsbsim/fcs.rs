@@ -25,8 +25,9 @@
 //!                    domain d -1..1 and range r 0..0 by default (FGGain); a domain
 //!                    end at 0 scales its side by 0
 //! switch             the value of the first <test> that holds, else <default>
-//! fcs_function       y = the function
+//! fcs_function       y = the function (times the input, where there is one)
 //! deadband           y = k (u + w/2 below -w/2, u - w/2 above w/2, else 0)
+//! angle              y = the angle from <source_angle> to <target_angle>, in (-pi, pi]
 //! ```
 //!
 //! Dynamic components are internal states (`x`), JSBSim's discrete laws at its step
@@ -43,6 +44,8 @@
 //!                                   y = (b0 - a0 b2) x1 + (b1 - a1 b2) x2 + b2 u
 //! integrator c1/s                   x' = c1 u (0 while a <trigger> is non-zero);
 //!                                   the clip acts on the output, not on x (FGFilter)
+//!     the lag's, the washout's and the integrator's c1 may be a property (JSBSim
+//!     recomputes its discrete coefficients each step): the same laws with c1 varying
 //! actuator (FGActuator)             lag, then rate limit, deadband, hysteresis, bias, clip:
 //!     with <lag> c:                 x' = clamp(c (u - x), -r_decr, r_incr)
 //!     rate limit only:              x' = clamp((u - x) / dt, -r_decr, r_incr)
@@ -69,14 +72,16 @@
 //! integral has no unique steady state; trim solves it (JSBSim keeps its history).
 //! Refused, with the reason: `<delay>` (a transport delay, no chosen aircraft needs
 //! it), a sensor's `<noise>`, `<drift_rate>` and `<quantization>` (not deterministic,
-//! or a staircase), and the components sixdof has no model of.
+//! or a staircase), a lead-lag's or second-order filter's coefficient given by a
+//! property, `<waypoint_heading>` and `<waypoint_distance>` (JSBSim 1.3.3 solves the
+//! geodesic on the ellipsoid), and the components sixdof has no model of.
 
 use roxmltree::Node;
 
 use super::function::Compiler;
 use super::xml::{child, elements, is_documentation, text, JsbsimError};
 use crate::aircraft::graph::GraphState;
-use crate::graph::{Binary, Expr};
+use crate::graph::{Binary, Expr, Unary};
 
 /// JSBSim's default time step, s: the step its rate limits and backward differences act
 /// over (module docs).
@@ -200,6 +205,16 @@ pub(crate) fn component(
         "deadband" => &["width", "gain"],
         "pid" => &["kp", "ki", "kd", "trigger", "pvdot"],
         "sensor" => &["lag", "bias", "gain"],
+        "angle" => &["source_angle", "target_angle"],
+        "waypoint_heading" | "waypoint_distance" => {
+            return Err(src.error(
+                node,
+                &format!(
+                    "<{kind}> is not read: JSBSim takes the geodesic on the WGS-84 ellipsoid \
+                     (GeographicLib's inverse problem), which no closed form gives"
+                ),
+            ))
+        }
         other => {
             return Err(src.error(
                 node,
@@ -242,10 +257,19 @@ pub(crate) fn component(
         }
     }
     let wanted = match kind {
-        "summer" => None,
-        "switch" | "fcs_function" => Some(0),
+        "summer" | "fcs_function" => None,
+        "switch" | "angle" => Some(0),
         _ => Some(1),
     };
+    if kind == "fcs_function" && inputs.len() > 1 {
+        return Err(src.error(
+            node,
+            &format!(
+                "<fcs_function> takes at most 1 <input>, got {}",
+                inputs.len()
+            ),
+        ));
+    }
     if let Some(n) = wanted {
         if inputs.len() != n {
             return Err(src.error(
@@ -278,7 +302,11 @@ pub(crate) fn component(
         "fcs_function" => {
             let f = child(node, "function")
                 .ok_or_else(|| src.error(node, "an fcs_function has a <function>"))?;
-            compiler.function(f)?
+            // FGFCSFunction: the function's value, times the input where there is one.
+            match inputs.first() {
+                None => compiler.function(f)?,
+                Some(u) => compiler.function(f)? * u.clone(),
+            }
         }
         "deadband" => {
             let w = src_number(compiler, node, "width", 0.0)?;
@@ -321,6 +349,7 @@ pub(crate) fn component(
         | "second_order_filter"
         | "integrator" => filter(compiler, node, kind, &name, u(), out)?,
         "pid" => pid(compiler, node, &name, u(), out)?,
+        "angle" => angle(compiler, node)?,
         _ => unreachable!("refused above"),
     };
     let y = match child(node, "clipto") {
@@ -355,6 +384,41 @@ pub(crate) fn component(
     }
     out.components.push((name, kind.to_string()));
     Ok(())
+}
+
+/// `<angle>` (FGAngles): the angle from `<source_angle>` s to `<target_angle>` t in
+/// (-pi, pi], `acos(cos s cos t + sin s sin t)`, negative where `sin(t - s) < 0`; an
+/// input with `unit="DEG"` is scaled by FGAngles' 0.017453293, the output in the
+/// component's `unit` (RAD, the default, or DEG).
+fn angle(compiler: &mut Compiler, node: Node) -> Result<Expr, JsbsimError> {
+    let src = compiler.src;
+    let mut input = |tag: &str| -> Result<Expr, JsbsimError> {
+        let e =
+            child(node, tag).ok_or_else(|| src.error(node, &format!("<angle> has a <{tag}>")))?;
+        let scale = match e.attribute("unit") {
+            None | Some("RAD") => 1.0,
+            Some("DEG") => 0.017_453_293,
+            Some(u) => return Err(src.error(e, &format!("unit is RAD or DEG, got '{u}'"))),
+        };
+        Ok(value(compiler, e)? * c(scale))
+    };
+    let s = input("source_angle")?;
+    let t = input("target_angle")?;
+    let scale = match node.attribute("unit") {
+        None | Some("RAD") => 1.0,
+        Some("DEG") => 180.0 / std::f64::consts::PI,
+        Some(u) => return Err(src.error(node, &format!("unit is RAD or DEG, got '{u}'"))),
+    };
+    let (x1, y1) = (s.clone().unary(Unary::Cos), s.unary(Unary::Sin));
+    let (x2, y2) = (t.clone().unary(Unary::Cos), t.unary(Unary::Sin));
+    let cosine = (x1.clone() * x2.clone() + y1.clone() * y2.clone())
+        .binary(Binary::Min, c(1.0))
+        .binary(Binary::Max, c(-1.0));
+    let between = cosine.unary(Unary::Acos);
+    Ok(Expr::piecewise(
+        vec![((x1 * y2).binary(Binary::Ge, x2 * y1), between.clone())],
+        -between,
+    ) * c(scale))
 }
 
 /// A number, or a property (a leading `-` negates it).
@@ -713,19 +777,37 @@ fn filter(
     out: &mut Channels,
 ) -> Result<Expr, JsbsimError> {
     let src = compiler.src;
+    // The coefficients: numbers, or (for the lag, the washout and the integrator, whose
+    // c1 only scales the rate) a property, which JSBSim reads each step.
     let mut k = [0.0; 7];
+    let mut c1 = c(0.0);
     for (i, slot) in k.iter_mut().enumerate().skip(1) {
-        if let Some(e) = child(node, &format!("c{i}")) {
-            *slot = src.number(e).map_err(|_| {
-                src.error(e, "a filter coefficient given by a property is not read")
-            })?;
+        let Some(e) = child(node, &format!("c{i}")) else {
+            continue;
+        };
+        match src.number(e) {
+            Ok(x) => {
+                *slot = x;
+                if i == 1 {
+                    c1 = c(x);
+                }
+            }
+            Err(_) if i == 1 && matches!(kind, "lag_filter" | "washout_filter" | "integrator") => {
+                c1 = compiler.read(&text(e), e)?;
+            }
+            Err(_) => {
+                return Err(src.error(
+                    e,
+                    &format!("a {kind}'s coefficient c{i} given by a property is not read"),
+                ))
+            }
         }
     }
     let x = Expr::var(&format!("{name}#state"));
     Ok(match kind {
-        "lag_filter" => out.state(name, "1", c(k[1]) * (u.clone() - x), u),
+        "lag_filter" => out.state(name, "1", c1 * (u.clone() - x), u),
         "washout_filter" => {
-            let x = out.state(name, "1", c(k[1]) * (u.clone() - x), u.clone());
+            let x = out.state(name, "1", c1 * (u.clone() - x), u.clone());
             u - x
         }
         "lead_lag_filter" => {
@@ -761,7 +843,7 @@ fn filter(
                     trig.abs().lt(c(TRIGGER_ZERO))
                 }
             };
-            out.state(name, "1", c(k[1]) * u * gate, c(0.0))
+            out.state(name, "1", c1 * u * gate, c(0.0))
         }
     })
 }

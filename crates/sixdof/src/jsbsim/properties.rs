@@ -19,6 +19,11 @@
 //! atmosphere/density-altitude   the standard altitude of the density, ft ([`density_altitude_ft`])
 //! metrics/Sw-sqft, bw-ft, cbarw-ft, Sh-sqft, lh-ft, Sv-sqft, lv-ft   the geometry
 //! position/h-sl-ft, -meters  altitude                     position/h-agl-ft   h
+//! position/lat-geod-rad, -deg, position/long-gc-rad, -deg   latitude (geodetic), longitude
+//!                            (0 over the flat Earth)
+//! velocities/h-dot-fps       V (cos a cos b sin theta - sin b sin phi cos theta
+//!                            - sin a cos b cos phi cos theta): the climb rate through the air
+//! aero/Re                    V c rho / mu, mu = 2.269690e-8 T^1.5 / (T + 198.72) (Sutherland, R)
 //! attitude/phi-rad, theta-, psi- (roll-, pitch-, heading-true-; -deg)   Euler angles
 //! aero/h_b-cg-ft             h / b, h = altitude - ground_elevation (the CG's height)
 //! aero/h_b-mac-ft            (h - z_rp) / b, z_rp the reference point's depth below
@@ -256,6 +261,10 @@ pub fn standard(name: &str, r: &Reference) -> Option<Property> {
         "position/h-sl-ft" => flight(v("altitude") * c(1.0 / FOOT), &["altitude"]),
         "position/h-sl-meters" => flight(v("altitude"), &["altitude"]),
         "position/h-agl-ft" => flight(h() * c(1.0 / FOOT), &["altitude", GROUND_ELEVATION]),
+        "position/lat-geod-rad" => flight(v("latitude"), &["latitude"]),
+        "position/lat-geod-deg" => flight(v("latitude") * c(1.0 / DEGREE), &["latitude"]),
+        "position/long-gc-rad" => flight(v("longitude"), &["longitude"]),
+        "position/long-gc-deg" => flight(v("longitude") * c(1.0 / DEGREE), &["longitude"]),
         "attitude/phi-rad" | "attitude/roll-rad" => flight(v("phi"), &["phi"]),
         "attitude/theta-rad" | "attitude/pitch-rad" => flight(v("theta"), &["theta"]),
         "attitude/psi-rad" | "attitude/heading-true-rad" => flight(v("psi"), &["psi"]),
@@ -271,6 +280,28 @@ pub fn standard(name: &str, r: &Reference) -> Option<Property> {
             flight(
                 (h() - depth) * c(1.0 / r.span),
                 &["altitude", GROUND_ELEVATION, "phi", "theta"],
+            )
+        }
+        // The climb rate through the air: JSBSim's (the Earth-relative NED velocity's
+        // upward part) wherever the air does not move vertically.
+        "velocities/h-dot-fps" => {
+            let (sp, cp) = (v("phi").unary(Unary::Sin), v("phi").unary(Unary::Cos));
+            let (st, ct) = (v("theta").unary(Unary::Sin), v("theta").unary(Unary::Cos));
+            let up = ca.clone() * cb.clone() * st - sb * sp * ct.clone() - sa * cb * cp * ct;
+            flight(
+                fps(v("airspeed") * up),
+                &["airspeed", "alpha", "beta", "phi", "theta"],
+            )
+        }
+        // The Reynolds number on the chord, V c rho / mu, with Sutherland's viscosity as
+        // JSBSim takes it: mu = 2.269690e-8 T^1.5 / (T + 198.72), slug/(ft s), T in R.
+        "aero/Re" => {
+            let t = v("speed_of_sound") * v("speed_of_sound") * c(1.8 / (1.4 * R_AIR));
+            let mu = c(2.269_690e-8) * t.clone().pow(c(1.5)) / (t + c(198.72));
+            let rho = v("density") * c(FOOT * FOOT * FOOT / SLUG);
+            flight(
+                fps(v("airspeed")) * c(r.chord / FOOT) * rho / mu,
+                &["airspeed", "density", "speed_of_sound"],
             )
         }
         _ => None,

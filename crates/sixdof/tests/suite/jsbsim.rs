@@ -689,20 +689,97 @@ fn glider_with_side_force(side: &str, aero: &str) -> Airframe {
 /// The side force (lbs) of the whole aircraft at alpha (rad), at the flight of
 /// [`flight_at`] with qbar 10 psf.
 fn side_force_lbs(a: &Airframe, alpha: f64) -> f64 {
+    side_force_in(a, &flight_at(alpha, 10.0))
+}
+
+/// The wind axes' side force (lbs) of the whole aircraft in `flight`.
+fn side_force_in(a: &Airframe, flight: &FlightState<f64>) -> f64 {
     use sixdof::aircraft::Aerodynamics;
     let aircraft = a.aircraft().unwrap();
     let Aerodynamics::Graph(model) = &aircraft.aerodynamics else {
         panic!("a JSBSim aircraft is a function graph")
     };
     let internal = vec![0.0; aircraft.internal_count()];
-    let loads = model.loads(
-        &aircraft.geometry,
-        &flight_at(alpha, 10.0),
-        &Controls::zero(),
-        &internal,
+    let loads = model.loads(&aircraft.geometry, flight, &Controls::zero(), &internal);
+    // The wind axes' y axis in body axes is (-cos a sin b, cos b, -sin a sin b).
+    let (a, b) = (flight.alpha, flight.beta);
+    let y = [-a.cos() * b.sin(), b.cos(), -a.sin() * b.sin()];
+    (0..3).map(|k| loads.force[k] * y[k]).sum::<f64>() / POUND_FORCE
+}
+
+#[test]
+fn the_climb_rate_and_the_reynolds_number_are_jsbsims() {
+    // JSBSim 1.3.3's J3Cub (chord 5.25 ft) at three initial conditions in still air:
+    // V ft/s, alpha, beta, theta, phi rad, T R, rho slug/ft^3, and its aero/Re and
+    // velocities/h-dot-fps there.
+    let cases: [[f64; 9]; 3] = [
+        [
+            100.0,
+            0.05,
+            0.03,
+            0.15497716408937334,
+            0.2,
+            518.67,
+            0.0023769117527742576,
+            3339061.6858226424,
+            9.98334166468282,
+        ],
+        [
+            150.0,
+            0.1,
+            0.03,
+            -0.003975485438050495,
+            -0.4,
+            483.02549110883245,
+            0.0017555621898175256,
+            3911717.0694319224,
+            -12.627553900064273,
+        ],
+        [
+            400.0,
+            0.02,
+            0.03,
+            0.12,
+            0.0,
+            411.8388729486413,
+            0.0008906899459851943,
+            6020268.244823047,
+            39.915397991445644,
+        ],
+    ];
+    // Sixdof's air: the gas constant of its US 1976 atmosphere, R* / M0.
+    let r_air = 8_314.32 / 28.9644;
+    // The glider's chord is 4 ft.
+    let a_re = glider_with_side_force(
+        "<product> <value>1e-6</value> <property>aero/Re</property> </product>",
+        "",
     );
-    // At beta 0 the wind axes' side force is the body's y force.
-    loads.force[1] / POUND_FORCE
+    let a_hdot = glider_with_side_force("<property>velocities/h-dot-fps</property>", "");
+    for [v, alpha, beta, theta, phi, t_rankine, rho_slug, re, hdot] in cases {
+        let density = rho_slug * SLUG / (FOOT * FOOT * FOOT);
+        let speed_of_sound = (1.4 * r_air * t_rankine / 1.8).sqrt();
+        let airspeed = v * FOOT;
+        let flight = FlightState {
+            airspeed,
+            alpha,
+            beta,
+            attitude: [phi, theta, 0.0],
+            density,
+            speed_of_sound,
+            dynamic_pressure: 0.5 * density * airspeed * airspeed,
+            ..flight_at(alpha, 10.0)
+        };
+        let ours_re = side_force_in(&a_re, &flight) * 1e6 * 5.25 / 4.0;
+        assert!(
+            (ours_re - re).abs() < 1e-9 * re,
+            "Re {ours_re} against JSBSim's {re}"
+        );
+        let ours_hdot = side_force_in(&a_hdot, &flight);
+        assert!(
+            (ours_hdot - hdot).abs() < 1e-9 * v,
+            "h-dot {ours_hdot} against JSBSim's {hdot}"
+        );
+    }
 }
 
 #[test]

@@ -492,7 +492,11 @@ fn a_refused_component_that_changes_no_force_is_a_note_and_one_that_does_is_refu
     let a = Airframe::parse(&body(fcs, "fcs/unused"), "n.xml").unwrap();
     let shown: Vec<String> = a.refusals.iter().map(|e| e.to_string()).collect();
     assert_eq!(shown.len(), 2, "{shown:?}");
-    assert!(shown[0].contains("<waypoint_heading> is not a flight control component"));
+    assert!(
+        shown[0].contains("<waypoint_heading> is not read"),
+        "{}",
+        shown[0]
+    );
     assert!(shown[1].contains("a property no component defines"));
     assert!(a.aircraft().is_err());
 }
@@ -655,4 +659,90 @@ fn fgfcs_ties_a_surface_s_forms_and_the_throttle_position_to_its_command() {
     let expected = rad + 1000.0 * rad.abs() + 1e6 * 0.25;
     let got = w.value(g.index("fcs/check").unwrap());
     assert!((got - expected).abs() < 1e-9, "{got} vs {expected}");
+}
+
+/// The c172x's `<angle>` to the selected heading (`systems/GNCUtilities.xml`) against
+/// JSBSim's at 40 headings (`verification/jsbsim/record_guidance.py`). The waypoint's
+/// heading, refused, is an input here, at JSBSim's value; the c172x's navigation sensor
+/// reads the heading with a bias of 0.003 rad, so the heading input is the recorded
+/// one less that.
+#[test]
+fn the_angle_component_gives_jsbsims_angle_to_the_selected_heading() {
+    let Some(a) = airframe("c172x") else { return };
+    assert!(a.refusals[0]
+        .to_string()
+        .contains("<waypoint_heading> is not read"));
+    let v = a.vehicle.as_ref().unwrap();
+    let g = &v.graph;
+    let (columns, rows) = read_csv(&verification().join("data/guidance_c172x.csv"));
+    let col = |name: &str| columns.iter().position(|c| c == name).unwrap();
+    let mut w = g.workspace::<f64>();
+    let mut signs = [0, 0];
+    for row in &rows {
+        let mut x = vec![0.0; g.inputs().len()];
+        let mut set = |input: &str, value: f64| x[g.input(input).unwrap()] = value;
+        set("psi", row[col("navigation/actual-heading-rad")] - 0.003);
+        for p in [
+            "guidance/wp-heading-rad",
+            "guidance/specified-heading-rad",
+            "guidance/heading-selector-switch",
+        ] {
+            set(p, row[col(p)]);
+        }
+        g.eval(&x, &mut w);
+        let name = "guidance/angle-to-heading-rad";
+        let ours = w.value(g.index(name).unwrap());
+        let theirs = row[col(name)];
+        assert!(
+            (ours - theirs).abs() < 1e-12,
+            "{ours} against JSBSim's {theirs}"
+        );
+        signs[usize::from(theirs > 0.0)] += 1;
+    }
+    // Both turning directions are among the cases.
+    assert!(signs[0] > 5 && signs[1] > 5, "{signs:?}");
+}
+
+#[test]
+fn a_lag_s_coefficient_may_be_a_property_and_an_fcs_function_scales_its_input() {
+    // c1 = ap/c1, declared 4: the lag's rate is 4 (u - x). The fcs_function's value,
+    // 3, times its input u.
+    let fcs = r#"<system name="s">
+      <property value="4"> ap/c1 </property>
+      <channel name="c">
+      <lag_filter name="fcs/l"> <input>fcs/elevator-cmd-norm</input> <c1> ap/c1 </c1> </lag_filter>
+      <fcs_function name="fcs/f"> <input>fcs/elevator-cmd-norm</input>
+        <function> <value> 3 </value> </function> </fcs_function>
+      <summer name="fcs/lift"> <input>fcs/l</input> <input>fcs/f</input> </summer>
+    </channel> </system>"#;
+    let a = Airframe::parse(&body(fcs, "fcs/lift"), "c1.xml").unwrap();
+    assert!(a.refusals.is_empty(), "{:?}", a.refusals);
+    let g = &a.vehicle.as_ref().unwrap().graph;
+    let mut w = g.workspace::<f64>();
+    let mut x: Vec<f64> = g
+        .inputs()
+        .iter()
+        .map(|n| match n.as_str() {
+            "elevator" => 0.5,
+            "ap/c1" => 4.0,
+            _ => 0.0,
+        })
+        .collect();
+    x[g.input("fcs/l#state").unwrap()] = 0.2;
+    g.eval(&x, &mut w);
+    let rate = w.value(g.index("fcs/l#rate").unwrap());
+    assert!((rate - 4.0 * (0.5 - 0.2)).abs() < 1e-15, "{rate}");
+    assert!((w.value(g.index("fcs/f").unwrap()) - 1.5).abs() < 1e-15);
+    // A lead-lag's coefficient may not be one: refused at its line.
+    let lead = fcs.replace("lag_filter", "lead_lag_filter").replace(
+        "<c1> ap/c1 </c1>",
+        "<c1> ap/c1 </c1> <c2> 1 </c2> <c3> 1 </c3> <c4> 1 </c4>",
+    );
+    let text = body(&lead, "fcs/lift");
+    let e = refusal(&text, "c1.xml");
+    assert!(
+        e.starts_with(&format!("c1.xml:{}:", line_of(&text, "<c1> ap/c1"))),
+        "{e}"
+    );
+    assert!(e.contains("coefficient c1 given by a property"), "{e}");
 }
