@@ -165,6 +165,20 @@ pub fn dynamics<T: Scalar>(
     internal: &[T; MAX_INTERNAL_STATES],
     controls: &Controls<T>,
 ) -> Dynamics<T> {
+    dynamics_with(aircraft, atmosphere, motion, internal, controls, false).0
+}
+
+/// [`dynamics`], and where `residuals`, what trim asks to vanish for each internal state
+/// ([`Aircraft::internal_residuals`]) from the same evaluation of the force models
+/// (else zeros).
+fn dynamics_with<T: Scalar>(
+    aircraft: &Aircraft,
+    atmosphere: &Atmosphere,
+    motion: &Motion<T>,
+    internal: &[T; MAX_INTERNAL_STATES],
+    controls: &Controls<T>,
+    residuals: bool,
+) -> (Dynamics<T>, [T; MAX_INTERNAL_STATES]) {
     let air = &motion.air;
     let flight = FlightState {
         place: motion.place,
@@ -176,8 +190,12 @@ pub fn dynamics<T: Scalar>(
             &motion.attitude,
         )
     };
-    let (loads, internal_dot) =
-        aircraft.loads_and_internal_derivatives(&flight, controls, internal);
+    let (loads, internal_dot, internal_residuals) = if residuals {
+        aircraft.loads_internal_derivatives_and_residuals(&flight, controls, internal)
+    } else {
+        let (loads, rates) = aircraft.loads_and_internal_derivatives(&flight, controls, internal);
+        (loads, rates, [T::zero(); MAX_INTERNAL_STATES])
+    };
     let inv_mass = 1.0 / aircraft.mass.mass;
     let [u, v, w] = motion.velocity;
     let [p, q, r] = motion.omega;
@@ -197,7 +215,7 @@ pub fn dynamics<T: Scalar>(
         a0[1] + loads.force_per_alpha_dot[1] * inv_mass * alpha_dot,
         a0[2] + loads.force_per_alpha_dot[2] * inv_mass * alpha_dot,
     ];
-    Dynamics {
+    let d = Dynamics {
         velocity_dot,
         omega_dot: angular_acceleration(aircraft, &motion.omega, &moment),
         alpha_dot,
@@ -205,7 +223,8 @@ pub fn dynamics<T: Scalar>(
         flight,
         force,
         moment,
-    }
+    };
+    (d, internal_residuals)
 }
 
 /// `alpha'` of the air-relative velocity `[u, v, w]`, `alpha' = (u w' - w u') / (u^2 + w^2)`,
@@ -286,6 +305,16 @@ pub fn state_derivative_and_dynamics<T: Scalar>(
     rhs_and_dynamics(aircraft, &aircraft.world(), 0.0, x, controls)
 }
 
+/// [`state_derivative_and_dynamics`], and what trim asks to vanish for each internal
+/// state ([`Aircraft::internal_residuals`]), all from one evaluation of the force models.
+pub fn state_derivative_dynamics_and_residuals<T: Scalar>(
+    aircraft: &Aircraft,
+    x: &State<T>,
+    controls: &Controls<T>,
+) -> (State<T>, Dynamics<T>, [T; MAX_INTERNAL_STATES]) {
+    rhs_with(aircraft, &aircraft.world(), 0.0, x, controls, true)
+}
+
 /// `x' = f(t, x, u, world)` with Euler-angle kinematics and flat-Earth navigation:
 ///
 /// ```text
@@ -315,6 +344,20 @@ pub fn rhs_and_dynamics<T: Scalar>(
     x: &State<T>,
     controls: &Controls<T>,
 ) -> (State<T>, Dynamics<T>) {
+    let (derivative, d, _) = rhs_with(aircraft, world, t, x, controls, false);
+    (derivative, d)
+}
+
+/// [`rhs_and_dynamics`], and where `residuals`, trim's residuals of the internal states
+/// ([`dynamics_with`]).
+fn rhs_with<T: Scalar>(
+    aircraft: &Aircraft,
+    world: &World,
+    t: f64,
+    x: &State<T>,
+    controls: &Controls<T>,
+    residuals: bool,
+) -> (State<T>, Dynamics<T>, [T; MAX_INTERNAL_STATES]) {
     let dcm = euler_to_dcm(x.phi, x.theta, x.psi);
     let velocity = [x.u, x.v, x.w];
     let omega = [x.p, x.q, x.r];
@@ -334,7 +377,14 @@ pub fn rhs_and_dynamics<T: Scalar>(
             longitude: T::cst(world.longitude),
         },
     };
-    let d = dynamics(aircraft, &world.atmosphere, &motion, &x.internal, controls);
+    let (d, internal_residuals) = dynamics_with(
+        aircraft,
+        &world.atmosphere,
+        &motion,
+        &x.internal,
+        controls,
+        residuals,
+    );
     let [phi_dot, theta_dot, psi_dot] = euler_rates(x.phi, x.theta, &omega);
     let derivative = State {
         u: d.velocity_dot[0],
@@ -351,7 +401,7 @@ pub fn rhs_and_dynamics<T: Scalar>(
         altitude: position_rate[2],
         internal: d.internal_dot,
     };
-    (derivative, d)
+    (derivative, d, internal_residuals)
 }
 
 /// Euler-angle rates `[phi', theta', psi']` of a frame with Euler angles `phi`, `theta`

@@ -24,7 +24,7 @@
 //! of motion solve for `alpha'` exactly.
 
 use super::{ControlSet, DataRange, FlightState, ForceModel, Geometry, InternalState, Loads};
-use crate::graph::{Graph, GraphError};
+use crate::graph::{Cone, Graph, GraphError};
 use crate::scalar::Scalar;
 use crate::state::Controls;
 
@@ -199,8 +199,9 @@ pub struct GraphAerodynamics {
     outputs: GraphOutputs,
     /// Value slots of the six outputs.
     output_slots: [usize; 6],
-    /// Input slot of `alpha_dot`, if the graph has it.
-    alpha_dot: Option<usize>,
+    /// Input slot of `alpha_dot`, if the graph has it, and the operations that depend
+    /// on it (all a second evaluation at `alpha_dot = 1` recomputes).
+    alpha_dot: Option<(usize, Cone)>,
     /// The internal states, and the value slot of each one's derivative.
     states: Vec<InternalState>,
     derivative_slots: Vec<usize>,
@@ -439,6 +440,7 @@ impl GraphAerodynamics {
         let reads_geodetic = sources
             .iter()
             .any(|s| matches!(s, Source::Flight(Flight::Latitude | Flight::Longitude)));
+        let alpha_dot = alpha_dot.map(|input| (input, graph.cone(input)));
         Ok(Self {
             graph,
             sources,
@@ -653,17 +655,24 @@ impl GraphAerodynamics {
         with_workspace(g.value_count(), g.cell_count(), |values, cells| {
             self.fill(values, geometry, flight, controls, internal);
             g.eval_in(values, cells);
-            for (k, o) in out.iter_mut().enumerate().take(self.states.len()) {
-                *o = match self.steady_slots[k].filter(|_| residuals) {
-                    Some(slot) => values[slot] - internal[k],
-                    None => values[self.derivative_slots[k]],
-                };
-            }
+            self.read_states(values, internal, out, residuals)
         })
     }
 
+    /// Each state's rate from a graph just evaluated at `values`, or where `residuals`
+    /// and its steady value is known, that value less the state.
+    fn read_states<T: Scalar>(&self, values: &[T], internal: &[T], out: &mut [T], residuals: bool) {
+        for (k, o) in out.iter_mut().enumerate().take(self.states.len()) {
+            *o = match self.steady_slots[k].filter(|_| residuals) {
+                Some(slot) => values[slot] - internal[k],
+                None => values[self.derivative_slots[k]],
+            };
+        }
+    }
+
     /// The loads of a graph just evaluated at `values` (with `alpha_dot` 0): its outputs,
-    /// and, where it reads `alpha_dot`, their change per unit of it (a second evaluation).
+    /// and, where it reads `alpha_dot`, their change per unit of it (a second evaluation of
+    /// the operations that depend on it).
     fn loads_in<T: Scalar>(
         &self,
         geometry: &Geometry,
@@ -678,9 +687,9 @@ impl GraphAerodynamics {
             moment,
             ..Loads::zero()
         };
-        if let Some(input) = self.alpha_dot {
-            values[input] = T::one();
-            self.graph.eval_in(values, cells);
+        if let Some((input, cone)) = &self.alpha_dot {
+            values[*input] = T::one();
+            self.graph.reeval_in(cone, values, cells);
             let per = std::array::from_fn(|k| values[self.output_slots[k]] - out[k]);
             let (force, moment) = self.loads_of(geometry, flight.dynamic_pressure, per);
             loads.force_per_alpha_dot = force;
@@ -710,18 +719,24 @@ impl GraphAerodynamics {
 }
 
 /// Runs `f` on zeroed value and cell slices of these lengths: on the stack for graphs
-/// of up to 256 values and cells, on the heap (one allocation per call) beyond.
+/// of up to 512 values and cells (a JSBSim airliner's is about 400), on the heap (one
+/// allocation per call) beyond.
 fn with_workspace<T: Scalar, R>(
     values: usize,
     cells: usize,
     f: impl FnOnce(&mut [T], &mut [usize]) -> R,
 ) -> R {
     const SMALL: usize = 128;
-    const LARGE: usize = 256;
-    if values <= SMALL && cells <= SMALL {
+    const MEDIUM: usize = 256;
+    const LARGE: usize = 512;
+    let size = values.max(cells);
+    if size <= SMALL {
         let (mut v, mut c) = ([T::zero(); SMALL], [0; SMALL]);
         f(&mut v[..values], &mut c[..cells])
-    } else if values <= LARGE && cells <= LARGE {
+    } else if size <= MEDIUM {
+        let (mut v, mut c) = ([T::zero(); MEDIUM], [0; MEDIUM]);
+        f(&mut v[..values], &mut c[..cells])
+    } else if size <= LARGE {
         let (mut v, mut c) = ([T::zero(); LARGE], [0; LARGE]);
         f(&mut v[..values], &mut c[..cells])
     } else {
@@ -765,6 +780,26 @@ impl ForceModel for GraphAerodynamics {
             for (o, &slot) in out.iter_mut().zip(&self.derivative_slots) {
                 *o = values[slot];
             }
+            self.loads_in(geometry, flight, values, cells)
+        })
+    }
+
+    fn loads_rates_and_residuals<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T],
+        rates: &mut [T],
+        residuals: &mut [T],
+    ) -> Loads<T> {
+        let g = &self.graph;
+        with_workspace(g.value_count(), g.cell_count(), |values, cells| {
+            self.fill(values, geometry, flight, controls, internal);
+            g.eval_in(values, cells);
+            // Both with alpha_dot at 0 (neither reads it, checked).
+            self.read_states(values, internal, rates, false);
+            self.read_states(values, internal, residuals, true);
             self.loads_in(geometry, flight, values, cells)
         })
     }

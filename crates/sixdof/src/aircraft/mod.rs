@@ -399,6 +399,21 @@ pub trait ForceModel {
         self.loads(geometry, flight, controls, internal)
     }
 
+    /// [`ForceModel::loads_and_derivatives`] and [`ForceModel::internal_residuals`] (into
+    /// `residuals`) at once, for a model that computes them from one evaluation.
+    fn loads_rates_and_residuals<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T],
+        rates: &mut [T],
+        residuals: &mut [T],
+    ) -> Loads<T> {
+        self.internal_residuals(geometry, flight, controls, internal, residuals);
+        self.loads_and_derivatives(geometry, flight, controls, internal, rates)
+    }
+
     /// Where the model determines its internal states' steady values from the flight
     /// state and the controls (an engine's power settles at the commanded power), writes
     /// them to `out` and returns `true`: trim then uses them, and the small-disturbance
@@ -610,6 +625,26 @@ impl ForceModel for Aerodynamics {
                 a.loads_and_derivatives(geometry, flight, controls, internal, out)
             }
             _ => self.loads(geometry, flight, controls, internal),
+        }
+    }
+
+    fn loads_rates_and_residuals<T: Scalar>(
+        &self,
+        geometry: &Geometry,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T],
+        rates: &mut [T],
+        residuals: &mut [T],
+    ) -> Loads<T> {
+        match self {
+            Aerodynamics::Graph(a) => {
+                a.loads_rates_and_residuals(geometry, flight, controls, internal, rates, residuals)
+            }
+            _ => {
+                self.internal_residuals(geometry, flight, controls, internal, residuals);
+                self.loads_and_derivatives(geometry, flight, controls, internal, rates)
+            }
         }
     }
 
@@ -900,32 +935,79 @@ impl Aircraft {
         controls: &Controls<T>,
         internal: &[T; MAX_INTERNAL_STATES],
     ) -> (Loads<T>, [T; MAX_INTERNAL_STATES]) {
+        let (loads, rates, _) = self.loads_and_internal(flight, controls, internal, false);
+        (loads, rates)
+    }
+
+    /// [`Aircraft::loads_and_internal_derivatives`] and [`Aircraft::internal_residuals`]
+    /// together, each model evaluated once where it can.
+    pub fn loads_internal_derivatives_and_residuals<T: Scalar>(
+        &self,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T; MAX_INTERNAL_STATES],
+    ) -> (Loads<T>, [T; MAX_INTERNAL_STATES], [T; MAX_INTERNAL_STATES]) {
+        self.loads_and_internal(flight, controls, internal, true)
+    }
+
+    /// The loads, the internal states' rates and, where `residuals`, trim's residuals of
+    /// them (else zeros).
+    fn loads_and_internal<T: Scalar>(
+        &self,
+        flight: &FlightState<T>,
+        controls: &Controls<T>,
+        internal: &[T; MAX_INTERNAL_STATES],
+        residuals: bool,
+    ) -> (Loads<T>, [T; MAX_INTERNAL_STATES], [T; MAX_INTERNAL_STATES]) {
         let mut out = [T::zero(); MAX_INTERNAL_STATES];
+        let mut res = [T::zero(); MAX_INTERNAL_STATES];
         let (n_aero, n_prop) = self.internal_split();
         let (aero_internal, prop_internal) = internal.split_at(n_aero);
         let prop_internal = &prop_internal[..n_prop];
         let (aero_out, prop_out) = out.split_at_mut(n_aero);
-        let aero = self.aerodynamics.loads_and_derivatives(
-            &self.geometry,
-            flight,
-            controls,
-            aero_internal,
-            aero_out,
-        );
-        let prop = self.propulsion.loads_and_derivatives(
-            &self.geometry,
-            flight,
-            controls,
-            prop_internal,
-            &mut prop_out[..n_prop],
-        );
+        let prop_out = &mut prop_out[..n_prop];
+        let (aero_res, prop_res) = res.split_at_mut(n_aero);
+        let prop_res = &mut prop_res[..n_prop];
+        let g = &self.geometry;
+        let (aero, prop) = if residuals {
+            (
+                self.aerodynamics.loads_rates_and_residuals(
+                    g,
+                    flight,
+                    controls,
+                    aero_internal,
+                    aero_out,
+                    aero_res,
+                ),
+                self.propulsion.loads_rates_and_residuals(
+                    g,
+                    flight,
+                    controls,
+                    prop_internal,
+                    prop_out,
+                    prop_res,
+                ),
+            )
+        } else {
+            (
+                self.aerodynamics.loads_and_derivatives(
+                    g,
+                    flight,
+                    controls,
+                    aero_internal,
+                    aero_out,
+                ),
+                self.propulsion
+                    .loads_and_derivatives(g, flight, controls, prop_internal, prop_out),
+            )
+        };
         let loads = if self.adjustment.is_identity() {
             aero.add(&prop)
         } else {
             let adjustment = &self.adjustment;
             adjustment.about_cg(adjustment.aerodynamic(aero).add(&prop))
         };
-        (loads, out)
+        (loads, out, res)
     }
 
     /// What trim asks to vanish for each internal state ([`ForceModel::internal_residuals`]).

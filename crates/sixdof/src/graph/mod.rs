@@ -185,6 +185,22 @@ impl<T: Scalar> Workspace<T> {
     }
 }
 
+/// The operations of a graph that depend on one input ([`Graph::cone`]).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Cone(Vec<usize>);
+
+impl Cone {
+    /// Number of operations in it.
+    pub fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// Whether it holds no operation (the input reaches no value).
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+}
+
 impl Graph {
     /// The input names, in slot order.
     pub fn inputs(&self) -> &[String] {
@@ -377,58 +393,93 @@ impl Graph {
         assert_eq!(cells.len(), self.cells, "graph cells");
         let first = self.inputs.len();
         for (i, op) in self.ops.iter().enumerate() {
-            let v = match op {
-                Op::Const(c) => T::cst(*c),
-                &Op::Unary(op, a) => unary(op, values[a]),
-                &Op::Binary(op, a, b) => binary(op, values[a], values[b]),
-                // The common square exactly and without a call to pow.
-                &Op::PowConst(a, 2.0) => values[a] * values[a],
-                &Op::PowConst(a, c) => values[a].powf(c),
-                &Op::Scale(a, c) => values[a] * c,
-                Op::Sum(r) => match self.operands[r.clone()].split_first() {
-                    Some((&a, rest)) => rest.iter().fold(values[a], |s, &b| s + values[b]),
-                    None => T::zero(),
-                },
-                Op::Product(r) => match self.operands[r.clone()].split_first() {
-                    Some((&a, rest)) => rest.iter().fold(values[a], |s, &b| s * values[b]),
-                    None => T::one(),
-                },
-                &Op::Choose {
-                    condition,
-                    then,
-                    otherwise,
-                } => {
-                    if values[condition].value() != 0.0 {
-                        values[then]
-                    } else {
-                        values[otherwise]
-                    }
-                }
-                &Op::Locate {
-                    dimension,
-                    argument,
-                    cell,
-                } => {
-                    let d = &self.dimensions[dimension];
-                    let (c, t) = d.breakpoints.locate(d.extrapolation, values[argument]);
-                    cells[cell] = c;
-                    t
-                }
-                Op::Table { table, located } => {
-                    let at = &self.located[located.clone()];
-                    self.tables[*table].interpolate(|k| {
-                        let (cell, fraction) = at[k];
-                        (cells[cell], values[fraction])
-                    })
-                }
-            };
-            values[first + i] = v;
+            values[first + i] = self.op(op, values, cells);
         }
     }
 
-    /// Whether value slot `output` depends on input slot `input` at all (symbolically:
-    /// through any operation, a comparison or a choice's condition included).
-    pub fn depends_on(&self, input: usize, output: usize) -> bool {
+    /// The operations that depend on input slot `input` ([`Graph::depends_on`]), in
+    /// evaluation order: what [`Graph::reeval_in`] must recompute after that input
+    /// changes.
+    pub fn cone(&self, input: usize) -> Cone {
+        let first = self.inputs.len();
+        let depends = self.dependence(input);
+        Cone(
+            (0..self.ops.len())
+                .filter(|&i| depends[first + i])
+                .collect(),
+        )
+    }
+
+    /// Re-evaluates, in `values` and `cells` of a graph already evaluated
+    /// ([`Graph::eval_in`]), only the operations of `cone` (of the one input changed
+    /// since): every other value stays as it is, which is what a full evaluation gives,
+    /// since none of them depends on that input.
+    ///
+    /// # Panics
+    /// If the slices are not this graph's sizes, or `cone` is not this graph's.
+    pub fn reeval_in<T: Scalar>(&self, cone: &Cone, values: &mut [T], cells: &mut [usize]) {
+        assert_eq!(values.len(), self.value_count(), "graph values");
+        assert_eq!(cells.len(), self.cells, "graph cells");
+        let first = self.inputs.len();
+        for &i in &cone.0 {
+            values[first + i] = self.op(&self.ops[i], values, cells);
+        }
+    }
+
+    /// The value of one operation, its arguments in `values` (a table placement also
+    /// writes its cell).
+    #[inline(always)]
+    fn op<T: Scalar>(&self, op: &Op, values: &[T], cells: &mut [usize]) -> T {
+        match op {
+            Op::Const(c) => T::cst(*c),
+            &Op::Unary(op, a) => unary(op, values[a]),
+            &Op::Binary(op, a, b) => binary(op, values[a], values[b]),
+            // The common square exactly and without a call to pow.
+            &Op::PowConst(a, 2.0) => values[a] * values[a],
+            &Op::PowConst(a, c) => values[a].powf(c),
+            &Op::Scale(a, c) => values[a] * c,
+            Op::Sum(r) => match self.operands[r.clone()].split_first() {
+                Some((&a, rest)) => rest.iter().fold(values[a], |s, &b| s + values[b]),
+                None => T::zero(),
+            },
+            Op::Product(r) => match self.operands[r.clone()].split_first() {
+                Some((&a, rest)) => rest.iter().fold(values[a], |s, &b| s * values[b]),
+                None => T::one(),
+            },
+            &Op::Choose {
+                condition,
+                then,
+                otherwise,
+            } => {
+                if values[condition].value() != 0.0 {
+                    values[then]
+                } else {
+                    values[otherwise]
+                }
+            }
+            &Op::Locate {
+                dimension,
+                argument,
+                cell,
+            } => {
+                let d = &self.dimensions[dimension];
+                let (c, t) = d.breakpoints.locate(d.extrapolation, values[argument]);
+                cells[cell] = c;
+                t
+            }
+            Op::Table { table, located } => {
+                let at = &self.located[located.clone()];
+                self.tables[*table].interpolate(|k| {
+                    let (cell, fraction) = at[k];
+                    (cells[cell], values[fraction])
+                })
+            }
+        }
+    }
+
+    /// Whether each value slot depends on input slot `input` (symbolically: through any
+    /// operation, a comparison or a choice's condition included).
+    fn dependence(&self, input: usize) -> Vec<bool> {
         let first = self.inputs.len();
         let mut depends = vec![false; self.value_count()];
         depends[input] = true;
@@ -449,7 +500,13 @@ impl Graph {
                     .any(|&(_, f)| depends[f]),
             };
         }
-        depends[output]
+        depends
+    }
+
+    /// Whether value slot `output` depends on input slot `input` at all (symbolically:
+    /// through any operation, a comparison or a choice's condition included).
+    pub fn depends_on(&self, input: usize, output: usize) -> bool {
+        self.dependence(input)[output]
     }
 
     /// Whether variable slot `output` is affine in input slot `input` (symbolically:
@@ -1263,6 +1320,43 @@ mod tests {
             g.eval(&[x0, y0], &mut wg);
             p.eval(&[x0, y0], &mut wp);
             assert_eq!(wp.value(kept[0]), wg.value(g.index("out").unwrap()));
+        }
+    }
+
+    #[test]
+    fn re_evaluating_the_cone_of_a_changed_input_equals_a_full_evaluation() {
+        let mut b = GraphBuilder::new();
+        b.input("x")
+            .input("y")
+            .define(
+                "free",
+                Expr::table(&ramp(), vec![x()]) * x().unary(Unary::Sin),
+            )
+            .define("t", Expr::table(&ramp(), vec![y() + x()]))
+            .define(
+                "out",
+                Expr::var("free")
+                    + Expr::var("t") * y()
+                    + Expr::piecewise(vec![(y().lt(1.0.into()), x())], Expr::var("free")),
+            );
+        let g = b.compile().unwrap();
+        let cone = g.cone(g.input("y").unwrap());
+        // Neither the table of x nor its sine nor their product depends on y.
+        let computed = g
+            .ops
+            .iter()
+            .filter(|op| !matches!(op, Op::Const(_)))
+            .count();
+        assert!(!cone.is_empty() && cone.len() + 3 <= computed, "{cone:?}");
+        assert!(g.cone(g.input("x").unwrap()).len() > cone.len());
+        for (x0, y0, y1) in [(0.3, 2.0, 0.5), (-1.0, 0.5, 2.5), (2.5, -3.0, 1.0)] {
+            let (mut full, mut part) = (g.workspace::<f64>(), g.workspace::<f64>());
+            g.eval(&[x0, y1], &mut full);
+            g.eval(&[x0, y0], &mut part);
+            part.values[1] = y1;
+            g.reeval_in(&cone, &mut part.values, &mut part.cells);
+            assert_eq!(part.values, full.values, "x {x0}, y {y0} -> {y1}");
+            assert_eq!(part.cells, full.cells);
         }
     }
 

@@ -18,7 +18,10 @@ use num_dual::DualSVec64;
 use super::earth::EarthFrame;
 use super::{Condition, PullUpBy, Sideslip, TrimSpec, TurnBy};
 use crate::aircraft::Aircraft;
-use crate::eom::{flight_state, load_factor, state_derivative_and_dynamics};
+use crate::eom::{
+    flight_state, load_factor, state_derivative_and_dynamics,
+    state_derivative_dynamics_and_residuals,
+};
 use crate::frames::{euler_to_dcm, mul_transpose};
 use crate::scalar::Scalar;
 use crate::state::{Controls, State, MAX_INTERNAL_STATES};
@@ -172,7 +175,7 @@ impl<'a> Problem<'a> {
             return self.residuals_over(earth, z, out);
         }
         let (x, c) = self.state(z);
-        let (xdot, d) = state_derivative_and_dynamics(self.aircraft, &x, &c);
+        let (xdot, d, internal) = state_derivative_dynamics_and_residuals(self.aircraft, &x, &c);
         let v = self.spec.airspeed;
         let gamma = match self.fixed_throttle {
             Some(_) => z[THROTTLE],
@@ -217,7 +220,6 @@ impl<'a> Problem<'a> {
         };
         out[..6].copy_from_slice(&[xdot.u, xdot.v, xdot.w, xdot.p, xdot.q, xdot.r]);
         out[6..BASE].copy_from_slice(&constraints);
-        let internal = self.aircraft.internal_residuals(&d.flight, &c, &x.internal);
         out[BASE..self.unknowns()].copy_from_slice(&internal[..self.internal_count]);
         let n = self.unknowns();
         let end = out.len();

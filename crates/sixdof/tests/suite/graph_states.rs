@@ -253,3 +253,64 @@ fn one_evaluation_gives_the_loads_and_the_rates_of_two() {
     );
     assert!((rates[0] - (0.1 - 0.3) / 0.5).abs() < 1e-15);
 }
+
+#[test]
+fn one_evaluation_gives_the_loads_rates_and_trim_residuals() {
+    // Trim's combined evaluation equals the three asked for apart, for a lag that names
+    // its rest: X = 100 x, x' = (elevator - x) / tau, residual elevator - x.
+    let lag = sphere_with_a_lag(0.5).unwrap();
+    let Aerodynamics::Graph(model) = &lag.aerodynamics else {
+        unreachable!("a graph model")
+    };
+    let state = GraphState {
+        name: "x".into(),
+        input: "x".into(),
+        unit: "rad".into(),
+        initial: 0.0,
+        derivative: "x_rate".into(),
+        steady: Some("elevator".into()),
+    };
+    let model = GraphAerodynamics::with_states(
+        model.graph().clone(),
+        GraphOutputs::BodyLoads,
+        &[],
+        model.data_range(),
+        None,
+        &[state],
+    )
+    .unwrap();
+    let aircraft = Aircraft {
+        aerodynamics: Aerodynamics::Graph(model),
+        ..lag
+    };
+    let flight = sixdof::eom::flight_state(
+        &aircraft,
+        &[50.0, 1.0, 2.0],
+        &[0.1, 0.0, 0.0],
+        1000.0,
+        &[0.0; 3],
+    );
+    let controls = Controls {
+        elevator: 0.1,
+        ..Controls::zero()
+    };
+    let mut internal = [0.0f64; sixdof::state::MAX_INTERNAL_STATES];
+    internal[0] = 0.3;
+    let (loads, rates, residuals) =
+        aircraft.loads_internal_derivatives_and_residuals(&flight, &controls, &internal);
+    assert_eq!(loads.force[0], 30.0);
+    assert_eq!(
+        loads.force,
+        aircraft.loads(&flight, &controls, &internal).force
+    );
+    assert_eq!(
+        rates,
+        aircraft.internal_derivatives(&flight, &controls, &internal)
+    );
+    assert_eq!(
+        residuals,
+        aircraft.internal_residuals(&flight, &controls, &internal)
+    );
+    assert!((rates[0] - (0.1 - 0.3) / 0.5).abs() < 1e-15);
+    assert!((residuals[0] - (0.1 - 0.3)).abs() < 1e-15);
+}
