@@ -718,9 +718,11 @@ impl GraphAerodynamics {
     }
 }
 
-/// Runs `f` on zeroed value and cell slices of these lengths: on the stack for graphs
-/// of up to 512 values and cells (a JSBSim airliner's is about 400), on the heap (one
-/// allocation per call) beyond.
+/// Runs `f` on zeroed value and cell slices of these lengths: for scalars of up to 64
+/// bytes (`f64`, narrow dual numbers) on the stack for graphs of up to 512 values and
+/// cells (a JSBSim airliner's is about 400), else on the heap (one allocation per call;
+/// a wide dual number's arithmetic costs more than its allocation, and zeroing a stack
+/// array larger than the graph would cost more than both).
 fn with_workspace<T: Scalar, R>(
     values: usize,
     cells: usize,
@@ -730,17 +732,17 @@ fn with_workspace<T: Scalar, R>(
     const MEDIUM: usize = 256;
     const LARGE: usize = 512;
     let size = values.max(cells);
-    if size <= SMALL {
+    if std::mem::size_of::<T>() > 64 || size > LARGE {
+        f(&mut vec![T::zero(); values], &mut vec![0; cells])
+    } else if size <= SMALL {
         let (mut v, mut c) = ([T::zero(); SMALL], [0; SMALL]);
         f(&mut v[..values], &mut c[..cells])
     } else if size <= MEDIUM {
         let (mut v, mut c) = ([T::zero(); MEDIUM], [0; MEDIUM]);
         f(&mut v[..values], &mut c[..cells])
-    } else if size <= LARGE {
+    } else {
         let (mut v, mut c) = ([T::zero(); LARGE], [0; LARGE]);
         f(&mut v[..values], &mut c[..cells])
-    } else {
-        f(&mut vec![T::zero(); values], &mut vec![0; cells])
     }
 }
 

@@ -169,6 +169,9 @@ pub struct Graph {
     /// `(cell, fraction slot)` of each located table argument.
     located: Vec<(usize, usize)>,
     cells: usize,
+    /// The values of the constant operations that lead `ops` (a pruned graph places its
+    /// constants first): written in one pass, without dispatching on each.
+    constants: Vec<f64>,
 }
 
 /// Values and table cells of one evaluation, owned by the caller and reused.
@@ -292,11 +295,18 @@ impl Graph {
             dimensions: self.dimensions.clone(),
             located: Vec::new(),
             cells: 0,
+            constants: Vec::new(),
         };
-        for (i, op) in self.ops.iter().enumerate() {
-            if !needed[first + i] {
-                continue;
-            }
+        // The constants first (they use nothing), then the rest in their order.
+        let is_constant = |i: &usize| matches!(self.ops[*i], Op::Const(_));
+        let kept: Vec<usize> = (0..self.ops.len()).filter(|&i| needed[first + i]).collect();
+        let order = kept
+            .iter()
+            .copied()
+            .filter(is_constant)
+            .chain(kept.iter().copied().filter(|i| !is_constant(i)));
+        for i in order {
+            let op = &self.ops[i];
             let s = |a: usize| slot[a].expect("an argument comes before its use");
             let op = match op {
                 Op::Const(c) => Op::Const(*c),
@@ -360,6 +370,14 @@ impl Graph {
             .iter()
             .filter_map(|(n, &v)| slot[v].map(|v| (n.clone(), v)))
             .collect();
+        out.constants = out
+            .ops
+            .iter()
+            .map_while(|op| match op {
+                Op::Const(c) => Some(*c),
+                _ => None,
+            })
+            .collect();
         let kept = keep.iter().map(|&k| slot[k].expect("kept")).collect();
         (out, kept)
     }
@@ -392,7 +410,14 @@ impl Graph {
         assert_eq!(values.len(), self.value_count(), "graph values");
         assert_eq!(cells.len(), self.cells, "graph cells");
         let first = self.inputs.len();
-        for (i, op) in self.ops.iter().enumerate() {
+        let leading = self.constants.len();
+        for (v, &c) in values[first..first + leading]
+            .iter_mut()
+            .zip(&self.constants)
+        {
+            *v = T::cst(c);
+        }
+        for (i, op) in self.ops.iter().enumerate().skip(leading) {
             values[first + i] = self.op(op, values, cells);
         }
     }
@@ -719,6 +744,7 @@ impl<'a> Compiler<'a> {
             dimensions: Vec::new(),
             located: Vec::new(),
             cells: 0,
+            constants: Vec::new(),
         };
         Ok(Self {
             builder,
@@ -1309,10 +1335,18 @@ mod tests {
             .input("y")
             .define("unused", x().unary(Unary::Sin) + y())
             .define("t", Expr::table(&ramp(), vec![x() * Expr::cst(2.0)]))
-            .define("out", Expr::var("t") * y() + x().unary(Unary::Exp));
+            .define(
+                "out",
+                Expr::var("t") * y() + x().unary(Unary::Exp) + Expr::cst(0.5).max(y()),
+            );
         let g = b.compile().unwrap();
         let (p, kept) = g.pruned(&[g.index("out").unwrap()]);
         assert!(p.ops.len() < g.ops.len(), "{:?}", p.ops);
+        // Its constant (the 0.5) leads, and is written without dispatch.
+        assert!(!p.constants.is_empty());
+        assert!(p.ops[p.constants.len()..]
+            .iter()
+            .all(|op| !matches!(op, Op::Const(_))));
         assert!(p.index("unused").is_err() && p.index("t").is_ok());
         assert_eq!(p.input("y").unwrap(), 1);
         for (x0, y0) in [(0.3, 2.0), (-1.0, 0.5), (7.0, -3.0)] {
