@@ -169,6 +169,9 @@ pub struct Graph {
     /// `(cell, fraction slot)` of each located table argument.
     located: Vec<(usize, usize)>,
     cells: usize,
+    /// The values of the constant operations that lead `ops` (a pruned graph places its
+    /// constants first): written in one pass, without dispatching on each.
+    constants: Vec<f64>,
 }
 
 /// Values and table cells of one evaluation, owned by the caller and reused.
@@ -182,6 +185,22 @@ impl<T: Scalar> Workspace<T> {
     /// The value in slot `index` ([`Graph::index`]) after [`Graph::eval`].
     pub fn value(&self, index: usize) -> T {
         self.values[index]
+    }
+}
+
+/// The operations of a graph that depend on one input ([`Graph::cone`]).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Cone(Vec<usize>);
+
+impl Cone {
+    /// Number of operations in it.
+    pub fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// Whether it holds no operation (the input reaches no value).
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
     }
 }
 
@@ -276,11 +295,18 @@ impl Graph {
             dimensions: self.dimensions.clone(),
             located: Vec::new(),
             cells: 0,
+            constants: Vec::new(),
         };
-        for (i, op) in self.ops.iter().enumerate() {
-            if !needed[first + i] {
-                continue;
-            }
+        // The constants first (they use nothing), then the rest in their order.
+        let is_constant = |i: &usize| matches!(self.ops[*i], Op::Const(_));
+        let kept: Vec<usize> = (0..self.ops.len()).filter(|&i| needed[first + i]).collect();
+        let order = kept
+            .iter()
+            .copied()
+            .filter(is_constant)
+            .chain(kept.iter().copied().filter(|i| !is_constant(i)));
+        for i in order {
+            let op = &self.ops[i];
             let s = |a: usize| slot[a].expect("an argument comes before its use");
             let op = match op {
                 Op::Const(c) => Op::Const(*c),
@@ -344,6 +370,14 @@ impl Graph {
             .iter()
             .filter_map(|(n, &v)| slot[v].map(|v| (n.clone(), v)))
             .collect();
+        out.constants = out
+            .ops
+            .iter()
+            .map_while(|op| match op {
+                Op::Const(c) => Some(*c),
+                _ => None,
+            })
+            .collect();
         let kept = keep.iter().map(|&k| slot[k].expect("kept")).collect();
         (out, kept)
     }
@@ -376,59 +410,101 @@ impl Graph {
         assert_eq!(values.len(), self.value_count(), "graph values");
         assert_eq!(cells.len(), self.cells, "graph cells");
         let first = self.inputs.len();
-        for (i, op) in self.ops.iter().enumerate() {
-            let v = match op {
-                Op::Const(c) => T::cst(*c),
-                &Op::Unary(op, a) => unary(op, values[a]),
-                &Op::Binary(op, a, b) => binary(op, values[a], values[b]),
-                // The common square exactly and without a call to pow.
-                &Op::PowConst(a, 2.0) => values[a] * values[a],
-                &Op::PowConst(a, c) => values[a].powf(c),
-                &Op::Scale(a, c) => values[a] * c,
-                Op::Sum(r) => match self.operands[r.clone()].split_first() {
-                    Some((&a, rest)) => rest.iter().fold(values[a], |s, &b| s + values[b]),
-                    None => T::zero(),
-                },
-                Op::Product(r) => match self.operands[r.clone()].split_first() {
-                    Some((&a, rest)) => rest.iter().fold(values[a], |s, &b| s * values[b]),
-                    None => T::one(),
-                },
-                &Op::Choose {
-                    condition,
-                    then,
-                    otherwise,
-                } => {
-                    if values[condition].value() != 0.0 {
-                        values[then]
-                    } else {
-                        values[otherwise]
-                    }
-                }
-                &Op::Locate {
-                    dimension,
-                    argument,
-                    cell,
-                } => {
-                    let d = &self.dimensions[dimension];
-                    let (c, t) = d.breakpoints.locate(d.extrapolation, values[argument]);
-                    cells[cell] = c;
-                    t
-                }
-                Op::Table { table, located } => {
-                    let at = &self.located[located.clone()];
-                    self.tables[*table].interpolate(|k| {
-                        let (cell, fraction) = at[k];
-                        (cells[cell], values[fraction])
-                    })
-                }
-            };
-            values[first + i] = v;
+        let leading = self.constants.len();
+        for (v, &c) in values[first..first + leading]
+            .iter_mut()
+            .zip(&self.constants)
+        {
+            *v = T::cst(c);
+        }
+        for (i, op) in self.ops.iter().enumerate().skip(leading) {
+            values[first + i] = self.op(op, values, cells);
         }
     }
 
-    /// Whether value slot `output` depends on input slot `input` at all (symbolically:
-    /// through any operation, a comparison or a choice's condition included).
-    pub fn depends_on(&self, input: usize, output: usize) -> bool {
+    /// The operations that depend on input slot `input` ([`Graph::depends_on`]), in
+    /// evaluation order: what [`Graph::reeval_in`] must recompute after that input
+    /// changes.
+    pub fn cone(&self, input: usize) -> Cone {
+        let first = self.inputs.len();
+        let depends = self.dependence(input);
+        Cone(
+            (0..self.ops.len())
+                .filter(|&i| depends[first + i])
+                .collect(),
+        )
+    }
+
+    /// Re-evaluates, in `values` and `cells` of a graph already evaluated
+    /// ([`Graph::eval_in`]), only the operations of `cone` (of the one input changed
+    /// since): every other value stays as it is, which is what a full evaluation gives,
+    /// since none of them depends on that input.
+    ///
+    /// # Panics
+    /// If the slices are not this graph's sizes, or `cone` is not this graph's.
+    pub fn reeval_in<T: Scalar>(&self, cone: &Cone, values: &mut [T], cells: &mut [usize]) {
+        assert_eq!(values.len(), self.value_count(), "graph values");
+        assert_eq!(cells.len(), self.cells, "graph cells");
+        let first = self.inputs.len();
+        for &i in &cone.0 {
+            values[first + i] = self.op(&self.ops[i], values, cells);
+        }
+    }
+
+    /// The value of one operation, its arguments in `values` (a table placement also
+    /// writes its cell).
+    #[inline(always)]
+    fn op<T: Scalar>(&self, op: &Op, values: &[T], cells: &mut [usize]) -> T {
+        match op {
+            Op::Const(c) => T::cst(*c),
+            &Op::Unary(op, a) => unary(op, values[a]),
+            &Op::Binary(op, a, b) => binary(op, values[a], values[b]),
+            // The common square exactly and without a call to pow.
+            &Op::PowConst(a, 2.0) => values[a] * values[a],
+            &Op::PowConst(a, c) => values[a].powf(c),
+            &Op::Scale(a, c) => values[a] * c,
+            Op::Sum(r) => match self.operands[r.clone()].split_first() {
+                Some((&a, rest)) => rest.iter().fold(values[a], |s, &b| s + values[b]),
+                None => T::zero(),
+            },
+            Op::Product(r) => match self.operands[r.clone()].split_first() {
+                Some((&a, rest)) => rest.iter().fold(values[a], |s, &b| s * values[b]),
+                None => T::one(),
+            },
+            &Op::Choose {
+                condition,
+                then,
+                otherwise,
+            } => {
+                if values[condition].value() != 0.0 {
+                    values[then]
+                } else {
+                    values[otherwise]
+                }
+            }
+            &Op::Locate {
+                dimension,
+                argument,
+                cell,
+            } => {
+                let d = &self.dimensions[dimension];
+                let (c, t) = d.breakpoints.locate(d.extrapolation, values[argument]);
+                cells[cell] = c;
+                t
+            }
+            Op::Table { table, located } => {
+                let at = &self.located[located.clone()];
+                self.tables[*table].interpolate(|k| {
+                    let (cell, fraction) = at[k];
+                    (cells[cell], values[fraction])
+                })
+            }
+        }
+    }
+
+    /// Whether each value slot depends on input slot `input` (symbolically: through any
+    /// operation, a comparison or a choice's condition included).
+    fn dependence(&self, input: usize) -> Vec<bool> {
         let first = self.inputs.len();
         let mut depends = vec![false; self.value_count()];
         depends[input] = true;
@@ -449,7 +525,13 @@ impl Graph {
                     .any(|&(_, f)| depends[f]),
             };
         }
-        depends[output]
+        depends
+    }
+
+    /// Whether value slot `output` depends on input slot `input` at all (symbolically:
+    /// through any operation, a comparison or a choice's condition included).
+    pub fn depends_on(&self, input: usize, output: usize) -> bool {
+        self.dependence(input)[output]
     }
 
     /// Whether variable slot `output` is affine in input slot `input` (symbolically:
@@ -662,6 +744,7 @@ impl<'a> Compiler<'a> {
             dimensions: Vec::new(),
             located: Vec::new(),
             cells: 0,
+            constants: Vec::new(),
         };
         Ok(Self {
             builder,
@@ -1252,10 +1335,18 @@ mod tests {
             .input("y")
             .define("unused", x().unary(Unary::Sin) + y())
             .define("t", Expr::table(&ramp(), vec![x() * Expr::cst(2.0)]))
-            .define("out", Expr::var("t") * y() + x().unary(Unary::Exp));
+            .define(
+                "out",
+                Expr::var("t") * y() + x().unary(Unary::Exp) + Expr::cst(0.5).max(y()),
+            );
         let g = b.compile().unwrap();
         let (p, kept) = g.pruned(&[g.index("out").unwrap()]);
         assert!(p.ops.len() < g.ops.len(), "{:?}", p.ops);
+        // Its constant (the 0.5) leads, and is written without dispatch.
+        assert!(!p.constants.is_empty());
+        assert!(p.ops[p.constants.len()..]
+            .iter()
+            .all(|op| !matches!(op, Op::Const(_))));
         assert!(p.index("unused").is_err() && p.index("t").is_ok());
         assert_eq!(p.input("y").unwrap(), 1);
         for (x0, y0) in [(0.3, 2.0), (-1.0, 0.5), (7.0, -3.0)] {
@@ -1263,6 +1354,43 @@ mod tests {
             g.eval(&[x0, y0], &mut wg);
             p.eval(&[x0, y0], &mut wp);
             assert_eq!(wp.value(kept[0]), wg.value(g.index("out").unwrap()));
+        }
+    }
+
+    #[test]
+    fn re_evaluating_the_cone_of_a_changed_input_equals_a_full_evaluation() {
+        let mut b = GraphBuilder::new();
+        b.input("x")
+            .input("y")
+            .define(
+                "free",
+                Expr::table(&ramp(), vec![x()]) * x().unary(Unary::Sin),
+            )
+            .define("t", Expr::table(&ramp(), vec![y() + x()]))
+            .define(
+                "out",
+                Expr::var("free")
+                    + Expr::var("t") * y()
+                    + Expr::piecewise(vec![(y().lt(1.0.into()), x())], Expr::var("free")),
+            );
+        let g = b.compile().unwrap();
+        let cone = g.cone(g.input("y").unwrap());
+        // Neither the table of x nor its sine nor their product depends on y.
+        let computed = g
+            .ops
+            .iter()
+            .filter(|op| !matches!(op, Op::Const(_)))
+            .count();
+        assert!(!cone.is_empty() && cone.len() + 3 <= computed, "{cone:?}");
+        assert!(g.cone(g.input("x").unwrap()).len() > cone.len());
+        for (x0, y0, y1) in [(0.3, 2.0, 0.5), (-1.0, 0.5, 2.5), (2.5, -3.0, 1.0)] {
+            let (mut full, mut part) = (g.workspace::<f64>(), g.workspace::<f64>());
+            g.eval(&[x0, y1], &mut full);
+            g.eval(&[x0, y0], &mut part);
+            part.values[1] = y1;
+            g.reeval_in(&cone, &mut part.values, &mut part.cells);
+            assert_eq!(part.values, full.values, "x {x0}, y {y0} -> {y1}");
+            assert_eq!(part.cells, full.cells);
         }
     }
 
