@@ -19,6 +19,7 @@
 
 pub mod aero;
 pub mod engine;
+pub mod external;
 pub mod fcs;
 pub mod function;
 pub mod mass;
@@ -168,7 +169,8 @@ impl Airframe {
                         .map(|d| text_of(d).split_whitespace().collect::<Vec<_>>().join(" "))
                         .unwrap_or_default();
                 }
-                "metrics" | "mass_balance" | "aerodynamics" | "propulsion" => {
+                "metrics" | "mass_balance" | "aerodynamics" | "propulsion"
+                | "external_reactions" => {
                     if sections.insert(tag, c).is_some() {
                         return Err(src.error(c, &format!("<{tag}> is given twice")));
                     }
@@ -219,6 +221,11 @@ impl Airframe {
             incidence: metrics.wing_incidence,
             tail: metrics.tail,
             rp_body,
+            mass: total.mass,
+            empty_mass: mass_balance.empty_mass,
+            cg: total.cg,
+            inertia: total.inertia,
+            eyepoint: mass::to_body(metrics.eyepoint.unwrap_or([0.0; 3]), total.cg),
         };
         // The system files, found where JSBSim finds them, each read (size-capped) and
         // parsed; what cannot be is refused at its <system file=...>.
@@ -422,30 +429,31 @@ impl Airframe {
                 other => src.error(aero, &other.to_string()),
             }
         })?;
-        let vehicle = if fcs_nodes.is_empty() && !engines {
-            None
-        } else {
-            let engine_dir = engine_root.map_or_else(
-                || propulsion::default_engine_dir(Path::new(file)),
-                |root| root.join("engine"),
-            );
-            let propulsion = child(root, "propulsion")
-                .filter(|_| engines)
-                .map(|n| (n, engine_dir.as_path(), total.cg));
-            let compile = |notes: &mut Vec<String>, refusals: &mut Vec<JsbsimError>| {
-                vehicle::vehicle_of(
-                    &src, aero, &named, &reference, &declared, hysteresis, propulsion, &ns,
-                    &sections, rp_body, &metrics, notes, refusals,
-                )
-            };
-            match compile(&mut notes, &mut refusals) {
-                Ok(v) => Some(v),
-                Err(e) => {
-                    refusals.push(e);
-                    None
+        let vehicle =
+            if fcs_nodes.is_empty() && !engines && child(root, "external_reactions").is_none() {
+                None
+            } else {
+                let engine_dir = engine_root.map_or_else(
+                    || propulsion::default_engine_dir(Path::new(file)),
+                    |root| root.join("engine"),
+                );
+                let propulsion = child(root, "propulsion")
+                    .filter(|_| engines)
+                    .map(|n| (n, engine_dir.as_path(), total.cg));
+                let compile = |notes: &mut Vec<String>, refusals: &mut Vec<JsbsimError>| {
+                    vehicle::vehicle_of(
+                        &src, aero, &named, &reference, &declared, hysteresis, propulsion, &ns,
+                        &sections, rp_body, &metrics, notes, refusals,
+                    )
+                };
+                match compile(&mut notes, &mut refusals) {
+                    Ok(v) => Some(v),
+                    Err(e) => {
+                        refusals.push(e);
+                        None
+                    }
                 }
-            }
-        };
+            };
         for x in external.iter().filter(|_| fcs_nodes.is_empty()) {
             refusals.push(src.error(
                 aero,

@@ -10,11 +10,14 @@
 //! aero/alphadot-rad_sec, -deg_sec   alpha_dot
 //! velocities/p-aero-rad_sec, q-, r-  and  velocities/p-rad_sec ...   p, q, r (no wind)
 //! velocities/mach            mach                         velocities/vt-fps   V
+//! velocities/vg-fps          the speed over the ground, |(v_N, v_E)| (no wind)
 //! velocities/u-aero-fps, v-, w-   V (cos a cos b, sin b, sin a cos b)  (and u-fps ...)
 //! atmosphere/rho-slugs_ft3   density                      atmosphere/a-fps   speed of sound
 //! atmosphere/P-psf           p = density a^2 / 1.4        atmosphere/T-R     T = a^2 / (1.4 R)
 //! propulsion/pt-lbs_sqft     pitot total pressure: p (1 + 0.2 M^2)^3.5, from Mach 1
 //!                            p 166.92 M^7 / (7 M^2 - 1)^2.5 (Rayleigh, as JSBSim)
+//! velocities/vc-fps, -kts    calibrated airspeed, from the impact pressure pt - p
+//!                            ([`calibrated_mach`] times the sea-level speed of sound)
 //! atmosphere/sigma           density / JSBSim's sea-level density
 //! atmosphere/density-altitude   the standard altitude of the density, ft ([`density_altitude_ft`])
 //! metrics/Sw-sqft, bw-ft, cbarw-ft, Sh-sqft, lh-ft, Sv-sqft, lv-ft   the geometry
@@ -23,7 +26,17 @@
 //! aero/h_b-cg-ft             h / b, h = altitude - ground_elevation (the CG's height)
 //! aero/h_b-mac-ft            (h - z_rp) / b, z_rp the reference point's depth below
 //!                            the CG: -sin(theta) x + sin(phi) cos(theta) y + cos(phi) cos(theta) z
+//! inertia/weight-lbs         m / (1 lb), the aircraft's mass in pounds (below)
+//! inertia/empty-weight-lbs   the empty mass in pounds     inertia/mass-slugs   m / (1 slug)
+//! inertia/cg-x-in, -y-, -z-  the CG in the structural frame (x aft, y right, z up), inches
 //! ```
+//!
+//! `inertia/weight-lbs` is what `FGMassBalance` calls the weight: the sum of the empty,
+//! point-mass and fuel weights as the file gives them in pounds, so the mass times
+//! standard gravity (its `Mass = Weight / 32.174049`), not the mass times the gravity
+//! at the flight's position (`accelerations/gravity-ft_sec2`, 32.168 ft/s^2 at 10,000 ft
+//! over the equator, 0.02 % less). The mass is the file's, fixed for the flight (the
+//! fuel is not burnt), so these are constants of the aircraft.
 //!
 //! The surfaces are controls: `fcs/elevator-pos-rad` (`-deg`, `fcs/mag-elevator-pos-rad`)
 //! the elevator, `fcs/left-aileron-pos-rad` (...) minus the aileron (JSBSim's left
@@ -40,13 +53,16 @@ use crate::aircraft::ControlUnit;
 use crate::graph::{Expr, Unary};
 use crate::units::{DEGREE, FOOT, SLUG};
 
-use super::units::LBF;
+use super::units::{LBF, POUND_MASS};
 
 /// JSBSim's sea-level density, 0.00237689 slug/ft^3, in kg/m^3.
 const RHO_SL: f64 = 0.002_376_89 * SLUG / (FOOT * FOOT * FOOT);
 
 /// A knot, m/s.
 const KNOT: f64 = 1852.0 / 3600.0;
+
+/// The inch, m.
+const INCH: f64 = 0.0254;
 
 /// 1 lbf/ft^2, Pa.
 pub const PSF: f64 = LBF / (FOOT * FOOT);
@@ -92,6 +108,17 @@ pub struct Reference {
     pub tail: [Option<f64>; 4],
     /// The aerodynamic reference point from the CG, body axes, m.
     pub rp_body: [f64; 3],
+    /// The aircraft's mass (empty, point masses and fuel), kg.
+    pub mass: f64,
+    /// `emptywt`, kg.
+    pub empty_mass: f64,
+    /// The CG in JSBSim's structural frame (x aft, y right, z up), m.
+    pub cg: [f64; 3],
+    /// The inertia matrix about the CG, body axes, kg m^2 (`J13 = -Ixz`).
+    pub inertia: [[f64; 3]; 3],
+    /// The pilot's eye (`EYEPOINT`, JSBSim's structural origin where not given) from
+    /// the CG, body axes, m.
+    pub eyepoint: [f64; 3],
 }
 
 fn v(name: &'static str) -> Expr {
@@ -208,6 +235,20 @@ pub fn standard(name: &str, r: &Reference) -> Option<Property> {
         {
             flight(c(0.0), &[])
         }
+        // The speed over the ground, sqrt(v_N^2 + v_E^2), of the body velocity turned
+        // by theta and phi (psi turns it about the vertical only): no wind.
+        "velocities/vg-fps" => {
+            let (u, vv, w) = (ca * cb.clone(), sb, sa * cb);
+            let (sp, cp) = (v("phi").unary(Unary::Sin), v("phi").unary(Unary::Cos));
+            let (st, ct) = (v("theta").unary(Unary::Sin), v("theta").unary(Unary::Cos));
+            let level = u * ct + (vv.clone() * sp.clone() + w.clone() * cp.clone()) * st;
+            let side = vv * cp - w * sp;
+            flight(
+                fps(v("airspeed")
+                    * (level.clone() * level + side.clone() * side).unary(Unary::Sqrt)),
+                &["airspeed", "alpha", "beta", "phi", "theta"],
+            )
+        }
         "velocities/u-aero-fps" | "velocities/u-fps" => {
             flight(fps(v("airspeed") * ca * cb), &["airspeed", "alpha", "beta"])
         }
@@ -226,14 +267,15 @@ pub fn standard(name: &str, r: &Reference) -> Option<Property> {
             v("speed_of_sound") * v("speed_of_sound") * c(1.8 / (1.4 * R_AIR)),
             &["speed_of_sound"],
         ),
-        "propulsion/pt-lbs_sqft" => {
-            let m2 = v("mach") * v("mach");
-            let sub = (c(1.0) + c(0.2) * m2.clone()).pow(c(3.5));
-            // ((gamma + 1) / 2)^(gamma / (gamma - 1)) ((gamma + 1) / (gamma - 1))^(1 / (gamma - 1)).
-            let rayleigh = 1.2_f64.powf(3.5) * 6.0_f64.powf(2.5);
-            let sup = c(rayleigh) * v("mach").pow(c(7.0)) / (c(7.0) * m2 - c(1.0)).pow(c(2.5));
+        "propulsion/pt-lbs_sqft" => flight(
+            pitot_total(pressure(), v("mach")) * c(1.0 / PSF),
+            &["density", "speed_of_sound", "mach"],
+        ),
+        "velocities/vc-fps" | "velocities/vc-kts" => {
+            let unit = if name.ends_with("kts") { KNOT } else { FOOT };
+            let qc = pitot_total(pressure(), v("mach")) - pressure();
             flight(
-                pressure() * Expr::piecewise(vec![(v("mach").lt(c(1.0)), sub)], sup) * c(1.0 / PSF),
+                calibrated_mach(qc) * c(sea_level_sound_speed() * FOOT / unit),
                 &["density", "speed_of_sound", "mach"],
             )
         }
@@ -245,6 +287,12 @@ pub fn standard(name: &str, r: &Reference) -> Option<Property> {
             density_altitude_ft(v("density") * c(FOOT * FOOT * FOOT / SLUG)),
             &["density"],
         ),
+        "inertia/weight-lbs" => flight(c(r.mass / POUND_MASS), &[]),
+        "inertia/empty-weight-lbs" => flight(c(r.empty_mass / POUND_MASS), &[]),
+        "inertia/mass-slugs" => flight(c(r.mass / SLUG), &[]),
+        "inertia/cg-x-in" => flight(c(r.cg[0] / INCH), &[]),
+        "inertia/cg-y-in" => flight(c(r.cg[1] / INCH), &[]),
+        "inertia/cg-z-in" => flight(c(r.cg[2] / INCH), &[]),
         "metrics/Sw-sqft" => flight(c(s_ft2), &[]),
         "metrics/bw-ft" => flight(c(r.span / FOOT), &[]),
         "metrics/cbarw-ft" => flight(c(r.chord / FOOT), &[]),
@@ -275,6 +323,106 @@ pub fn standard(name: &str, r: &Reference) -> Option<Property> {
         }
         _ => None,
     }
+}
+
+/// JSBSim's `accelerations/...` the flight control system reads: the specific force
+/// (the forces but gravity, per unit mass) at the CG and at the pilot's eye, as
+/// `FGAuxiliary` takes them, from the graph's loads `X Y Z` (N) and `L M N` (N m)
+/// and the body rates `p q r`:
+///
+/// ```text
+/// accelerations/Nz                 -Z / (m g0)
+/// accelerations/a-pilot-x-ft_sec2  a = F / m + w' x r + w x (w x r), r the eye from the CG,
+///   (-y-, -z-)                     w' = J^-1 (M - w x J w)
+/// accelerations/n-pilot-x-norm     a / g0   (-y-, -z-)
+/// ```
+///
+/// `g0` is standard gravity (JSBSim's `StandardGravity`, 32.174 ft/s^2). JSBSim's `w`
+/// is the body's rate against the stars; sixdof's `p q r` (the graph's) are taken for
+/// it, which leaves out the Earth's 7.3e-5 rad/s. `None` for any other name.
+pub fn acceleration(name: &str, r: &Reference) -> Option<Expr> {
+    let rest = name.strip_prefix("accelerations/")?;
+    let (axis, unit) = if rest == "Nz" {
+        return Some(-(v("Z") * c(1.0 / (r.mass * crate::units::STANDARD_GRAVITY))));
+    } else if let Some(a) = rest
+        .strip_prefix("a-pilot-")
+        .and_then(|a| a.strip_suffix("-ft_sec2"))
+    {
+        (a, FOOT)
+    } else {
+        let a = rest.strip_prefix("n-pilot-")?.strip_suffix("-norm")?;
+        (a, crate::units::STANDARD_GRAVITY)
+    };
+    let k = ["x", "y", "z"].iter().position(|x| *x == axis)?;
+    let w = [v("p"), v("q"), v("r")];
+    let cross = |a: &[Expr; 3], b: &[Expr; 3]| -> [Expr; 3] {
+        std::array::from_fn(|i| {
+            let (j, l) = ((i + 1) % 3, (i + 2) % 3);
+            a[j].clone() * b[l].clone() - a[l].clone() * b[j].clone()
+        })
+    };
+    let times = |m: &[[f64; 3]; 3], x: &[Expr; 3]| -> [Expr; 3] {
+        std::array::from_fn(|i| Expr::Sum((0..3).map(|j| c(m[i][j]) * x[j].clone()).collect()))
+    };
+    let jw = times(&r.inertia, &w);
+    let gyro = cross(&w, &jw);
+    let moment: [Expr; 3] = std::array::from_fn(|i| v(["L", "M", "N"][i]) - gyro[i].clone());
+    let w_dot = times(&inverse(&r.inertia)?, &moment);
+    let eye = r.eyepoint.map(c);
+    let turn = cross(&w_dot, &eye);
+    let centripetal = cross(&w, &cross(&w, &eye));
+    let force = v(["X", "Y", "Z"][k]) * c(1.0 / r.mass);
+    Some((force + turn[k].clone() + centripetal[k].clone()) * c(1.0 / unit))
+}
+
+/// The inverse of a 3x3 matrix, `None` where it is singular.
+fn inverse(m: &[[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
+    let cof = |i: usize, j: usize| {
+        let (r0, r1) = ((i + 1) % 3, (i + 2) % 3);
+        let (c0, c1) = ((j + 1) % 3, (j + 2) % 3);
+        m[r0][c0] * m[r1][c1] - m[r0][c1] * m[r1][c0]
+    };
+    let det: f64 = (0..3).map(|j| m[0][j] * cof(0, j)).sum();
+    (det.abs() > 0.0 && det.is_finite())
+        .then(|| std::array::from_fn(|i| std::array::from_fn(|j| cof(j, i) / det)))
+}
+
+/// The pitot tube's total pressure at static pressure `p` and Mach `mach` (`p`'s unit):
+/// `p (1 + 0.2 M^2)^3.5` below Mach 1, Rayleigh's `p 166.92 M^7 / (7 M^2 - 1)^2.5`
+/// behind the normal shock above (JSBSim's `PitotTotalPressure`).
+fn pitot_total(p: Expr, mach: Expr) -> Expr {
+    let m2 = mach.clone() * mach.clone();
+    let sub = (c(1.0) + c(0.2) * m2.clone()).pow(c(3.5));
+    // ((gamma + 1) / 2)^(gamma / (gamma - 1)) ((gamma + 1) / (gamma - 1))^(1 / (gamma - 1)).
+    let rayleigh = 1.2_f64.powf(3.5) * 6.0_f64.powf(2.5);
+    let sup = c(rayleigh) * mach.clone().pow(c(7.0)) / (c(7.0) * m2 - c(1.0)).pow(c(2.5));
+    p * Expr::piecewise(vec![(mach.lt(c(1.0)), sub)], sup)
+}
+
+/// JSBSim's standard sea-level speed of sound, `sqrt(1.4 R T_SL)`, ft/s.
+fn sea_level_sound_speed() -> f64 {
+    (1.4 * GAS_CONSTANT * LAYERS[0].1).sqrt()
+}
+
+/// The Mach number at sea level of an impact pressure `qc` (Pa), as JSBSim's
+/// `MachFromImpactPressure(qc, p_SL)` (AFFTC-TIH-99-01, 4.12 and 4.17): with `A = qc /
+/// p_SL + 1`, `M = sqrt(5 (A^(1/3.5) - 1))`; where that exceeds 1, ten steps of
+/// `M = 0.88128485 sqrt(A (1 - 1 / (7 M^2))^2.5)` from it. The calibrated airspeed is
+/// this times the sea-level speed of sound.
+fn calibrated_mach(qc: Expr) -> Expr {
+    let a = qc * c(1.0 / (SEA_LEVEL_PRESSURE * PSF)) + c(1.0);
+    let sub = (c(5.0) * (a.clone().pow(c(1.0 / 3.5)) - c(1.0))).unary(Unary::Sqrt);
+    // ((gamma + 1) / 2)^(-gamma / (2 (gamma - 1))) ((gamma + 1) / (2 gamma))^(-1 / (2 (gamma - 1))).
+    let coeff = 1.2_f64.powf(-1.75) * (1.2_f64 / 1.4).powf(-1.25);
+    let mut m = sub.clone();
+    for _ in 0..10 {
+        let inner = c(1.0) - c(1.0) / (c(7.0) * m.clone() * m);
+        m = c(coeff) * (a.clone() * inner.pow(c(2.5))).unary(Unary::Sqrt);
+    }
+    Expr::piecewise(
+        vec![(sub.clone().binary(crate::graph::Binary::Gt, c(1.0)), m)],
+        sub,
+    )
 }
 
 /// JSBSim's standard atmosphere (`FGStandardAtmosphere`): geopotential altitude (ft)
@@ -383,6 +531,15 @@ mod tests {
         incidence: 0.0,
         tail: [None; 4],
         rp_body: [1.0, 0.0, 0.0],
+        mass: 1000.0,
+        empty_mass: 800.0,
+        cg: [2.54, -0.0254, 0.127],
+        inertia: [
+            [1000.0, 0.0, -100.0],
+            [0.0, 2000.0, 0.0],
+            [-100.0, 0.0, 2500.0],
+        ],
+        eyepoint: [3.0, 0.0, -0.5],
     };
 
     #[test]
@@ -412,6 +569,136 @@ mod tests {
             &[("aileron", 0.1)],
         );
         assert!((a + 0.1f64.to_degrees()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_mass_properties_are_in_pounds_slugs_and_inches() {
+        // 1000 kg is 1000 / 0.45359237 = 2204.6226 lb and 1000 / 14.593903 = 68.521766
+        // slug; 800 kg is 1763.6981 lb. The CG (2.54, -0.0254, 0.127) m is (100, -1, 5) in.
+        let at = |name: &str| eval(standard(name, &R).unwrap(), &[]);
+        assert!((at("inertia/weight-lbs") - 2_204.622_62).abs() < 1e-5);
+        assert!((at("inertia/empty-weight-lbs") - 1_763.698_10).abs() < 1e-5);
+        assert!((at("inertia/mass-slugs") - 68.521_766).abs() < 1e-6);
+        // JSBSim's `Mass = Weight / 32.174049`: the two agree to its constant's digits.
+        let ratio = at("inertia/weight-lbs") / at("inertia/mass-slugs");
+        assert!((ratio - 32.174_049).abs() < 1e-6, "{ratio}");
+        for (axis, inches) in [("x", 100.0), ("y", -1.0), ("z", 5.0)] {
+            let x = at(&format!("inertia/cg-{axis}-in"));
+            assert!((x - inches).abs() < 1e-12, "{axis}: {x}");
+        }
+    }
+
+    #[test]
+    fn the_calibrated_airspeed_is_jsbsims() {
+        // JSBSim 1.3.3's velocities/vc-kts with the f16 set (run_ic) at (altitude ft,
+        // true airspeed ft/s): its density (slug/ft^3), speed of sound (ft/s) and Mach
+        // there, and the calibrated airspeed it gives. The last two take the
+        // supersonic branch (the CAS above Mach 1 at sea level, 661 kt).
+        let cases = [
+            (
+                0.002_376_911_752_774_257_6,
+                1_116.448_557_589_731_8,
+                0.268_709_201_118_644_7,
+                177.745_140_388_768_68,
+            ),
+            (
+                0.001_755_562_189_817_525_6,
+                1_077.402_993_360_077_5,
+                0.556_894_684_438_169_9,
+                308.995_360_830_005_3,
+            ),
+            (
+                0.000_890_689_945_985_194_3,
+                994.848_205_276_324_8,
+                0.904_660_625_838_913_6,
+                348.567_927_299_132_5,
+            ),
+            (
+                0.000_587_278_845_801_625_5,
+                968.074_435_660_260_7,
+                1.652_765_470_362_559_4,
+                545.048_643_553_907_8,
+            ),
+            (
+                0.002_376_911_752_774_257_6,
+                1_116.448_557_589_731_8,
+                1.074_836_804_474_578_9,
+                710.980_553_948_079_4,
+            ),
+        ];
+        for (rho, a, mach, kts) in cases {
+            let vc = eval(
+                standard("velocities/vc-kts", &R).unwrap(),
+                &[
+                    ("density", rho * SLUG / (FOOT * FOOT * FOOT)),
+                    ("speed_of_sound", a * FOOT),
+                    ("mach", mach),
+                ],
+            );
+            assert!(
+                (vc - kts).abs() < 1e-6 * kts,
+                "M {mach}: {vc} kt, JSBSim {kts}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_pilot_feels_the_pitch_acceleration_ahead_of_the_cg() {
+        // Z = -9806.65 N on 1000 kg: -9.80665 m/s^2 at the CG, -1 g. A pitching moment
+        // M = 200 N m with no rates gives q' = 200 / 2000 = 0.1 rad/s^2 (Ixz couples
+        // only roll and yaw); the eye 3 m ahead then feels w' x r = (0, 0.1, 0) x (3,
+        // 0, -0.5) = (-0.05, 0, -0.3) m/s^2: z -10.10665 m/s^2, and x -0.05.
+        let loads = [
+            ("X", 0.0),
+            ("Y", 0.0),
+            ("Z", -9806.65),
+            ("L", 0.0),
+            ("M", 200.0),
+            ("N", 0.0),
+            ("p", 0.0),
+            ("q", 0.0),
+            ("r", 0.0),
+        ];
+        let at = |name: &str, l: &[(&str, f64)]| {
+            eval(Property::Flight(acceleration(name, &R).unwrap(), vec![]), l)
+        };
+        assert!((at("accelerations/Nz", &loads) - 1.0).abs() < 1e-12);
+        let nz = at("accelerations/n-pilot-z-norm", &loads);
+        assert!((nz * 9.80665 + 10.10665).abs() < 1e-12, "{nz}");
+        let ax = at("accelerations/a-pilot-x-ft_sec2", &loads);
+        assert!((ax * FOOT + 0.05).abs() < 1e-12, "{ax}");
+        // A steady pitch rate q = 1 rad/s (no moment, J w parallel to w): the
+        // centripetal w x (w x r) = -q^2 (r_x, 0, r_z) = (-3, 0, 0.5) m/s^2.
+        let mut turning = loads;
+        turning[4].1 = 0.0;
+        turning[7].1 = 1.0;
+        let ax = at("accelerations/a-pilot-x-ft_sec2", &turning);
+        let az = at("accelerations/a-pilot-z-ft_sec2", &turning);
+        assert!((ax * FOOT + 3.0).abs() < 1e-12, "{ax}");
+        assert!((az * FOOT - (-9.80665 + 0.5)).abs() < 1e-12, "{az}");
+        assert!(acceleration("accelerations/n-pilot-w-norm", &R).is_none());
+    }
+
+    #[test]
+    fn the_ground_speed_is_the_horizontal_part_of_the_velocity() {
+        // Climbing 0.1 rad (theta 0.15, alpha 0.05), 100 m/s: 100 cos(0.1) m/s over the
+        // ground; banked 0.5 rad with beta 0.2 and level (theta = alpha = 0): the body's
+        // v turns with the bank, 100 sqrt(cos^2 0.2 + sin^2 0.2 cos^2 0.5) m/s.
+        let vg = |alpha: f64, beta: f64, phi: f64, theta: f64| {
+            eval(
+                standard("velocities/vg-fps", &R).unwrap(),
+                &[
+                    ("airspeed", 100.0),
+                    ("alpha", alpha),
+                    ("beta", beta),
+                    ("phi", phi),
+                    ("theta", theta),
+                ],
+            ) * FOOT
+        };
+        assert!((vg(0.05, 0.0, 0.0, 0.15) - 100.0 * 0.1f64.cos()).abs() < 1e-9);
+        let banked = 100.0 * (0.2f64.cos().powi(2) + (0.2f64.sin() * 0.5f64.cos()).powi(2)).sqrt();
+        assert!((vg(0.0, 0.2, 0.5, 0.0) - banked).abs() < 1e-9);
     }
 
     #[test]

@@ -13,6 +13,7 @@ use super::function::Compiler;
 use super::metrics::{Metrics, Structural};
 use super::namespace::{command_of, surface_form, tied_command, Command, Namespace};
 use super::properties::{self, Property, Reference, GROUND_ELEVATION};
+use super::units::LBF;
 use super::xml::{elements, is_documentation, JsbsimError, Source};
 use crate::aircraft::graph::GraphState;
 use crate::graph::{Expr, Graph, GraphBuilder, GraphError};
@@ -182,6 +183,14 @@ fn fcs_default(name: &str) -> f64 {
     }
 }
 
+/// `FGPropulsion`'s `forces/fbx-prop-lbs` ...: the engines' force along the body axes,
+/// lbs.
+const PROPULSION_FORCES: [&str; 3] = [
+    "forces/fbx-prop-lbs",
+    "forces/fby-prop-lbs",
+    "forces/fbz-prop-lbs",
+];
+
 /// Compiles the aerodynamics with the flight control system and systems (module docs;
 /// the namespace of [`super::namespace`]). A refused component is reported in
 /// `refusals` and its properties become inputs of the graph.
@@ -228,6 +237,7 @@ pub(crate) fn vehicle_of(
             Some(hi)
         }
     };
+    let mut delayed: Vec<(String, Expr)> = Vec::new();
     let mut resolve = |name: &str| -> Result<Expr, String> {
         let name = name.trim_start_matches('/');
         if named.iter().any(|(n, _)| n == name)
@@ -273,6 +283,19 @@ pub(crate) fn vehicle_of(
         if let Some((_, v)) = declared_aero.iter().find(|(n, _)| n == name) {
             return Ok(Expr::Const(*v));
         }
+        // The accelerations read the loads (X ... N) and the body rates, as JSBSim's
+        // flight control system reads them: from the step before (below).
+        if let Some(e) = properties::acceleration(name, reference) {
+            for r in ["p", "q", "r"] {
+                if !inputs.iter().any(|i| i == r) {
+                    inputs.push(r.to_string());
+                }
+            }
+            if !delayed.iter().any(|(n, _)| n == name) {
+                delayed.push((name.to_string(), e));
+            }
+            return Ok(Expr::var(&format!("{name}#state")));
+        }
         match properties::standard(name, reference) {
             Some(Property::Flight(e, reads)) => {
                 for r in reads {
@@ -289,6 +312,8 @@ pub(crate) fn vehicle_of(
                 Ok(Expr::Const(fcs_default(name)))
             }
             Some(Property::Refused(why)) => Err(format!("{name}: {why}")),
+            // The engines' body forces, lbs (`FGPropulsion`'s), defined below.
+            None if PROPULSION_FORCES.contains(&name) && engines => Ok(Expr::var(name)),
             // What an engine defines is checked when the graph is compiled.
             None if name.starts_with("propulsion/engine") && engines => Ok(Expr::var(
                 &name.replacen("propulsion/engine/", "propulsion/engine[0]/", 1),
@@ -365,6 +390,9 @@ pub(crate) fn vehicle_of(
     if let Some((node, dir, cg)) = propulsion {
         match super::propulsion::read(src, node, dir, cg, &mut resolve) {
             Ok(p) => {
+                for (name, force) in PROPULSION_FORCES.iter().zip(&p.loads) {
+                    definitions.push((name.to_string(), force.clone() * Expr::Const(1.0 / LBF)));
+                }
                 for (output, load) in ["X", "Y", "Z", "L", "M", "N"].iter().zip(p.loads) {
                     if let Some((_, e)) = definitions.iter_mut().find(|(n, _)| n == output) {
                         *e = Expr::Sum(vec![e.clone(), load]);
@@ -383,6 +411,52 @@ pub(crate) fn vehicle_of(
             }
             Err(e) => refusals.push(e),
         }
+    }
+    if let Some(node) = aero
+        .parent()
+        .and_then(|r| super::xml::child(r, "external_reactions"))
+    {
+        match super::external::read(src, node, reference.cg, &mut resolve) {
+            Ok(x) => {
+                for (output, load) in ["X", "Y", "Z", "L", "M", "N"].iter().zip(x.loads) {
+                    if let Some((_, e)) = definitions.iter_mut().find(|(n, _)| n == output) {
+                        *e = Expr::Sum(vec![e.clone(), load]);
+                    }
+                }
+                notes.extend(x.notes);
+            }
+            Err(e) => refusals.push(e),
+        }
+    }
+    // JSBSim runs its flight control system before the forces of the step: it reads
+    // the accelerations of the step before, a delay of one step dt. Its continuous
+    // form is a state x' = (a - x) / dt resting at a, which also stands between the
+    // surfaces and the loads they move (the f16's rudder reads its side force).
+    for (name, e) in delayed {
+        let now = format!("{name}#steady");
+        let rate = format!("{name}#rate");
+        let x = Expr::var(&format!("{name}#state"));
+        definitions.push((
+            rate.clone(),
+            (Expr::var(&now) - x) * Expr::Const(1.0 / fcs::JSBSIM_DT),
+        ));
+        definitions.push((now.clone(), e));
+        dynamics.push(Dynamic {
+            state: GraphState {
+                name: name.clone(),
+                input: format!("{name}#state"),
+                unit: if name.ends_with("ft_sec2") {
+                    "ft/s^2"
+                } else {
+                    "1"
+                }
+                .to_string(),
+                initial: 0.0,
+                derivative: rate,
+                steady: Some(now.clone()),
+            },
+            steady: now,
+        });
     }
     let mut unavailable: Vec<String> = Vec::new();
     for f in failed {

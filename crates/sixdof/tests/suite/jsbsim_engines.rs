@@ -66,6 +66,11 @@ fn resolve(name: &str) -> Result<Expr, String> {
         incidence: 0.0,
         tail: [None; 4],
         rp_body: [0.0; 3],
+        mass: 1.0,
+        empty_mass: 1.0,
+        cg: [0.0; 3],
+        inertia: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        eyepoint: [0.0; 3],
     };
     match standard(name, &reference) {
         Some(Property::Flight(e, _)) => Ok(e),

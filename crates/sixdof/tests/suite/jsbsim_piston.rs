@@ -761,6 +761,11 @@ fn the_atmosphere_properties_an_engine_reads_equal_jsbsims() {
         incidence: 0.0,
         tail: [None; 4],
         rp_body: [0.0; 3],
+        mass: 1.0,
+        empty_mass: 1.0,
+        cg: [0.0; 3],
+        inertia: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        eyepoint: [0.0; 3],
     };
     let mut b = GraphBuilder::new();
     b.input("density").input("speed_of_sound").input("mach");
