@@ -16,7 +16,7 @@ use crate::scalar::Scalar;
 /// Number of rigid-body states.
 pub const RIGID_BODY_STATES: usize = 12;
 /// Room for internal states of force models (engine spools, actuators, filters).
-pub const MAX_INTERNAL_STATES: usize = 8;
+pub const MAX_INTERNAL_STATES: usize = 15;
 /// Length of the full state array.
 pub const MAX_STATES: usize = RIGID_BODY_STATES + MAX_INTERNAL_STATES;
 /// Number of controls with a role: elevator, aileron, rudder, throttle.

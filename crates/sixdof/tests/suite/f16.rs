@@ -316,7 +316,9 @@ fn the_f16_is_a_builtin_with_the_books_constants() {
     // In equilibrium the power is the commanded power, and does not move.
     let c = controls_from_book([0.6, 0.0, 0.0, 0.0]);
     let flight = sixdof::eom::flight_state(&f16, &[150.0, 0.0, 0.0], &[0.0; 3], 1000.0, &[0.0; 3]);
-    let power = f16.internal_equilibrium(&flight, &c, &[0.0; 8]).0[0];
+    let power = f16
+        .internal_equilibrium(&flight, &c, &[0.0; sixdof::state::MAX_INTERNAL_STATES])
+        .0[0];
     assert!((power - 0.6 * 64.94).abs() < 1e-12);
     let x = State {
         u: 150.0,

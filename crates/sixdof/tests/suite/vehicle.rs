@@ -309,7 +309,8 @@ struct TooManyStates;
 
 impl ForceModel for TooManyStates {
     fn internal_states(&self) -> &[InternalState] {
-        static STATES: [InternalState; 9] = [const { InternalState::new("x", "1", 0.0) }; 9];
+        const N: usize = sixdof::state::MAX_INTERNAL_STATES + 1;
+        static STATES: [InternalState; N] = [const { InternalState::new("x", "1", 0.0) }; N];
         &STATES
     }
 
@@ -331,8 +332,9 @@ fn more_internal_states_than_there_is_room_for_are_refused_not_a_panic() {
         ..builtin::get("navion").unwrap()
     };
     let message = trim(&a, &level(&a)).unwrap_err().to_string();
+    let max = sixdof::state::MAX_INTERNAL_STATES;
     assert!(
-        message.contains("9 internal states; at most 8"),
+        message.contains(&format!("{} internal states; at most {max}", max + 1)),
         "{message}"
     );
     let x = State {
@@ -347,7 +349,10 @@ fn more_internal_states_than_there_is_room_for_are_refused_not_a_panic() {
         inputs: vec![],
     };
     let error = simulate(&a, &x, &Controls::zero(), &options).unwrap_err();
-    assert!(error.to_string().contains("at most 8"), "{error}");
+    assert!(
+        error.to_string().contains(&format!("at most {max}")),
+        "{error}"
+    );
 }
 
 #[test]
