@@ -86,6 +86,24 @@ TRIM = [
     "accelerations/qdot-rad_sec2",
     "accelerations/rdot-rad_sec2",
 ]
+# What an aircraft's flight control system holds at the trim beyond TRIM: the f16's
+# pitch and yaw PIDs (output and input: their integrals are output - kp input), which
+# JSBSim's trim leaves where its iterations put them, and what its channels read.
+TRIM_FCS = {
+    "f16": [
+        "fcs/g-load-pid",
+        "fcs/pitch-trim-error",
+        "fcs/yaw-load-pid",
+        "fcs/yaw-trim-error",
+        "fcs/elevator-pos-norm",
+        "accelerations/n-pilot-z-norm",
+        "velocities/vc-kts",
+        "velocities/vg-fps",
+        "inertia/mass-slugs",
+        "inertia/cg-x-in",
+        "inertia/cg-z-in",
+    ],
+}
 ENGINE = ["n1", "n2", "engine-rpm", "thrust-lbs"]
 FLIGHT = [
     "velocities/vt-fps",
@@ -146,7 +164,7 @@ def engines(fdm):
 
 def record(name, altitude, speed):
     fdm = start(name, altitude, speed)
-    trim = {k: fdm[k] for k in TRIM}
+    trim = {k: fdm[k] for k in TRIM + TRIM_FCS.get(name, [])}
     trim["engines"] = engines(fdm)
     lin = jsbsim.FGLinearization(fdm)
     a = np.array(lin.system_matrix)

@@ -123,6 +123,8 @@ impl Vehicle {
             }
             for d in more {
                 roots.push(d.state.derivative.clone());
+                // Its rest value too: trim asks `x = steady` of it.
+                roots.extend(d.state.steady.clone());
                 kept.push(d.state.clone());
             }
         }
