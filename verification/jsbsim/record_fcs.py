@@ -54,6 +54,11 @@ FLIGHT = [
     "attitude/theta-rad",
     "attitude/psi-rad",
 ]
+# What an aircraft's flight control system reads of the loads, recorded as it reads
+# them: the f16's pilot's load factors (sixdof's, a step late, come from its own loads).
+LOADS_READ = {
+    "f16": ["accelerations/n-pilot-y-norm", "accelerations/n-pilot-z-norm"],
+}
 COMMANDS = [
     ("fcs/elevator-cmd-norm", -1.0, 1.0),
     ("fcs/aileron-cmd-norm", -1.0, 1.0),
@@ -106,7 +111,7 @@ def record(name, root):
     for p in FREEZE:
         fdm[p] = 0
     comps = components(path)
-    columns = FLIGHT + [c for c, _, _ in COMMANDS] + comps
+    columns = FLIGHT + LOADS_READ.get(name, []) + [c for c, _, _ in COMMANDS] + comps
     rng = random.Random(f"sixdof-jsbsim-fcs-{name}")
     rows = []
     for _ in range(STATES):

@@ -100,6 +100,13 @@ fn static_check(name: &str) {
                     .unwrap_or(0.0)
             })
             .collect();
+        // The loads' accelerations the system reads (a state one step late) are JSBSim's:
+        // the loads are the aerodynamics' and engines' checks.
+        let loads_read =
+            |d: &&sixdof::jsbsim::fcs::Dynamic| d.state.name.starts_with("accelerations/");
+        for d in v.dynamics.iter().filter(loads_read) {
+            x[g.input(&d.state.input).unwrap()] = at(&d.state.name);
+        }
         // The states at rest: each at its steady value, repeated down the chains; an
         // integral has no unique rest: it holds JSBSim's history (the f16's PIDs
         // integrate in the first steps after run_ic, before the airspeed their trigger
@@ -114,6 +121,7 @@ fn static_check(name: &str) {
                     .filter(|d| !d.state.name.starts_with("propulsion/"))
                     // The engines' states are the engine checks'.
                     .filter(|d| !d.state.name.starts_with("propulsion/"))
+                    .filter(|d| !loads_read(d))
                 {
                     let k = g.input(&d.state.input).unwrap();
                     x[k] = w.value(g.index(&d.steady).unwrap());
@@ -140,6 +148,7 @@ fn static_check(name: &str) {
             .filter(|d| !d.state.name.ends_with("/integral"))
             // The engines' states are the engine checks'.
             .filter(|d| !d.state.name.starts_with("propulsion/"))
+            .filter(|d| !loads_read(d))
         {
             let rate = w.value(g.index(&d.state.derivative).unwrap());
             assert!(
