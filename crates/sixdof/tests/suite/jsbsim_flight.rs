@@ -156,6 +156,35 @@ fn trim_agrees_with_jsbsims_full_trim() {
     }
 }
 
+#[test]
+fn the_f16s_load_factor_at_trim_is_jsbsims_but_for_the_path_over_the_round_earth() {
+    // JSBSim's f16 reads the pilot's normal load factor (here a state a step late,
+    // resting at its value): at the trims, the lift and thrust over the mass and
+    // standard gravity. sixdof's trim flies level around the Earth, its path curved
+    // with radius R (the WGS-84 equatorial radius plus the altitude), so it needs
+    // V^2 / R less lift; JSBSim's trimmed point flies straight (it needs the full
+    // weight, less the Earth's turning): the two differ by V^2 / (R g0) = 5.34e-4.
+    // Tolerance 1e-5: JSBSim's residual wdot (1e-6 g), the thrust's share of the lift
+    // moving with the trims' 0.002 deg of alpha (7e-6), and the meridian's radius of
+    // curvature (0.7 % smaller, 4e-6).
+    let Some(root) = root() else { return };
+    let rec = record("f16");
+    let aircraft = load(&root, "f16");
+    let (point, _) = trimmed(&aircraft, &rec);
+    let k = aircraft
+        .internal_states()
+        .iter()
+        .position(|(n, _)| *n == "accelerations/n-pilot-z-norm")
+        .expect("the f16 reads its pilot's normal load factor");
+    let nz = point.state.internal[k];
+    let theirs = num(&rec["trim"]["accelerations/n-pilot-z-norm"]);
+    let v = num(&rec["condition"]["vt_fps"]) * FOOT;
+    let r = 6_378_137.0 + num(&rec["condition"]["altitude_ft"]) * FOOT;
+    let curvature = v * v / (r * 9.806_65);
+    eprintln!("f16: n-pilot-z-norm {nz:.6} (JSBSim {theirs:.6}, V^2 / (R g0) {curvature:.3e})");
+    assert!((nz - theirs - curvature).abs() < 1e-5, "{nz} vs {theirs}");
+}
+
 /// The rigid-body block `[u v w p q r phi theta]` of sixdof's full model (body axes),
 /// its internal states eliminated quasi-steadily where they have a root of their own
 /// and held where they are integrators (module docs).
