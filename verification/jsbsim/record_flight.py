@@ -21,6 +21,9 @@ WGS-84 Earth, which rotates), with the engines running and the fuel frozen:
   rate 0.1 s after the reversal is -0.016677, -0.016442 and -0.016325 rad/s at 1/120,
   1/240 and 1/480 s, differences that halve with the step, towards -0.01621. At 1/960 s
   it is -0.01627, 6e-5 rad/s (0.13 % of the pitch rate's largest value) from that limit.
+  The f16 flies its doublet at 1/120 s (`DOUBLET_DT_OF`): its flight control system has
+  parts whose law is JSBSim's step (a PID's derivative, a kinematic's rate limit, the
+  load factors read a step late), which sixdof models at 1/120 s.
 
 Regenerate (from the repository's root, with the PyPI package `jsbsim==1.3.3`):
 
@@ -55,6 +58,10 @@ CONDITIONS = {
 }
 DT = 1.0 / 120.0
 DOUBLET_DT = 1.0 / 960.0
+# Aircraft whose flight control system JSBSim runs in steps that sixdof's model takes
+# at JSBSim's usual 1/120 s (the f16's PID derivatives, its kinematic rate limits and
+# the load factors it reads a step late): their doublet is flown at that step.
+DOUBLET_DT_OF = {"f16": DT}
 # FGPropagate's eAdamsBashforth4.
 INTEGRATOR = 5
 INTEGRATORS = [
@@ -92,6 +99,24 @@ TRIM = [
     "accelerations/qdot-rad_sec2",
     "accelerations/rdot-rad_sec2",
 ]
+# What an aircraft's flight control system holds at the trim beyond TRIM: the f16's
+# pitch and yaw PIDs (output and input: their integrals are output - kp input), which
+# JSBSim's trim leaves where its iterations put them, and what its channels read.
+TRIM_FCS = {
+    "f16": [
+        "fcs/g-load-pid",
+        "fcs/pitch-trim-error",
+        "fcs/yaw-load-pid",
+        "fcs/yaw-trim-error",
+        "fcs/elevator-pos-norm",
+        "accelerations/n-pilot-z-norm",
+        "velocities/vc-kts",
+        "velocities/vg-fps",
+        "inertia/mass-slugs",
+        "inertia/cg-x-in",
+        "inertia/cg-z-in",
+    ],
+}
 ENGINE = ["n1", "n2", "engine-rpm", "thrust-lbs"]
 FLIGHT = [
     "velocities/vt-fps",
@@ -152,7 +177,7 @@ def engines(fdm):
 
 def record(name, altitude, speed):
     fdm = start(name, altitude, speed)
-    trim = {k: fdm[k] for k in TRIM}
+    trim = {k: fdm[k] for k in TRIM + TRIM_FCS.get(name, [])}
     trim["engines"] = engines(fdm)
     lin = jsbsim.FGLinearization(fdm)
     a = np.array(lin.system_matrix)
@@ -166,12 +191,13 @@ def record(name, altitude, speed):
     }
     # A fresh trim for the run: the linearization moves JSBSim's state.
     fdm = start(name, altitude, speed)
-    fdm.set_dt(DOUBLET_DT)
-    steps = int(round(DURATION / DOUBLET_DT))
-    every = int(round(EVERY * DT / DOUBLET_DT))
+    doublet_dt = DOUBLET_DT_OF.get(name, DOUBLET_DT)
+    fdm.set_dt(doublet_dt)
+    steps = int(round(DURATION / doublet_dt))
+    every = int(round(EVERY * DT / doublet_dt))
     history = {k: [] for k in ["t"] + FLIGHT}
     for n in range(steps + 1):
-        t = n * DOUBLET_DT
+        t = n * doublet_dt
         if n % every == 0:
             history["t"].append(round(t, 6))
             for k in FLIGHT:
@@ -180,7 +206,7 @@ def record(name, altitude, speed):
             break
         # The command for the step from t to t + dt, as sixdof's simulation holds a
         # step input from its time on (switching at the 1 s and 2 s and 3 s marks).
-        mid = t + 0.5 * DOUBLET_DT
+        mid = t + 0.5 * doublet_dt
         cmd = DOUBLET if 1.0 <= mid < 2.0 else -DOUBLET if 2.0 <= mid < 3.0 else 0.0
         fdm["fcs/elevator-cmd-norm"] = cmd
         fdm.run()
@@ -196,7 +222,7 @@ def record(name, altitude, speed):
             "longitude_deg": 0.0,
         },
         "dt": DT,
-        "doublet_dt": DOUBLET_DT,
+        "doublet_dt": doublet_dt,
         "integrators": {k.rsplit("/", 2)[-2] + "/" + k.rsplit("/", 1)[-1]: INTEGRATOR
                         for k in INTEGRATORS},
         "doublet": {"property": "fcs/elevator-cmd-norm", "amplitude": DOUBLET,

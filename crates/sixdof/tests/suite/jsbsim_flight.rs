@@ -26,7 +26,8 @@
 //!   RK4 at 1/120 s over the same Earth. JSBSim integrates with fourth-order
 //!   Adams-Bashforth at 1/960 s (`record_flight.py` says why: at 1/120 s its error at the
 //!   doublet's jumps, of first order in the step, is 1 % of the pitch rate) and runs its
-//!   flight control system's filters in discrete time at that step. Every 0.1 s the
+//!   flight control system's filters in discrete time at that step; the f16's at 1/120 s,
+//!   the step its flight control system's step-defined parts are modelled at. Every 0.1 s the
 //!   airspeed, alpha, theta, q and the altitude are within 0.5 % of JSBSim's, each
 //!   measured against the size of its own motion (module-level `DOUBLET_TOLERANCE`).
 //!
@@ -61,7 +62,7 @@ use super::jsbsim::root;
 const FOOT: f64 = 0.3048;
 
 /// The aircraft compared, as `record_flight.py` names them.
-const AIRCRAFT: [&str; 3] = ["737", "B747", "A320"];
+const AIRCRAFT: [&str; 4] = ["737", "B747", "A320", "f16"];
 
 /// The doublet's tolerance: 0.5 % of each state's size in JSBSim's run (its largest
 /// magnitude).
@@ -71,8 +72,15 @@ const DOUBLET_TOLERANCE: f64 = 0.005;
 const SIXDOF_DT: f64 = 1.0 / 120.0;
 
 /// The states that miss the doublet's tolerance, by aircraft: the test fails on a new
-/// miss and on a listed one that stops missing (module docs).
-const KNOWN_MISSES: [(&str, &str); 0] = [];
+/// miss and on a listed one that stops missing (module docs). The f16's doublet is
+/// JSBSim's at 1/120 s, where its error at the command's jumps is about 1 % of the pitch
+/// rate (the airliners' at that step: module docs).
+const KNOWN_MISSES: [(&str, &str); 1] = [("f16", "q")];
+
+/// The aircraft whose rigid-body roots miss the 2 %: the f16's, closed by its flight
+/// control system, are 1.5 to 4.5 % from JSBSim's. The test fails on a new miss and
+/// when a listed aircraft's roots all agree.
+const ROOTS_KNOWN_MISSES: [&str; 1] = ["f16"];
 
 fn record(name: &str) -> Value {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -160,6 +168,35 @@ fn trim_agrees_with_jsbsims_full_trim() {
     }
 }
 
+#[test]
+fn the_f16s_load_factor_at_trim_is_jsbsims_but_for_the_path_over_the_round_earth() {
+    // JSBSim's f16 reads the pilot's normal load factor (here a state a step late,
+    // resting at its value): at the trims, the lift and thrust over the mass and
+    // standard gravity. sixdof's trim flies level around the Earth, its path curved
+    // with radius R (the WGS-84 equatorial radius plus the altitude), so it needs
+    // V^2 / R less lift; JSBSim's trimmed point flies straight (it needs the full
+    // weight, less the Earth's turning): the two differ by V^2 / (R g0) = 5.34e-4.
+    // Tolerance 1e-5: JSBSim's residual wdot (1e-6 g), the thrust's share of the lift
+    // moving with the trims' 0.002 deg of alpha (7e-6), and the meridian's radius of
+    // curvature (0.7 % smaller, 4e-6).
+    let Some(root) = root() else { return };
+    let rec = record("f16");
+    let aircraft = load(&root, "f16");
+    let (point, _) = trimmed(&aircraft, &rec);
+    let k = aircraft
+        .internal_states()
+        .iter()
+        .position(|(n, _)| *n == "accelerations/n-pilot-z-norm")
+        .expect("the f16 reads its pilot's normal load factor");
+    let nz = point.state.internal[k];
+    let theirs = num(&rec["trim"]["accelerations/n-pilot-z-norm"]);
+    let v = num(&rec["condition"]["vt_fps"]) * FOOT;
+    let r = 6_378_137.0 + num(&rec["condition"]["altitude_ft"]) * FOOT;
+    let curvature = v * v / (r * 9.806_65);
+    eprintln!("f16: n-pilot-z-norm {nz:.6} (JSBSim {theirs:.6}, V^2 / (R g0) {curvature:.3e})");
+    assert!((nz - theirs - curvature).abs() < 1e-5, "{nz} vs {theirs}");
+}
+
 /// The rigid-body block `[u v w p q r phi theta]` of sixdof's full model (body axes),
 /// its internal states eliminated quasi-steadily where they have a root of their own
 /// and held where they are integrators (module docs).
@@ -210,6 +247,14 @@ fn the_rigid_body_roots_agree_with_jsbsims_linearization() {
         let aircraft = load(&root, name);
         let (point, _) = trimmed(&aircraft, &rec);
         let ours = eigenvalues(&rigid_block(&aircraft, &point));
+        eprintln!(
+            "{name}: sixdof's roots {}",
+            ours.iter()
+                .map(|s| format!("{:.5}{:+.5}i", s.re, s.im))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+        let mut missed = 0;
         for j in eigenvalues(&jsbsim) {
             let nearest = ours
                 .iter()
@@ -221,8 +266,17 @@ fn the_rigid_body_roots_agree_with_jsbsims_linearization() {
                 j.im,
                 100.0 * nearest / j.norm()
             );
-            assert!(nearest <= 0.02 * j.norm(), "{name}: root {j}");
+            if nearest > 0.02 * j.norm() {
+                missed += 1;
+            }
         }
+        let known = ROOTS_KNOWN_MISSES.contains(&name);
+        assert_eq!(
+            missed > 0,
+            known,
+            "{name}: {missed} roots miss the 2 %{}",
+            if known { " (listed as missing)" } else { "" }
+        );
     }
 }
 
