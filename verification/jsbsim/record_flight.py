@@ -37,11 +37,13 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(jsbsim.__file__)
 
 # aircraft: (altitude ft, true airspeed ft/s), level flight. The 737's is its own
-# `cruise_init.xml`, the c172x's its `reset01.xml` (4000 ft, 100 kt); the others are
-# conditions where JSBSim's full trim converges.
+# `cruise_init.xml`, the c172x's its `reset01.xml` (4000 ft, 100 kt); the c172p flies
+# the c172x's (its own `reset01.xml` is a 3 deg climb at 2000 ft, which this level
+# flight does not hold); the others are conditions where JSBSim's full trim converges.
 CONDITIONS = {
     "737": (30000.0, 750.0),
     "c172x": (4000.0, 168.78),
+    "c172p": (4000.0, 168.78),
     "f16": (10000.0, 600.0),
     "B747": (35000.0, 800.0),
     "A320": (20000.0, 600.0),

@@ -4,7 +4,7 @@
 use std::fmt;
 
 use super::problem::Problem;
-use super::solver::{max_abs, solve, CONVERGED};
+use super::solver::{max_abs, solve, Weighting, CONVERGED};
 use super::{trim_point, TrimPoint, MIN_TRIM_AIRSPEED};
 use crate::aircraft::{Aircraft, ControlRole};
 
@@ -241,7 +241,7 @@ fn throttle_meaning(problem: &Problem, point: &TrimPoint, max: f64) -> String {
                 break;
             }
             let sub = problem.at_airspeed(airspeed);
-            let (z, r, _) = solve(&sub, sub.guess_from(&previous));
+            let (z, r, _) = solve(&sub, sub.guess_from(&previous), Weighting::Capped);
             if max_abs(&r) > CONVERGED {
                 break;
             }

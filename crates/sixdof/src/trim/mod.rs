@@ -35,8 +35,8 @@ pub use limits::{LimitedQuantity, Side, Violation};
 
 use condition::check_spec;
 use limits::{alpha_data, alpha_violation, violations};
-use problem::{Problem, Vector, ALPHA};
-use solver::{max_abs, solve, CONVERGED};
+use problem::{Problem, Vector, ALPHA, BASE};
+use solver::{max_abs, solve, Weighting, CONVERGED};
 
 use crate::aircraft::{Aircraft, ControlRole};
 use crate::eom::{flight_path_angles, state_derivative_and_dynamics, Outputs};
@@ -354,7 +354,12 @@ fn trim_solve(
 }
 
 /// The best solution from the neighbour `start` and the cold starts, and the total
-/// iterations.
+/// iterations: each start with the internal states' residuals as their models give
+/// them ([`Weighting::Capped`]), then, where none converges and the aircraft has
+/// internal states, each again with those residuals equilibrated
+/// ([`Weighting::Equilibrated`]): the two weigh the same equations differently, and
+/// where one's path stalls (the c172p's, on its drag's kink in sideslip) the other's
+/// may not.
 fn best_solution(problem: &Problem, start: Option<&TrimPoint>) -> (Vector, Vector, usize) {
     let [alpha_min, alpha_max] = problem.aircraft.aerodynamics.data_range().alpha;
     let alpha0 = problem
@@ -369,26 +374,40 @@ fn best_solution(problem: &Problem, start: Option<&TrimPoint>) -> (Vector, Vecto
         (0.15, 0.5),
         (0.3, 0.8),
     ]
-    .map(|(alpha, throttle)| problem.initial_guess(alpha, throttle));
-    let starts = start.map(|p| problem.guess_from(p)).into_iter().chain(cold);
+    .map(|(alpha, throttle)| problem.settled(problem.initial_guess(alpha, throttle)));
+    let starts: Vec<Vector> = start
+        .map(|p| problem.guess_from(p))
+        .into_iter()
+        .chain(cold)
+        .collect();
+    let weightings: &[Weighting] = if problem.unknowns() > BASE {
+        &[Weighting::Capped, Weighting::Equilibrated]
+    } else {
+        &[Weighting::Capped]
+    };
     let mut best: Option<(Vector, Vector)> = None;
     let mut total_iterations = 0;
-    for guess in starts {
-        let (z, r, iterations) = solve(problem, guess);
-        total_iterations += iterations;
-        // A residual at a non-finite point is no better than a non-finite residual.
-        let size = |z: &Vector, r: &Vector| {
-            if max_abs(z).is_finite() {
-                max_abs(r)
-            } else {
-                f64::INFINITY
-            }
-        };
-        let this = size(&z, &r);
-        if best.as_ref().is_none_or(|(zb, rb)| this < size(zb, rb)) {
-            best = Some((z, r));
+    // A residual at a non-finite point is no better than a non-finite residual.
+    let size = |z: &Vector, r: &Vector| {
+        if max_abs(z).is_finite() {
+            max_abs(r)
+        } else {
+            f64::INFINITY
         }
-        if this <= 1e-12 {
+    };
+    'all: for &weighting in weightings {
+        for guess in &starts {
+            let (z, r, iterations) = solve(problem, *guess, weighting);
+            total_iterations += iterations;
+            let this = size(&z, &r);
+            if best.as_ref().is_none_or(|(zb, rb)| this < size(zb, rb)) {
+                best = Some((z, r));
+            }
+            if this <= 1e-12 {
+                break 'all;
+            }
+        }
+        if best.as_ref().is_some_and(|(z, r)| size(z, r) <= CONVERGED) {
             break;
         }
     }

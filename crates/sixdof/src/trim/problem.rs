@@ -77,6 +77,10 @@ pub(super) struct Problem<'a> {
     internal_count: usize,
     /// Over a round Earth, the local frame the trim is steady in.
     pub earth: Option<EarthFrame>,
+    /// The first [`BASE`] unknowns held where they are (their residuals and their
+    /// columns of the Jacobian zero): the internal states alone solved at a given
+    /// flight and controls ([`Problem::settled`]).
+    internal_only: bool,
 }
 
 impl<'a> Problem<'a> {
@@ -88,6 +92,7 @@ impl<'a> Problem<'a> {
             held: aircraft.controls.settings(),
             internal_count: aircraft.internal_count(),
             earth: None,
+            internal_only: false,
         }
     }
 
@@ -168,9 +173,16 @@ impl<'a> Problem<'a> {
     /// The residuals (module docs), written to `out` (length [`Problem::unknowns`] or
     /// more: the rest pin the padding unknowns to zero).
     pub fn residuals<T: Scalar>(&self, z: &[T], out: &mut [T]) {
-        if let Some(earth) = &self.earth {
-            return self.residuals_over(earth, z, out);
+        match &self.earth {
+            Some(earth) => self.residuals_over(earth, z, out),
+            None => self.residuals_flat(z, out),
         }
+        if self.internal_only {
+            out[..BASE].fill(T::zero());
+        }
+    }
+
+    fn residuals_flat<T: Scalar>(&self, z: &[T], out: &mut [T]) {
         let (x, c) = self.state(z);
         let (xdot, d) = state_derivative_and_dynamics(self.aircraft, &x, &c);
         let v = self.spec.airspeed;
@@ -268,9 +280,10 @@ impl<'a> Problem<'a> {
         let mut r = [DualSVec64::<N>::from_re(0.0); N];
         self.residuals(&zd, &mut r);
         let mut jacobian = SMatrix::<f64, N, N>::zeros();
+        let held = if self.internal_only { BASE } else { 0 };
         for (i, ri) in r.iter().enumerate() {
             if let Some(eps) = ri.eps.0.as_ref() {
-                for j in 0..N {
+                for j in held..N {
                     jacobian[(i, j)] = eps[j];
                 }
             }
@@ -362,6 +375,30 @@ impl<'a> Problem<'a> {
         );
         z[BASE..self.unknowns()].copy_from_slice(&steady[..self.internal_count]);
         z
+    }
+
+    /// `z` with its internal states solved alone, the rest held, for their residuals'
+    /// zero (unchanged where that does not converge): a start far from an engine's
+    /// balance (a propeller at its starting speed against a manifold at ambient
+    /// pressure, rates of thousands of rpm/s) sends the whole solve's first steps far
+    /// from the trim, into a propeller turning backwards.
+    pub fn settled(&self, z: Vector) -> Vector {
+        if self.internal_count == 0 {
+            return z;
+        }
+        let alone = Problem {
+            internal_only: true,
+            ..self.clone()
+        };
+        let (rest, r, _) = super::solver::solve(&alone, z, super::solver::Weighting::Capped);
+        if !(super::solver::max_abs(&r) <= super::solver::CONVERGED
+            && super::solver::max_abs(&rest).is_finite())
+        {
+            return z;
+        }
+        let mut out = z;
+        out[BASE..self.unknowns()].copy_from_slice(&rest[BASE..self.unknowns()]);
+        out
     }
 
     /// The unknowns of a converged trim point, as a starting point for a neighbour.

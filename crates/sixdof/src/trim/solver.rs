@@ -1,7 +1,7 @@
 //! Levenberg-Marquardt iteration (Marquardt 1963; Nocedal & Wright, *Numerical
 //! Optimization*, 10.3) on the exact Jacobian of the trim residuals.
 
-use nalgebra::{Const, DimMin, SVector};
+use nalgebra::{Const, DimMin, SMatrix, SVector};
 
 use super::problem::{
     Problem, Vector, ALPHA, BASE, BETA, CONTROLS0, MAX_UNKNOWNS, THETA, THROTTLE,
@@ -29,33 +29,88 @@ pub(super) fn max_abs(r: &[f64]) -> f64 {
     })
 }
 
+/// How the internal states' residuals are weighed in the sum of squares the
+/// iteration decreases ([`solve_n`]). An internal state's residual is in the state's
+/// own unit (a manifold pressure's in Pa, a propeller's rate in rpm/s), which the
+/// accelerations (m/s^2, rad/s^2) do not share: a manifold pressure's residual, 1e5 Pa
+/// per unit of throttle, swamps the sum, and the thrust's small effect per Pa makes
+/// `J^T J` singular to rounding (condition 1e22 on the c172p), so the steps stall.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Weighting {
+    /// A row of the starting Jacobian longer than the longest rigid-body row is
+    /// weighed down to that length; rows as sensitive as the accelerations (a spool's,
+    /// an actuator's) keep their own units.
+    Capped,
+    /// Every internal state's row is weighed to unit length: each residual per unit
+    /// of its sensitivity.
+    Equilibrated,
+}
+
 /// Levenberg-Marquardt from `z`: returns the best point, its residuals and the
 /// iterations used. It stops at once on a non-finite start, and accepts only finite
 /// steps.
-fn solve_n<const N: usize>(problem: &Problem, mut z: [f64; N]) -> ([f64; N], [f64; N], usize)
+///
+/// The internal states' residuals are weighed ([`Weighting`]) by weights fixed for the
+/// solve (so the sum of squares it decreases is one function), and the step is solved
+/// in unknowns scaled to unit columns (Marquardt's scaling, its damping
+/// `lambda diag(J^T J)` becoming `lambda I`), which leaves the step unchanged in exact
+/// arithmetic and its condition that of the weighted problem (7e4 on the c172p, from
+/// 9e10).
+fn solve_n<const N: usize>(
+    problem: &Problem,
+    mut z: [f64; N],
+    weighting: Weighting,
+) -> ([f64; N], [f64; N], usize)
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
-    let sum_sq = |r: &[f64; N]| r.iter().map(|x| x * x).sum::<f64>();
     let (mut r, mut jac) = problem.linearized(&z);
+    let internal = BASE..problem.unknowns().min(N);
+    let rigid = (0..BASE.min(N))
+        .map(|i| jac.row(i).norm())
+        .filter(|n| n.is_finite())
+        .fold(0.0f64, f64::max);
+    let weight: [f64; N] = std::array::from_fn(|i| {
+        let norm = jac.row(i).norm();
+        if !internal.contains(&i) || !norm.is_finite() {
+            return 1.0;
+        }
+        match weighting {
+            // With the rigid body held (`Problem::settled`) its rows are zero.
+            Weighting::Capped if norm > rigid && rigid > 0.0 => rigid / norm,
+            Weighting::Equilibrated if norm > 0.0 => 1.0 / norm,
+            _ => 1.0,
+        }
+    });
+    let sum_sq = |r: &[f64; N]| {
+        r.iter()
+            .zip(&weight)
+            .map(|(x, w)| (x * w) * (x * w))
+            .sum::<f64>()
+    };
     let mut lambda = 1e-8;
     let mut iterations = 0;
     while iterations < MAX_ITERATIONS && max_abs(&r).is_finite() && max_abs(&r) > TOLERANCE {
         iterations += 1;
-        let rv = SVector::<f64, N>::from_column_slice(&r);
-        let jt = jac.transpose();
-        let jtj = jt * jac;
-        let gradient = jt * rv;
+        let weighted = SMatrix::<f64, N, N>::from_fn(|i, j| weight[i] * jac[(i, j)]);
+        let scale: [f64; N] =
+            std::array::from_fn(|j| weighted.column(j).norm_squared().max(1e-12).sqrt());
+        let a = SMatrix::<f64, N, N>::from_fn(|i, j| weighted[(i, j)] / scale[j]);
+        let rv = SVector::<f64, N>::from_fn(|i, _| weight[i] * r[i]);
+        let at = a.transpose();
+        let ata = at * a;
+        let gradient = at * rv;
         let mut accepted = false;
         for _ in 0..30 {
-            let mut damped = jtj;
+            let mut damped = ata;
             for i in 0..N {
-                damped[(i, i)] += lambda * jtj[(i, i)].max(1e-12);
+                damped[(i, i)] += lambda;
             }
-            let Some(step) = damped.lu().solve(&(-gradient)) else {
+            let Some(scaled_step) = damped.lu().solve(&(-gradient)) else {
                 lambda *= 10.0;
                 continue;
             };
+            let step = SVector::<f64, N>::from_fn(|i, _| scaled_step[i] / scale[i]);
             // Keep angles where the equations make sense.
             let mut trial = z;
             for i in 0..N {
@@ -98,18 +153,22 @@ where
 /// Levenberg-Marquardt from `z` ([`solve_n`]) with dual numbers no wider than they
 /// must be: [`BASE`] unknowns without internal states, one more with one (an engine's
 /// power), else all [`MAX_UNKNOWNS`], the unused ones pinned at zero.
-pub(super) fn solve(problem: &Problem, z: Vector) -> (Vector, Vector, usize) {
-    fn run<const N: usize>(problem: &Problem, z: &Vector) -> (Vector, Vector, usize)
+pub(super) fn solve(problem: &Problem, z: Vector, weighting: Weighting) -> (Vector, Vector, usize) {
+    fn run<const N: usize>(
+        problem: &Problem,
+        z: &Vector,
+        weighting: Weighting,
+    ) -> (Vector, Vector, usize)
     where
         Const<N>: DimMin<Const<N>, Output = Const<N>>,
     {
         let pad = |x: [f64; N]| std::array::from_fn(|i| if i < N { x[i] } else { 0.0 });
-        let (z, r, n) = solve_n::<N>(problem, std::array::from_fn(|i| z[i]));
+        let (z, r, n) = solve_n::<N>(problem, std::array::from_fn(|i| z[i]), weighting);
         (pad(z), pad(r), n)
     }
     match problem.unknowns() {
-        BASE => run::<BASE>(problem, &z),
-        13 => run::<13>(problem, &z),
-        _ => solve_n::<MAX_UNKNOWNS>(problem, z),
+        BASE => run::<BASE>(problem, &z, weighting),
+        13 => run::<13>(problem, &z, weighting),
+        _ => solve_n::<MAX_UNKNOWNS>(problem, z, weighting),
     }
 }

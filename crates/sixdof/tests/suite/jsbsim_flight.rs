@@ -46,7 +46,7 @@ use super::jsbsim::root;
 const FOOT: f64 = 0.3048;
 
 /// The aircraft compared, as `record_flight.py` names them.
-const AIRCRAFT: [&str; 3] = ["737", "B747", "A320"];
+const AIRCRAFT: [&str; 4] = ["737", "B747", "A320", "c172p"];
 
 /// The doublet's tolerance: 0.5 % of each state's size in JSBSim's run (its largest
 /// magnitude).
@@ -54,13 +54,16 @@ const DOUBLET_TOLERANCE: f64 = 0.005;
 
 /// The states that miss the doublet's tolerance, by aircraft: the test fails on a new
 /// miss and on a listed one that stops missing (module docs).
-const KNOWN_MISSES: [(&str, &str); 6] = [
+const KNOWN_MISSES: [(&str, &str); 9] = [
     ("737", "theta"),
     ("737", "q"),
     ("B747", "theta"),
     ("B747", "q"),
     ("A320", "theta"),
     ("A320", "q"),
+    ("c172p", "alpha"),
+    ("c172p", "theta"),
+    ("c172p", "q"),
 ];
 
 fn record(name: &str) -> Value {
