@@ -17,6 +17,14 @@ of all engines about the CG (`moments/[lmn]-prop-lbsft`: the engine's torque, th
 gyroscopic moment at the inertial body rates, the P-factor) and the CG. Points where
 JSBSim's engine has stopped are left out.
 
+turning (`piston_c172p_turning.csv`): the whole c172p's engine as its `<propulsion>`
+places it, at 30 points with the flight frozen as above but turning (body rates p, q, r
+up to 0.5 rad/s each): the moments of its engine about the CG (`moments/[lmn]-prop-lbsft`:
+the torque, the thrust off the CG shifted by the P-factor, and the gyroscopic moment of
+the propeller's angular momentum at the inertial rates) and the forces
+(`forces/fb[xyz]-prop-lbs`), with the rates relative to the air
+(`velocities/[pqr]-aero-rad_sec`; they differ from the inertial ones by the Earth's).
+
 dynamics (`piston_<aircraft>_step.csv`): from a settled point at throttle 0.5, the
 throttle steps to 1 (at t = 0) and JSBSim runs 8 s at dt 1/120 s; the states after
 every fourth step are recorded, with the time.
@@ -187,9 +195,53 @@ def step(name):
     print(f"{name}: step, {len(rows)} steps -> {out}")
 
 
+TURNING = [
+    "velocities/p-aero-rad_sec",
+    "velocities/q-aero-rad_sec",
+    "velocities/r-aero-rad_sec",
+    E + "propeller-rpm",
+    "forces/fbx-prop-lbs",
+    "forces/fby-prop-lbs",
+    "forces/fbz-prop-lbs",
+]
+
+
+def turning(name="c172p", points=30):
+    rng = random.Random(13)
+    fdm = start(name)
+    columns = STATES + INPUTS + TURNING[:3] + OUTPUTS + TURNING[4:]
+    rows = []
+    while len(rows) < points:
+        kts = rng.uniform(60.0, 130.0)
+        h = rng.uniform(0.0, 10000.0)
+        place(fdm, kts, h, rng.uniform(-4.0, 12.0), rng.uniform(-8.0, 8.0),
+              rng.uniform(0.3, 1.0), 1.0)
+        for p in ["ic/p-rad_sec", "ic/q-rad_sec", "ic/r-rad_sec"]:
+            fdm[p] = rng.uniform(-0.5, 0.5)
+        if not fdm.run_ic():
+            sys.exit("run_ic failed")
+        for p in FREEZE:
+            fdm[p] = 0
+        fdm["propulsion/set-running"] = -1
+        settle(fdm, SETTLE_S)
+        if fdm[E + "set-running"] == 0 or fdm[E + "engine-rpm"] < 500:
+            continue
+        rows.append([fdm[c] for c in columns])
+    out = os.path.join(HERE, "data", f"piston_{name}_turning.csv")
+    with open(out, "w") as f:
+        header(f, name, "engine 0 settled with the flight frozen, turning")
+        f.write(",".join(columns) + "\n")
+        for r in rows:
+            f.write(",".join(repr(float(x)) for x in r) + "\n")
+    print(f"{name}: turning, {len(rows)} points -> {out}")
+
+
 def main():
-    names = sys.argv[1:] or list(AIRCRAFT)
+    names = sys.argv[1:] or list(AIRCRAFT) + ["turning"]
     for name in names:
+        if name == "turning":
+            turning()
+            continue
         steady(name)
         step(name)
 

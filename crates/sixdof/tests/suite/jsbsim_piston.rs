@@ -903,3 +903,107 @@ fn every_shipped_piston_engine_and_propeller_is_read_or_refused_with_its_line() 
         read[0], read[1]
     );
 }
+
+/// The c172p's engine as its aircraft's `<propulsion>` places it
+/// (`sixdof::jsbsim::propulsion::read_file`, the loads the whole aircraft adds): at 30
+/// settled points of a frozen flight turning at up to 0.5 rad/s about each axis, the
+/// engine's forces and its moments about the CG (the torque, the thrust off the CG
+/// shifted by the P-factor, the gyroscopic moment `pqr x h`) equal JSBSim's
+/// `forces/fb[xyz]-prop-lbs` and `moments/[lmn]-prop-lbsft` to 1e-6 of their terms'
+/// size. sixdof's graph takes one set of body rates, the air's (the propeller's inflow
+/// reads them), where JSBSim takes the gyroscopic moment at the inertial ones: they
+/// differ by the Earth's rate, and the moments' tolerance adds `|h| |w_i - w_air|`, the
+/// most that difference changes `w x h` by (0.03 ft lbf against gyroscopic moments of up
+/// to 300 ft lbf here: a sign error in any of its terms is caught).
+#[test]
+fn the_c172ps_engine_loads_in_a_turn_equal_jsbsims() {
+    let Some(root) = root() else { return };
+    let rec = Record::read("piston_c172p_turning");
+    let file = root.join("aircraft/c172p/c172p.xml");
+    let engine_dir = sixdof::jsbsim::propulsion::default_engine_dir(&file);
+    const BODY: [&str; 6] = ["alpha", "beta", "airspeed", "p", "q", "r"];
+    let mut worst = 0.0f64;
+    for (k, row) in rec.rows.iter().enumerate() {
+        let at = |c: &str| rec.at(row, c);
+        // The CG in the structural frame, m.
+        let cg = ["x", "y", "z"].map(|a| at(&format!("inertia/cg-{a}-in")) * 0.0254);
+        let mut resolve = |name: &str| -> Result<Expr, String> {
+            if READS.contains(&name) {
+                Ok(Expr::var(name))
+            } else {
+                Err(format!("the test gives no '{name}'"))
+            }
+        };
+        let prop = sixdof::jsbsim::propulsion::read_file(&file, &engine_dir, cg, &mut resolve)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let engine = &prop.engines[0];
+        let mut b = GraphBuilder::new();
+        for n in READS.iter().chain(&BODY) {
+            b.input(n);
+        }
+        for s in &engine.states {
+            b.input(&s.input);
+        }
+        for (n, e) in &engine.definitions {
+            b.define(n, e.clone());
+        }
+        let loads = ["X", "Y", "Z", "L", "M", "N"];
+        for (n, e) in loads.iter().zip(&prop.loads) {
+            b.define(n, e.clone());
+        }
+        let graph = b.compile().unwrap();
+        let [u, v, w] = ["u", "v", "w"].map(|a| at(&format!("velocities/{a}-aero-fps")));
+        let speed = (u * u + v * v + w * w).sqrt();
+        let air_rates = ["p", "q", "r"].map(|a| at(&format!("velocities/{a}-aero-rad_sec")));
+        let inertial = ["p", "q", "r"].map(|a| at(&format!("velocities/{a}i-rad_sec")));
+        let states: Vec<(String, f64)> = ["propeller-rpm", "map-pa"]
+            .iter()
+            .filter_map(|n| Some((state_input(engine, n)?, at(&format!("{E}{n}")))))
+            .collect();
+        let mut ev = Eval::new(&graph);
+        ev.at(&|n: &str| match n {
+            "alpha" => w.atan2(u),
+            "beta" => (v / speed).asin(),
+            "airspeed" => speed * FOOT,
+            "p" => air_rates[0],
+            "q" => air_rates[1],
+            "r" => air_rates[2],
+            _ => states
+                .iter()
+                .find(|(s, _)| s == n)
+                .map_or_else(|| at(n), |(_, x)| *x),
+        });
+        let h = ev.get(&format!("{E}angular-momentum-slugft2_sec")).abs();
+        let dw = (0..3)
+            .map(|i| (inertial[i] - air_rates[i]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        let rate = inertial.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let thrust = at(&format!("{E}thrust-lbs")).abs();
+        let torque = at(&format!("{E}propeller-torque-ftlb")).abs();
+        // The size of the moments' terms: the torque, the thrust with an arm of the
+        // order of a foot, the gyroscopic moment.
+        let size = torque + thrust + h * rate;
+        for (i, axis) in ["x", "y", "z"].iter().enumerate() {
+            let sixdof = ev.get(loads[i]) / POUND_FORCE;
+            let jsbsim = at(&format!("forces/fb{axis}-prop-lbs"));
+            let err = (sixdof - jsbsim).abs();
+            assert!(
+                err <= 1e-6 * thrust.max(1.0),
+                "row {k}: force {axis}: sixdof {sixdof} lbf, JSBSim {jsbsim} lbf"
+            );
+        }
+        for (i, axis) in ["l", "m", "n"].iter().enumerate() {
+            let sixdof = ev.get(loads[3 + i]) / (POUND_FORCE * FOOT);
+            let jsbsim = at(&format!("moments/{axis}-prop-lbsft"));
+            let err = (sixdof - jsbsim).abs();
+            let tol = 1e-6 * size + h * dw;
+            worst = worst.max(err / tol);
+            assert!(
+                err <= tol,
+                "row {k}: moment {axis}: sixdof {sixdof} ft lbf, JSBSim {jsbsim} ft lbf, tolerance {tol:.2e}"
+            );
+        }
+    }
+    eprintln!("c172p engine loads in a turn: worst moment error {worst:.2} of its tolerance");
+}
