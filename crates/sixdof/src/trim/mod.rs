@@ -374,11 +374,13 @@ fn best_solution(problem: &Problem, start: Option<&TrimPoint>) -> (Vector, Vecto
         (0.15, 0.5),
         (0.3, 0.8),
     ]
-    .map(|(alpha, throttle)| problem.settled(problem.initial_guess(alpha, throttle)));
-    let starts: Vec<Vector> = start
-        .map(|p| problem.guess_from(p))
+    .map(|(alpha, throttle)| problem.initial_guess(alpha, throttle));
+    // A neighbour's point as it is; a cold start with its engines settled, once, when
+    // first tried.
+    let mut starts: Vec<(Vector, bool)> = start
+        .map(|p| (problem.guess_from(p), true))
         .into_iter()
-        .chain(cold)
+        .chain(cold.map(|z| (z, false)))
         .collect();
     let weightings: &[Weighting] = if problem.unknowns() > BASE {
         &[Weighting::Capped, Weighting::Equilibrated]
@@ -396,7 +398,11 @@ fn best_solution(problem: &Problem, start: Option<&TrimPoint>) -> (Vector, Vecto
         }
     };
     'all: for &weighting in weightings {
-        for guess in &starts {
+        for (guess, settled) in starts.iter_mut() {
+            if !*settled {
+                *guess = problem.settled(*guess);
+                *settled = true;
+            }
             let (z, r, iterations) = solve(problem, *guess, weighting);
             total_iterations += iterations;
             let this = size(&z, &r);

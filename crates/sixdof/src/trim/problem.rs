@@ -9,8 +9,9 @@
 //! six constraints of the condition (its kinematics, the flight-path angle, the sideslip
 //! rule, the given bank, rate or load factor), and the internal states' rates (or, where
 //! a model knows the value a state rests at, that value less the state). Each
-//! internal state is its own unknown, started from the steady value its model gives
-//! (or its declared initial value); controls without a role are held at their settings.
+//! internal state is its own unknown, started from the steady value its model gives in
+//! closed form, or else solved alone at the start's flight and controls
+//! ([`Problem::settled`]); controls without a role are held at their settings.
 
 use nalgebra::SMatrix;
 use num_dual::DualSVec64;
