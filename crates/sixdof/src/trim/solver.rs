@@ -42,7 +42,9 @@ pub(super) enum Weighting {
     /// an actuator's) keep their own units.
     Capped,
     /// Every internal state's row is weighed to unit length: each residual per unit
-    /// of its sensitivity.
+    /// of its sensitivity. Only where some row is longer than the longest rigid-body
+    /// row (the units clash, as [`Weighting::Capped`] finds them); elsewhere the solve
+    /// returns its start untouched, with no iteration, and the capped solve stands.
     Equilibrated,
 }
 
@@ -82,6 +84,12 @@ where
             _ => 1.0,
         }
     });
+    let clash = internal
+        .clone()
+        .any(|i| jac.row(i).norm() > rigid && rigid > 0.0);
+    if weighting == Weighting::Equilibrated && !clash {
+        return (z, r, 0);
+    }
     let sum_sq = |r: &[f64; N]| {
         r.iter()
             .zip(&weight)

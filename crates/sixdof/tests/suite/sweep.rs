@@ -78,14 +78,15 @@ fn a_sweeps_points_are_the_trims_of_each_point_alone() {
 }
 
 #[test]
-fn continuation_converges_where_a_cold_start_does_not() {
-    // The F-16 at 3000 m below its trim speed: alpha passes the tables' end. A cold start
-    // does not converge at 30.6 m/s; walking down from a trimmable speed does, and names
-    // the limit that stops the trim instead of giving up.
+fn continuation_and_a_cold_start_name_the_limit_below_the_stall() {
+    // The F-16 at 3000 m below its trim speed: alpha passes the tables' end. Walking down
+    // from a trimmable speed converges at 30.6 m/s and names the limit that stops the
+    // trim instead of giving up; so does a cold start (on its second weighting of the
+    // engine's residual, trim::best_solution).
     let f16 = builtin::get("f16").unwrap();
     let cold = trim(&f16, &level(3000.0, 30.6));
     assert!(
-        matches!(cold, Err(TrimError::NoConvergence { .. })),
+        matches!(&cold, Err(TrimError::Limit { violations, .. }) if violations.iter().any(|v| v.quantity == "alpha")),
         "{cold:?}"
     );
     let spec = SweepSpec {
