@@ -62,7 +62,7 @@ use super::jsbsim::root;
 const FOOT: f64 = 0.3048;
 
 /// The aircraft compared, as `record_flight.py` names them.
-const AIRCRAFT: [&str; 4] = ["737", "B747", "A320", "f16"];
+const AIRCRAFT: [&str; 5] = ["737", "B747", "A320", "f16", "c172p"];
 
 /// The doublet's tolerance: 0.5 % of each state's size in JSBSim's run (its largest
 /// magnitude).
@@ -281,7 +281,7 @@ fn the_rigid_body_roots_agree_with_jsbsims_linearization() {
 }
 
 /// JSBSim's trimmed state and commands, on sixdof's trim `point` (module docs): its
-/// alpha, theta and airspeed, wings level, the body's rates zero relative to the
+/// alpha, sideslip, bank, theta and airspeed, the body's rates zero relative to the
 /// Earth, and its pilot's commands.
 fn jsbsims_trim(
     aircraft: &Aircraft,
@@ -290,15 +290,16 @@ fn jsbsims_trim(
     trim: &Value,
 ) -> (State<f64>, Controls<f64>) {
     let alpha = num(&trim["aero/alpha-deg"]).to_radians();
+    let beta = num(&trim["aero/beta-deg"]).to_radians();
     let speed = num(&trim["velocities/vt-fps"]) * FOOT;
     let level = State {
-        u: speed * alpha.cos(),
-        v: 0.0,
-        w: speed * alpha.sin(),
+        u: speed * alpha.cos() * beta.cos(),
+        v: speed * beta.sin(),
+        w: speed * alpha.sin() * beta.cos(),
         p: 0.0,
         q: 0.0,
         r: 0.0,
-        phi: 0.0,
+        phi: num(&trim["attitude/phi-deg"]).to_radians(),
         theta: num(&trim["attitude/theta-deg"]).to_radians(),
         ..point.state
     };
