@@ -165,7 +165,8 @@ where
 
 /// Levenberg-Marquardt from `z` ([`solve_n`]) with dual numbers no wider than they
 /// must be: [`BASE`] unknowns without internal states, one more with one (an engine's
-/// power), else all [`MAX_UNKNOWNS`], the unused ones pinned at zero.
+/// power), 20 for up to 8 (an airliner's spools and flight control states), else all
+/// [`MAX_UNKNOWNS`], the unused ones pinned at zero.
 pub(super) fn solve(problem: &Problem, z: Vector, weighting: Weighting) -> (Vector, Vector, usize) {
     fn run<const N: usize>(
         problem: &Problem,
@@ -182,6 +183,7 @@ pub(super) fn solve(problem: &Problem, z: Vector, weighting: Weighting) -> (Vect
     match problem.unknowns() {
         BASE => run::<BASE>(problem, &z, weighting),
         13 => run::<13>(problem, &z, weighting),
+        n if n <= 20 => run::<20>(problem, &z, weighting),
         _ => solve_n::<MAX_UNKNOWNS>(problem, z, weighting),
     }
 }
