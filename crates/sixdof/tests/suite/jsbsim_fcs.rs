@@ -15,24 +15,9 @@ fn airframe(name: &str) -> Option<Airframe> {
     Some(Airframe::read(&root.join("aircraft").join(name).join(format!("{name}.xml"))).unwrap())
 }
 
-/// A recorded CSV: columns and rows.
+/// The recorded `fcs_NAME.csv`: columns and rows.
 fn record(name: &str) -> (Vec<String>, Vec<Vec<f64>>) {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../verification/jsbsim/data")
-        .join(format!("fcs_{name}.csv"));
-    let text = std::fs::read_to_string(&path).unwrap();
-    assert!(text.starts_with("# JSBSim 1.3.3,"), "{}", path.display());
-    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
-    let columns = lines
-        .next()
-        .unwrap()
-        .split(',')
-        .map(str::to_string)
-        .collect();
-    let rows = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
-    (columns, rows)
+    read_csv(&verification().join(format!("data/fcs_{name}.csv")))
 }
 
 /// The graph inputs from JSBSim's recorded flight quantities (SI) and pilot commands.
