@@ -17,7 +17,7 @@ use super::function::Compiler;
 use super::mass;
 use super::metrics::{location, Structural};
 use super::units::LBF;
-use super::xml::{elements, is_documentation, JsbsimError, Source};
+use super::xml::{declaration, elements, is_documentation, JsbsimError, Source};
 use crate::graph::Expr;
 
 /// The forces of `<external_reactions>` (module docs).
@@ -42,17 +42,7 @@ pub(crate) fn read(
     let mut declared: Vec<(String, f64)> = Vec::new();
     let mut loads: [Vec<Expr>; 6] = Default::default();
     for p in elements(node).filter(|c| c.tag_name().name() == "property") {
-        let value = match p.attribute("value") {
-            None => 0.0,
-            Some(v) => v
-                .trim()
-                .parse::<f64>()
-                .ok()
-                .filter(|x| x.is_finite())
-                .ok_or_else(|| src.error(p, &format!("value '{v}' is not a finite number")))?,
-        };
-        let name = p.text().unwrap_or("").trim().trim_start_matches('/');
-        declared.push((name.to_string(), value));
+        declared.push(declaration(src, p)?);
     }
     for f in elements(node) {
         match f.tag_name().name() {

@@ -327,16 +327,7 @@ impl Airframe {
         // another part of the file sets it.
         let mut declared: Vec<(String, f64)> = Vec::new();
         for p in elements(aero).filter(|n| n.tag_name().name() == "property") {
-            let value = match p.attribute("value") {
-                None => 0.0,
-                Some(v) => v
-                    .trim()
-                    .parse::<f64>()
-                    .ok()
-                    .filter(|x| x.is_finite())
-                    .ok_or_else(|| src.error(p, &format!("value '{v}' is not a finite number")))?,
-            };
-            declared.push((text_of(p), value));
+            declared.push(xml::declaration(&src, p)?);
         }
         let mut inputs: Vec<&'static str> = vec!["alpha", "beta", "qbar"];
         let mut surfaces: Vec<Surface> = Vec::new();
@@ -370,7 +361,10 @@ impl Airframe {
                         .then(|| "the engines of <propulsion>".to_string())
                 });
             if set_by.is_none() {
-                if let Some((_, value)) = declared.iter().find(|(n, _)| n == name) {
+                if let Some((_, value)) = declared
+                    .iter()
+                    .find(|(n, _)| n == name.trim_start_matches('/'))
+                {
                     return Ok(Expr::Const(*value));
                 }
             }

@@ -26,7 +26,7 @@ use roxmltree::Node;
 
 use super::engine::EngineModel;
 use super::fcs::{defines, Dynamic};
-use super::xml::{elements, is_documentation, text, JsbsimError, Source};
+use super::xml::{declaration, elements, is_documentation, JsbsimError, Source};
 use crate::aircraft::ControlRole;
 use crate::graph::Expr;
 
@@ -295,21 +295,13 @@ pub(crate) fn namespace_of(
             }
         });
     };
-    let mut declare = |ns: &mut Namespace, s: &Source, p: Node| {
-        let name = text(p).trim_start_matches('/').to_string();
-        let value = match p.attribute("value") {
-            None => 0.0,
-            Some(v) => match v.trim().parse::<f64>() {
-                Ok(x) if x.is_finite() => x,
-                _ => {
-                    refusals.push(s.error(p, &format!("value '{v}' is not a finite number")));
-                    0.0
-                }
-            },
-        };
-        if !ns.declared.iter().any(|(n, _)| *n == name) {
-            ns.declared.push((name, value));
+    let mut declare = |ns: &mut Namespace, s: &Source, p: Node| match declaration(s, p) {
+        Ok((name, value)) => {
+            if !ns.declared.iter().any(|(n, _)| *n == name) {
+                ns.declared.push((name, value));
+            }
         }
+        Err(e) => refusals.push(e),
     };
     for (s, section) in sections {
         for ch in elements(*section) {

@@ -119,3 +119,18 @@ pub(crate) fn is_documentation(node: Node) -> bool {
         "description" | "documentation" | "documentation_note" | "author" | "note"
     )
 }
+
+/// A `<property value="x">name</property>` declaration: the property's name (without a
+/// leading `/`) and its value, 0 where none is given.
+pub(crate) fn declaration(src: &Source, p: Node) -> Result<(String, f64), JsbsimError> {
+    let value = match p.attribute("value") {
+        None => 0.0,
+        Some(v) => v
+            .trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| src.error(p, &format!("value '{v}' is not a finite number")))?,
+    };
+    Ok((text(p).trim_start_matches('/').to_string(), value))
+}
