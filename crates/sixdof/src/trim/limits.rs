@@ -3,7 +3,7 @@
 
 use std::fmt;
 
-use super::problem::Problem;
+use super::problem::{Problem, ALPHA};
 use super::solver::{max_abs, solve, Weighting, CONVERGED};
 use super::{trim_point, TrimPoint, MIN_TRIM_AIRSPEED};
 use crate::aircraft::{Aircraft, ControlRole, ControlUnit};
@@ -121,7 +121,6 @@ pub(super) fn violations(problem: &Problem, point: &TrimPoint) -> Vec<Violation>
         let [lo, hi] = def.limits;
         let span = (hi - lo).max(1e-12);
         let value = controls[i];
-        let tolerance = 1e-12 * span;
         let meaning = |side: usize| {
             match i {
             3 if side == 0 => {
@@ -132,7 +131,8 @@ pub(super) fn violations(problem: &Problem, point: &TrimPoint) -> Vec<Violation>
             _ => meanings[i][side].to_string(),
         }
         };
-        if value < lo - tolerance {
+        let side = outside(value, def.limits);
+        if side == Some(Side::Below) {
             out.push((
                 (lo - value) / span,
                 Violation {
@@ -144,7 +144,7 @@ pub(super) fn violations(problem: &Problem, point: &TrimPoint) -> Vec<Violation>
                     unit: def.unit,
                 },
             ));
-        } else if value > hi + tolerance {
+        } else if side == Some(Side::Above) {
             out.push((
                 (value - hi) / span,
                 Violation {
@@ -165,6 +165,32 @@ pub(super) fn violations(problem: &Problem, point: &TrimPoint) -> Vec<Violation>
     }
     out.sort_by(|a, b| b.0.total_cmp(&a.0));
     out.into_iter().map(|(_, v)| v).collect()
+}
+
+/// The side of `[lo, hi]` that `value` lies past, beyond rounding (1e-12 of the span).
+fn outside(value: f64, [lo, hi]: [f64; 2]) -> Option<Side> {
+    let tolerance = 1e-12 * (hi - lo).max(1e-12);
+    if value < lo - tolerance {
+        Some(Side::Below)
+    } else if value > hi + tolerance {
+        Some(Side::Above)
+    } else {
+        None
+    }
+}
+
+/// Whether the unknowns `z` have every control with a role within its limits and
+/// alpha within the model's data: a trim [`violations`] finds nothing in.
+pub(super) fn within_limits(problem: &Problem, z: &[f64]) -> bool {
+    let controls = problem.state(z).1.to_array();
+    let [lo, hi] = alpha_data(problem.aircraft);
+    ControlRole::ALL.into_iter().enumerate().all(|(i, role)| {
+        problem
+            .aircraft
+            .controls
+            .role(role)
+            .is_none_or(|def| outside(controls[i], def.limits).is_none())
+    }) && (lo..=hi).contains(&z[ALPHA])
 }
 
 /// The model's alpha data (with its extrapolation), as `[lo, hi]`, rad.

@@ -34,7 +34,7 @@ pub use earth::EarthFrame;
 pub use limits::{LimitedQuantity, Side, Violation};
 
 use condition::check_spec;
-use limits::{alpha_data, alpha_violation, violations};
+use limits::{alpha_data, alpha_violation, violations, within_limits};
 use problem::{Problem, Vector, ALPHA, BASE};
 use solver::{max_abs, solve, Weighting, CONVERGED};
 
@@ -393,7 +393,13 @@ fn best_solution(problem: &Problem, start: Option<&TrimPoint>) -> (Vector, Vecto
     } else {
         &[Weighting::Capped]
     };
+    // The smallest residual of all starts, and of those within the limits.
     let mut best: Option<(Vector, Vector)> = None;
+    let mut best_within: Option<(Vector, Vector)> = None;
+    // The first start that converged past a limit: the answer unless another converges
+    // within the limits (the c172r at its reference speed balances at throttle 0.66
+    // and, past its throttle's travel, at 1.34).
+    let mut converged_past_limits: Option<(Vector, Vector)> = None;
     let mut total_iterations = 0;
     // A residual at a non-finite point is no better than a non-finite residual.
     let size = |z: &Vector, r: &Vector| {
@@ -412,18 +418,34 @@ fn best_solution(problem: &Problem, start: Option<&TrimPoint>) -> (Vector, Vecto
             let (z, r, iterations) = solve(problem, *guess, weighting);
             total_iterations += iterations;
             let this = size(&z, &r);
-            if best.as_ref().is_none_or(|(zb, rb)| this < size(zb, rb)) {
+            let smaller = |b: &Option<(Vector, Vector)>| {
+                b.as_ref().is_none_or(|(zb, rb)| this < size(zb, rb))
+            };
+            let within = within_limits(problem, &z);
+            if smaller(&best) {
                 best = Some((z, r));
             }
+            if within && smaller(&best_within) {
+                best_within = Some((z, r));
+            }
             if this <= 1e-12 {
-                break 'all;
+                if within {
+                    break 'all;
+                }
+                converged_past_limits.get_or_insert((z, r));
             }
         }
-        if best.as_ref().is_some_and(|(z, r)| size(z, r) <= CONVERGED) {
+        let converged =
+            |b: &Option<(Vector, Vector)>| b.as_ref().is_some_and(|(z, r)| size(z, r) <= CONVERGED);
+        if converged(&best_within) {
             break;
         }
     }
-    let (z, r) = best.expect("at least one start");
+    let within = best_within.filter(|(z, r)| size(z, r) <= CONVERGED);
+    let (z, r) = within
+        .or(converged_past_limits)
+        .or(best)
+        .expect("at least one start");
     (z, r, total_iterations)
 }
 

@@ -43,6 +43,11 @@ pub(super) const RATE: usize = 11;
 pub(super) const BASE: usize = 12;
 /// Room for the unknowns of any aircraft.
 pub(super) const MAX_UNKNOWNS: usize = BASE + MAX_INTERNAL_STATES;
+/// Columns of the trim's Jacobian taken in one evaluation on dual numbers
+/// ([`Problem::linearized`]): as many as the unknowns without internal states, and few
+/// enough that a dual number (112 bytes) is copied inline, where a 20-wide one's
+/// copies are calls to `memmove` that took half of a JSBSim 737's trim.
+const JACOBIAN_BLOCK: usize = BASE;
 
 /// Unknowns (or residuals), padded with zeros to [`MAX_UNKNOWNS`].
 pub(super) type Vector = [f64; MAX_UNKNOWNS];
@@ -276,22 +281,44 @@ impl<'a> Problem<'a> {
         out[n..].copy_from_slice(&z[n..end]);
     }
 
-    /// Residuals (`N` of them) and their exact Jacobian at `z`.
+    /// Residuals (`N` of them) and their exact Jacobian at `z`, in blocks of
+    /// [`JACOBIAN_BLOCK`] columns, one evaluation on dual numbers per block. Columns the
+    /// problem holds (the rigid body, for [`Problem::settled`]) are zero; those past
+    /// [`Problem::unknowns`], whose residuals are the pinned unknowns themselves, are
+    /// the identity.
     pub fn linearized<const N: usize>(&self, z: &[f64; N]) -> ([f64; N], SMatrix<f64, N, N>) {
-        let zd: [DualSVec64<N>; N] =
-            std::array::from_fn(|i| DualSVec64::<N>::from_re(z[i]).derivative(i));
-        let mut r = [DualSVec64::<N>::from_re(0.0); N];
-        self.residuals(&zd, &mut r);
-        let mut jacobian = SMatrix::<f64, N, N>::zeros();
         let held = if self.internal_only { BASE } else { 0 };
-        for (i, ri) in r.iter().enumerate() {
-            if let Some(eps) = ri.eps.0.as_ref() {
-                for j in held..N {
-                    jacobian[(i, j)] = eps[j];
+        let unknowns = self.unknowns().min(N);
+        let mut residuals = *z;
+        let mut jacobian = SMatrix::<f64, N, N>::zeros();
+        for i in unknowns..N {
+            jacobian[(i, i)] = 1.0;
+        }
+        if held >= unknowns {
+            self.residuals(z, &mut residuals);
+        }
+        for first in (held..unknowns).step_by(JACOBIAN_BLOCK) {
+            let columns = first..(first + JACOBIAN_BLOCK).min(unknowns);
+            let zd: [DualSVec64<JACOBIAN_BLOCK>; N] = std::array::from_fn(|i| {
+                let x = DualSVec64::from_re(z[i]);
+                if columns.contains(&i) {
+                    x.derivative(i - first)
+                } else {
+                    x
+                }
+            });
+            let mut r = [DualSVec64::from_re(0.0); N];
+            self.residuals(&zd, &mut r);
+            for (i, ri) in r.iter().enumerate().take(unknowns) {
+                residuals[i] = ri.re;
+                if let Some(eps) = ri.eps.0.as_ref() {
+                    for j in columns.clone() {
+                        jacobian[(i, j)] = eps[j - first];
+                    }
                 }
             }
         }
-        (r.map(|ri| ri.re), jacobian)
+        (residuals, jacobian)
     }
 
     /// A starting point: wings at the bank the condition implies, alpha where lift

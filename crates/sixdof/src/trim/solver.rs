@@ -15,6 +15,15 @@ pub(super) const SURFACE_SEARCH_LIMIT: f64 = 1.0471975511965976;
 /// from any start (a sweep's warm starts and a cold trim agree to 1e-12).
 pub(super) const TOLERANCE: f64 = 1e-14;
 pub(super) const MAX_ITERATIONS: usize = 100;
+/// A start not yet converged ([`CONVERGED`]) is abandoned when its last this many steps
+/// decreased the sum of squares by less than [`STALL_DECREASE`] in all (MINPACK's "not making good progress", Moré,
+/// Garbow & Hillstrom 1980): a local minimum of the residuals that is not a trim, or a
+/// kink in the data the steps cross back and forth (the B747's drag in sideslip,
+/// `|beta|`, at beta = 0), where the next start may converge.
+const STALL_STEPS: usize = 10;
+/// The relative decrease of the sum of squares over [`STALL_STEPS`] steps below which
+/// a start is abandoned.
+const STALL_DECREASE: f64 = 1e-3;
 /// A trim is converged when every residual is below this (SI units).
 pub(super) const CONVERGED: f64 = 1e-9;
 
@@ -51,6 +60,16 @@ pub(super) enum Weighting {
 /// Levenberg-Marquardt from `z`: returns the best point, its residuals and the
 /// iterations used. It stops at once on a non-finite start, and accepts only finite
 /// steps.
+///
+/// The exact (dual-number) Jacobian is taken at the start and after any step that
+/// fails; after an accepted step it is carried forward by Broyden's rank-one update
+/// ([`broyden_update`]), which costs the one evaluation of the residuals the step
+/// needed anyway, where the exact Jacobian costs one on `N`-wide duals. Near the trim
+/// the updated Jacobian converges superlinearly (Dennis & Schnabel, *Numerical Methods
+/// for Unconstrained Optimization and Nonlinear Equations*, 8.2). A step proposed by an
+/// updated Jacobian that does not decrease the sum of squares is discarded and the
+/// exact Jacobian taken afresh at the same point, so the damping grows only on an
+/// exact Jacobian: where Broyden's steps fail, the iteration is Levenberg-Marquardt's.
 ///
 /// The internal states' residuals are weighed ([`Weighting`]) by weights fixed for the
 /// solve (so the sum of squares it decreases is one function), and the step is solved
@@ -98,23 +117,28 @@ where
     };
     let mut lambda = 1e-8;
     let mut iterations = 0;
+    // Whether `jac` is the exact Jacobian at `z`, or Broyden's update of one.
+    let mut exact = true;
+    // The sum of squares after each step.
+    let mut progress = vec![sum_sq(&r)];
     while iterations < MAX_ITERATIONS && max_abs(&r).is_finite() && max_abs(&r) > TOLERANCE {
-        iterations += 1;
-        let weighted = SMatrix::<f64, N, N>::from_fn(|i, j| weight[i] * jac[(i, j)]);
-        let scale: [f64; N] =
-            std::array::from_fn(|j| weighted.column(j).norm_squared().max(1e-12).sqrt());
-        let a = SMatrix::<f64, N, N>::from_fn(|i, j| weighted[(i, j)] / scale[j]);
+        let mut a = SMatrix::<f64, N, N>::from_fn(|i, j| weight[i] * jac[(i, j)]);
+        let scale: [f64; N] = std::array::from_fn(|j| a.column(j).norm_squared().max(1e-12).sqrt());
+        for (j, s) in scale.iter().enumerate() {
+            a.column_mut(j).unscale_mut(*s);
+        }
         let rv = SVector::<f64, N>::from_fn(|i, _| weight[i] * r[i]);
-        let at = a.transpose();
-        let ata = at * a;
-        let gradient = at * rv;
+        let ata = a.tr_mul(&a);
+        let gradient = a.tr_mul(&rv);
         let mut accepted = false;
         for _ in 0..30 {
             let mut damped = ata;
             for i in 0..N {
                 damped[(i, i)] += lambda;
             }
-            let Some(scaled_step) = damped.lu().solve(&(-gradient)) else {
+            // `J^T J + lambda I` is symmetric positive definite: Cholesky's factors, or a
+            // larger damping where rounding leaves it not so.
+            let Some(scaled_step) = damped.cholesky().map(|c| c.solve(&(-gradient))) else {
                 lambda *= 10.0;
                 continue;
             };
@@ -148,24 +172,72 @@ where
                 && max_abs(&r_trial).is_finite()
                 && sum_sq(&r_trial) < sum_sq(&r)
             {
+                broyden_update(&mut jac, &scale, &trial, &z, &r_trial, &r);
                 z = trial;
+                r = r_trial;
                 lambda = (lambda * 0.1).max(1e-15);
                 accepted = true;
                 break;
             }
+            if !exact {
+                break;
+            }
             lambda *= 10.0;
         }
-        if !accepted {
+        if accepted {
+            iterations += 1;
+            exact = false;
+            progress.push(sum_sq(&r));
+            if let [before, .., now] = progress[progress.len().saturating_sub(STALL_STEPS + 1)..] {
+                if progress.len() > STALL_STEPS
+                    && max_abs(&r) > CONVERGED
+                    && now > (1.0 - STALL_DECREASE) * before
+                {
+                    break;
+                }
+            }
+        } else if exact {
+            iterations += 1;
             break;
+        } else {
+            (r, jac) = problem.linearized(&z);
+            exact = true;
         }
-        (r, jac) = problem.linearized(&z);
     }
     (z, r, iterations)
 }
 
-/// Levenberg-Marquardt from `z` ([`solve_n`]) with dual numbers no wider than they
-/// must be: [`BASE`] unknowns without internal states, one more with one (an engine's
-/// power), 20 for up to 8 (an airliner's spools and flight control states), else all
+/// Broyden's update of the Jacobian `jac` after the step `s = z_new - z` changed the
+/// residuals from `r` to `r_new`: `J += (dr - J s) (D^2 s)^T / (s^T D^2 s)`, the least
+/// change in `J D^-1` (the unknowns scaled by `scale`, `D`, to unit columns as the
+/// step is solved) that makes `J s = dr` (Dennis & Schnabel 8.2). Columns the step does
+/// not move (held unknowns) are unchanged.
+fn broyden_update<const N: usize>(
+    jac: &mut SMatrix<f64, N, N>,
+    scale: &[f64; N],
+    z_new: &[f64; N],
+    z: &[f64; N],
+    r_new: &[f64; N],
+    r: &[f64; N],
+) {
+    let s: [f64; N] = std::array::from_fn(|j| z_new[j] - z[j]);
+    let ds: [f64; N] = std::array::from_fn(|j| scale[j] * scale[j] * s[j]);
+    let norm: f64 = s.iter().zip(&ds).map(|(a, b)| a * b).sum();
+    if !(norm > 0.0 && norm.is_finite()) {
+        return;
+    }
+    for i in 0..N {
+        let predicted: f64 = (0..N).map(|j| jac[(i, j)] * s[j]).sum();
+        let miss = (r_new[i] - r[i] - predicted) / norm;
+        for j in 0..N {
+            jac[(i, j)] += miss * ds[j];
+        }
+    }
+}
+
+/// Levenberg-Marquardt from `z` ([`solve_n`]) on matrices no larger than they must be:
+/// [`BASE`] unknowns without internal states, one more with one (an engine's power), 20
+/// for up to 8 (an airliner's spools and flight control states), else all
 /// [`MAX_UNKNOWNS`], the unused ones pinned at zero.
 pub(super) fn solve(problem: &Problem, z: Vector, weighting: Weighting) -> (Vector, Vector, usize) {
     fn run<const N: usize>(

@@ -625,7 +625,10 @@ mod control_laws {
         file::load(&path).unwrap()
     }
 
-    /// The eigenvalues of the full model at case 11's condition with the CG at `xcg`.
+    /// The eigenvalues of the full model at case 11's condition with the CG at `xcg`,
+    /// without heading, north and east: over the flat Earth no force depends on them,
+    /// so their roots are exactly 0, and left in they make a defective zero eigenvalue
+    /// whose computed roots scatter about 0 by the cube root of rounding (1e-6).
     fn roots(mut aircraft: Aircraft, xcg: f64) -> Vec<sixdof::lti::Complex> {
         aircraft.set("xcg", xcg).unwrap();
         let spec = TrimSpec {
@@ -635,7 +638,10 @@ mod control_laws {
         };
         let tp = trim(&aircraft, &spec).unwrap();
         assert!(tp.residual < 1e-9, "{}", tp.residual);
-        sixdof::lti::eigen::eigenvalues(&full_model(&aircraft, &tp, Axes::Body).a)
+        let a = full_model(&aircraft, &tp, Axes::Body).a;
+        let kept: Vec<usize> = (0..a.nrows()).filter(|k| !(8..11).contains(k)).collect();
+        let a = nalgebra::DMatrix::from_fn(kept.len(), kept.len(), |i, j| a[(kept[i], kept[j])]);
+        sixdof::lti::eigen::eigenvalues(&a)
     }
 
     #[test]
@@ -675,9 +681,8 @@ mod control_laws {
     fn the_stability_augmentation_stabilises_the_relaxed_airframe() {
         // With the CG at the moment reference (0.35 cbar) the bare airframe's short
         // period has a real root in the right half-plane; the LQR augmentation of
-        // F16_control.dml moves every root of the closed loop to the left (the neutral
-        // navigation roots, at 0, aside).
-        let unstable = |r: &[sixdof::lti::Complex]| r.iter().filter(|l| l.re > 1e-6).count();
+        // F16_control.dml moves every root of the closed loop to the left.
+        let unstable = |r: &[sixdof::lti::Complex]| r.iter().filter(|l| l.re > 0.0).count();
         let bare = roots(builtin::get("f16-nesc").unwrap(), 0.35);
         assert!(unstable(&bare) >= 1, "{bare:?}");
         let mut off = with_sas();
