@@ -13,14 +13,38 @@
 //!   solves to 1e-9).
 //! - **Linearization:** the eigenvalues of the rigid-body block
 //!   `[V, alpha, theta, q, beta, phi, p, r]` (heading, position and altitude left out,
-//!   as their roots are 0 or nearly) within 2 % of JSBSim's. JSBSim's `FGStateSpace`
-//!   re-runs the flight control system and the engines to their steady state at each
-//!   perturbed state, so its matrix is the rigid body with those following
-//!   quasi-steadily: sixdof's exact full model with its internal states eliminated the
-//!   same way (`x_i = -A_ii^-1 A_ir x_r`), except integrators (no own root), which are
-//!   held. JSBSim's derivative is a fourth-order central difference of step 1e-4 in each
-//!   state's unit (ft/s, rad, rad/s), on rates that are themselves one-step differences
-//!   where a component has no analytic rate.
+//!   as their roots are 0 or nearly) within 2 % of JSBSim's. JSBSim's derivative is a
+//!   fourth-order central difference of step 1e-4 in each state's unit (ft/s, rad,
+//!   rad/s). At each perturbed state `FGStateSpace` re-initializes the model from it
+//!   (`FGFDMExec::Initialize`, which runs every model once), then brings the engines to
+//!   their steady state (`GetSteadyState`) and runs once more with the trim status on,
+//!   integration suspended (dt 0); the sum of its states, which nothing integrates, has
+//!   then stopped changing, so it reads the derivatives after that second run. Its
+//!   models run in the order flight control system, FGAuxiliary, engines and forces,
+//!   FGAccelerations: the flight control system reads what FGAuxiliary computed in the
+//!   run before, and FGAuxiliary computes alpha-dot, beta-dot and the load factors from
+//!   the accelerations of the run before. So its matrix has two kinds of rows, and
+//!   sixdof's exact full model is reduced to each (`jsbsims_matrix`):
+//!   - Vt-dot, q-dot, p-dot, r-dot (FGAccelerations of the second run) and the Euler
+//!     rates: actuators and kinematics at their input (the trim status skips their lag
+//!     and rate limit), the engines at their steady state: sixdof eliminates those
+//!     states quasi-steadily (`x_i = -A_ii^-1 A_ir x_r`). What the flight control
+//!     system takes from the run before is at trim: the load factors (FGAuxiliary's of
+//!     the first run, from the accelerations of the run at the trimmed state before
+//!     it) and a PID's previous input (the first run's, which read FGAuxiliary's values
+//!     of the trimmed state), so a PID's derivative `(u - u_prev) / dt` acts on the
+//!     whole perturbation: sixdof holds those states at trim. Integrators are held (no
+//!     root of their own; the f16's PID triggers stop them in flight).
+//!   - alpha-dot and beta-dot (FGAuxiliary's in the second run, from FGAccelerations of
+//!     the first): the internal states as the run at the trimmed state left them, as
+//!     that first run reads FGAuxiliary's trimmed values and moves no engine (dt 0):
+//!     sixdof holds every internal state.
+//!
+//!   The f16 misses (`ROOTS_KNOWN_MISSES`) by beta-dot alone: its rudder, which its yaw
+//!   PID writes and a kinematic moves on within the same step, is no state of sixdof's
+//!   model, so it follows the yaw rate in sixdof's beta-dot where it stays at trim in
+//!   JSBSim's (beta-dot's derivative in r -0.870 against -0.994 /s); with JSBSim's
+//!   beta-dot row in place of sixdof's, each of the f16's roots is within 0.21 %.
 //! - **Doublet:** from JSBSim's trimmed state, `elevator` (the pilot's
 //!   `fcs/elevator-cmd-norm`) +0.1 from 1 s to 2 s and -0.1 from 2 s to 3 s; sixdof flies
 //!   RK4 at 1/120 s over the same Earth. JSBSim integrates with fourth-order
@@ -77,9 +101,10 @@ const SIXDOF_DT: f64 = 1.0 / 120.0;
 /// rate (the airliners' at that step: module docs).
 const KNOWN_MISSES: [(&str, &str); 1] = [("f16", "q")];
 
-/// The aircraft whose rigid-body roots miss the 2 %: the f16's, closed by its flight
-/// control system, are 1.5 to 4.5 % from JSBSim's. The test fails on a new miss and
-/// when a listed aircraft's roots all agree.
+/// The aircraft whose rigid-body roots miss the 2 %: the f16's roll and spiral roots are
+/// 11.2 and 11.6 % from JSBSim's, the others within 0.95 %, by its rudder in beta-dot
+/// (module docs). The test fails on a new miss and when a listed aircraft's roots all
+/// agree.
 const ROOTS_KNOWN_MISSES: [&str; 1] = ["f16"];
 
 fn record(name: &str) -> Value {
@@ -198,14 +223,20 @@ fn the_f16s_load_factor_at_trim_is_jsbsims_but_for_the_path_over_the_round_earth
 }
 
 /// The rigid-body block `[u v w p q r phi theta]` of sixdof's full model (body axes),
-/// its internal states eliminated quasi-steadily where they have a root of their own
-/// and held where they are integrators (module docs).
-fn rigid_block(aircraft: &Aircraft, point: &TrimPoint) -> DMatrix<f64> {
+/// reduced as JSBSim's run leaves the internal states (module docs): those `held` keep
+/// their trim value, the others with a root of their own are eliminated quasi-steadily
+/// (`x_i = -A_ii^-1 A_ir x_r`), integrators (no root of their own) are held.
+fn rigid_block(
+    aircraft: &Aircraft,
+    point: &TrimPoint,
+    held: &dyn Fn(&str) -> bool,
+) -> DMatrix<f64> {
     let model = full_model(aircraft, point, Axes::Body);
     let a = &model.a;
+    let names = aircraft.internal_states();
     let rigid: Vec<usize> = (0..8).collect();
     let internal: Vec<usize> = (12..a.nrows())
-        .filter(|&k| a[(k, k)].abs() > 1e-9)
+        .filter(|&k| a[(k, k)].abs() > 1e-9 && !held(names[k - 12].0))
         .collect();
     let pick = |rows: &[usize], cols: &[usize]| {
         DMatrix::from_fn(rows.len(), cols.len(), |r, c| a[(rows[r], cols[c])])
@@ -219,6 +250,63 @@ fn rigid_block(aircraft: &Aircraft, point: &TrimPoint) -> DMatrix<f64> {
         .try_inverse()
         .expect("the internal states' block is invertible");
     arr - pick(&rigid, &internal) * inv * pick(&internal, &rigid)
+}
+
+/// Whether sixdof's internal state `name` stands for a value JSBSim takes from its
+/// previous run: a PID's previous input (`.../previous`, its derivative's
+/// `(u - u_prev) / dt`) and the accelerations its flight control system reads
+/// (`accelerations/...`), which FGAuxiliary computes from FGAccelerations' previous run.
+fn from_the_previous_run(name: &str) -> bool {
+    name.ends_with("/previous") || name.starts_with("accelerations/")
+}
+
+/// `d[Vt alpha theta q beta phi p r] / d[u v w p q r phi theta]` at the body velocity
+/// `(u, v, w)` (m/s): JSBSim's states (Vt in ft/s, `alpha = atan2(w, u)`,
+/// `beta = atan2(v, sqrt(u^2 + w^2))`) against sixdof's.
+fn to_jsbsims_states(u: f64, v: f64, w: f64) -> DMatrix<f64> {
+    let vt2 = u * u + v * v + w * w;
+    let vt = vt2.sqrt();
+    let uw2 = u * u + w * w;
+    let uw = uw2.sqrt();
+    let mut t = DMatrix::zeros(8, 8);
+    t[(0, 0)] = u / vt / FOOT;
+    t[(0, 1)] = v / vt / FOOT;
+    t[(0, 2)] = w / vt / FOOT;
+    t[(1, 0)] = -w / uw2;
+    t[(1, 2)] = u / uw2;
+    t[(2, 7)] = 1.0;
+    t[(3, 4)] = 1.0;
+    t[(4, 0)] = -u * v / (vt2 * uw);
+    t[(4, 1)] = uw / vt2;
+    t[(4, 2)] = -w * v / (vt2 * uw);
+    t[(5, 6)] = 1.0;
+    t[(6, 3)] = 1.0;
+    t[(7, 5)] = 1.0;
+    t
+}
+
+/// sixdof's counterpart of JSBSim's system matrix over `[Vt, alpha, theta, q, beta, phi,
+/// p, r]` (module docs): the rows JSBSim reads from its last run (Vt-dot, q-dot, p-dot,
+/// r-dot from FGAccelerations, the Euler rates from the state) with the values of the
+/// previous run held and the rest of the internal states eliminated; alpha-dot and
+/// beta-dot, which FGAuxiliary computes from the run before (the re-initialization's),
+/// with every internal state held.
+fn jsbsims_matrix(aircraft: &Aircraft, point: &TrimPoint) -> DMatrix<f64> {
+    let x = &point.state;
+    let t = to_jsbsims_states(x.u, x.v, x.w);
+    let t_inv = t
+        .clone()
+        .try_inverse()
+        .expect("the change of states is invertible");
+    let last = &t * rigid_block(aircraft, point, &from_the_previous_run) * &t_inv;
+    let first = &t * rigid_block(aircraft, point, &|_| true) * &t_inv;
+    DMatrix::from_fn(8, 8, |r, c| {
+        if r == 1 || r == 4 {
+            first[(r, c)]
+        } else {
+            last[(r, c)]
+        }
+    })
 }
 
 #[test]
@@ -246,7 +334,7 @@ fn the_rigid_body_roots_agree_with_jsbsims_linearization() {
         let jsbsim = DMatrix::from_fn(8, 8, |r, c| a[keep[r]][keep[c]]);
         let aircraft = load(&root, name);
         let (point, _) = trimmed(&aircraft, &rec);
-        let ours = eigenvalues(&rigid_block(&aircraft, &point));
+        let ours = eigenvalues(&jsbsims_matrix(&aircraft, &point));
         eprintln!(
             "{name}: sixdof's roots {}",
             ours.iter()
