@@ -309,55 +309,70 @@ fn jsbsims_matrix(aircraft: &Aircraft, point: &TrimPoint) -> DMatrix<f64> {
     })
 }
 
+/// JSBSim's recorded system matrix over `[Vt, alpha, theta, q, beta, phi, p, r]`.
+fn recorded_matrix(rec: &Value) -> DMatrix<f64> {
+    let lin = &rec["linearization"];
+    let names: Vec<&str> = lin["x_names"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap())
+        .collect();
+    let keep: Vec<usize> = ["Vt", "Alpha", "Theta", "Q", "Beta", "Phi", "P", "R"]
+        .iter()
+        .map(|s| names.iter().position(|n| n == s).unwrap())
+        .collect();
+    let a: Vec<Vec<f64>> = lin["A"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|row| row.as_array().unwrap().iter().map(num).collect())
+        .collect();
+    DMatrix::from_fn(8, 8, |r, c| a[keep[r]][keep[c]])
+}
+
+/// How many of the roots of `jsbsim` have no root of `ours` within 2 % of their
+/// magnitude, each printed with its nearest distance.
+fn roots_missed(name: &str, ours: &DMatrix<f64>, jsbsim: &DMatrix<f64>) -> usize {
+    let ours = eigenvalues(ours);
+    eprintln!(
+        "{name}: sixdof's roots {}",
+        ours.iter()
+            .map(|s| format!("{:.5}{:+.5}i", s.re, s.im))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let mut missed = 0;
+    for j in eigenvalues(jsbsim) {
+        let nearest = ours
+            .iter()
+            .map(|s| (s - j).norm())
+            .fold(f64::INFINITY, f64::min);
+        eprintln!(
+            "{name}: JSBSim {:.5}{:+.5}i, nearest sixdof root {:.2} % away",
+            j.re,
+            j.im,
+            100.0 * nearest / j.norm()
+        );
+        if nearest > 0.02 * j.norm() {
+            missed += 1;
+        }
+    }
+    missed
+}
+
 #[test]
 fn the_rigid_body_roots_agree_with_jsbsims_linearization() {
     let Some(root) = root() else { return };
     for name in AIRCRAFT {
         let rec = record(name);
-        let lin = &rec["linearization"];
-        let names: Vec<&str> = lin["x_names"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|v| v.as_str().unwrap())
-            .collect();
-        let keep: Vec<usize> = ["Vt", "Alpha", "Theta", "Q", "Beta", "Phi", "P", "R"]
-            .iter()
-            .map(|s| names.iter().position(|n| n == s).unwrap())
-            .collect();
-        let a: Vec<Vec<f64>> = lin["A"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|row| row.as_array().unwrap().iter().map(num).collect())
-            .collect();
-        let jsbsim = DMatrix::from_fn(8, 8, |r, c| a[keep[r]][keep[c]]);
         let aircraft = load(&root, name);
         let (point, _) = trimmed(&aircraft, &rec);
-        let ours = eigenvalues(&jsbsims_matrix(&aircraft, &point));
-        eprintln!(
-            "{name}: sixdof's roots {}",
-            ours.iter()
-                .map(|s| format!("{:.5}{:+.5}i", s.re, s.im))
-                .collect::<Vec<_>>()
-                .join(", ")
+        let missed = roots_missed(
+            name,
+            &jsbsims_matrix(&aircraft, &point),
+            &recorded_matrix(&rec),
         );
-        let mut missed = 0;
-        for j in eigenvalues(&jsbsim) {
-            let nearest = ours
-                .iter()
-                .map(|s| (s - j).norm())
-                .fold(f64::INFINITY, f64::min);
-            eprintln!(
-                "{name}: JSBSim {:.5}{:+.5}i, nearest sixdof root {:.2} % away",
-                j.re,
-                j.im,
-                100.0 * nearest / j.norm()
-            );
-            if nearest > 0.02 * j.norm() {
-                missed += 1;
-            }
-        }
         let known = ROOTS_KNOWN_MISSES.contains(&name);
         assert_eq!(
             missed > 0,
@@ -366,6 +381,23 @@ fn the_rigid_body_roots_agree_with_jsbsims_linearization() {
             if known { " (listed as missing)" } else { "" }
         );
     }
+}
+
+#[test]
+fn the_f16s_roots_miss_by_beta_dot_alone() {
+    // The f16's beta-dot row is the one sixdof cannot reduce as JSBSim's first run
+    // leaves it (module docs): with JSBSim's row there, the other seven rows of
+    // sixdof's reduction give all eight roots within 2 % (measured: 0.21 %). With
+    // every internal state eliminated in every row instead, the short period, roll and
+    // spiral roots miss by 4.9, 6.7 and 8.4 %.
+    let Some(root) = root() else { return };
+    let rec = record("f16");
+    let aircraft = load(&root, "f16");
+    let (point, _) = trimmed(&aircraft, &rec);
+    let jsbsim = recorded_matrix(&rec);
+    let mut ours = jsbsims_matrix(&aircraft, &point);
+    ours.set_row(4, &jsbsim.row(4));
+    assert_eq!(roots_missed("f16 (JSBSim's beta-dot)", &ours, &jsbsim), 0);
 }
 
 /// JSBSim's trimmed state and commands, on sixdof's trim `point` (module docs): its
