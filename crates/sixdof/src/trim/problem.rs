@@ -411,7 +411,8 @@ impl<'a> Problem<'a> {
     /// zero (unchanged where that does not converge): a start far from an engine's
     /// balance (a propeller at its starting speed against a manifold at ambient
     /// pressure, rates of thousands of rpm/s) sends the whole solve's first steps far
-    /// from the trim, into a propeller turning backwards.
+    /// from the trim, into a propeller turning backwards. A start whose internal
+    /// states already balance ([`super::solver::CONVERGED`]) is returned as it is.
     pub fn settled(&self, z: Vector) -> Vector {
         if self.internal_count == 0 {
             return z;
@@ -420,6 +421,11 @@ impl<'a> Problem<'a> {
             internal_only: true,
             ..self.clone()
         };
+        let mut r = z;
+        alone.residuals(&z, &mut r);
+        if super::solver::max_abs(&r) <= super::solver::CONVERGED {
+            return z;
+        }
         let (rest, r, _) = super::solver::solve(&alone, z, super::solver::Weighting::Capped);
         if !(super::solver::max_abs(&r) <= super::solver::CONVERGED
             && super::solver::max_abs(&rest).is_finite())
