@@ -259,3 +259,32 @@ pub(super) fn solve(problem: &Problem, z: Vector, weighting: Weighting) -> (Vect
         _ => solve_n::<MAX_UNKNOWNS>(problem, z, weighting),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Broyden's update meets the secant condition `J s = dr` and changes `J` only
+    /// along `D^2 s`: a direction `t` with `t^T D^2 s = 0` keeps its image `J t`.
+    #[test]
+    fn broydens_update_meets_the_secant_condition_and_changes_nothing_else() {
+        let mut jac = SMatrix::<f64, 3, 3>::new(2.0, -1.0, 0.5, 0.0, 3.0, 1.0, 4.0, 0.0, -2.0);
+        let before = jac;
+        let scale = [1.0, 10.0, 0.1];
+        let (z, z_new) = ([0.1, -0.2, 0.3], [0.4, 0.1, 0.2]);
+        let (r, r_new) = ([1.0, 2.0, 3.0], [0.5, 2.5, 1.0]);
+        broyden_update(&mut jac, &scale, &z_new, &z, &r_new, &r);
+        let s = SVector::<f64, 3>::from_fn(|j, _| z_new[j] - z[j]);
+        let dr = SVector::<f64, 3>::from_fn(|i, _| r_new[i] - r[i]);
+        assert!((jac * s - dr).norm() < 1e-12, "{}", jac * s - dr);
+        // t = (D^2 s) x e: orthogonal to D^2 s.
+        let ds = SVector::<f64, 3>::from_fn(|j, _| scale[j] * scale[j] * s[j]);
+        let t = ds.cross(&SVector::<f64, 3>::new(0.0, 0.0, 1.0));
+        assert!(t.dot(&ds).abs() < 1e-12);
+        assert!((jac * t - before * t).norm() < 1e-12);
+        // A step that moves nothing leaves the Jacobian as it was.
+        let mut same = before;
+        broyden_update(&mut same, &scale, &z, &z, &r_new, &r);
+        assert_eq!(same, before);
+    }
+}
