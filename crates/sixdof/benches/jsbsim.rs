@@ -6,10 +6,15 @@
 //! - `jsbsim_trim/<aircraft>`: `trim::trim`, wings level, from its own starting guess;
 //! - `jsbsim_jacobian/<aircraft>`: `linearize::full_model`, the exact Jacobians of every
 //!   state (rigid body, flight control system and engines) and control, stability axes;
+//! - `jsbsim_loads/<aircraft>`: the forces and moments at the trim (one evaluation of
+//!   the aircraft's function graph: a quarter of a step's work);
 //! - `jsbsim_rk4_step/<aircraft>`: one RK4 step of the simulator's quaternion form at
 //!   JSBSim's step, 1/120 s;
 //! - `jsbsim_simulate_60s/<aircraft>`: `simulate::simulate`, 60 s at 1/120 s with RK4
 //!   (7200 steps) from the trim.
+//!
+//! Each aircraft's graph operations are printed by kind ([`sixdof::graph::Census`]) to
+//! standard error first.
 //!
 //! `bench/jsbsim_vs_sixdof.py` runs these beside JSBSim's own trim, linearization and
 //! step of the same files. Without `JSBSIM_ROOT` the benchmark says so and times
@@ -20,6 +25,8 @@ use std::hint::black_box;
 use std::path::PathBuf;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use sixdof::aircraft::Aerodynamics;
+use sixdof::eom::flight_state;
 use sixdof::linearize::{full_model, Axes};
 use sixdof::simulate::integrators::rk4_step;
 use sixdof::simulate::{pack, quaternion_derivative, simulate, IntegratorState, Method, Options};
@@ -75,6 +82,34 @@ fn benches(c: &mut Criterion) {
     for ((name, a, _), point) in aircraft.iter().zip(&points) {
         group.bench_function(*name, |b| {
             b.iter(|| full_model(black_box(a), black_box(point), Axes::Stability))
+        });
+    }
+    group.finish();
+
+    for (name, a, _) in &aircraft {
+        if let Aerodynamics::Graph(g) = &a.aerodynamics {
+            eprintln!("{name}: {:?}", g.graph().census());
+        }
+    }
+
+    let mut group = c.benchmark_group("jsbsim_loads");
+    for ((name, a, _), point) in aircraft.iter().zip(&points) {
+        let x = &point.state;
+        let flight = flight_state(
+            a,
+            &[x.u, x.v, x.w],
+            &[x.p, x.q, x.r],
+            x.altitude,
+            &[x.phi, x.theta, x.psi],
+        );
+        group.bench_function(*name, |b| {
+            b.iter(|| {
+                black_box(a).loads(
+                    black_box(&flight),
+                    black_box(&point.controls),
+                    black_box(&x.internal),
+                )
+            })
         });
     }
     group.finish();

@@ -188,6 +188,30 @@ impl<T: Scalar> Workspace<T> {
     }
 }
 
+/// How many operations of each kind one evaluation of a graph performs
+/// ([`Graph::census`]): what its cost is made of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Census {
+    /// Constants (written once per evaluation, no arithmetic).
+    pub constants: usize,
+    /// Additions, subtractions, multiplications (a sum or product of `n` terms counts
+    /// `n - 1`), divisions, negations, absolute values and squares.
+    pub arithmetic: usize,
+    /// Comparisons, logic, minima and maxima, floors and ceilings, and choices.
+    pub comparisons: usize,
+    /// Square roots.
+    pub square_roots: usize,
+    /// Powers other than the square (a call to `pow`).
+    pub powers: usize,
+    /// Exponentials, logarithms, trigonometric and inverse trigonometric functions.
+    pub transcendental: usize,
+    /// Arguments placed in a table dimension (a breakpoint search and a division).
+    pub placements: usize,
+    /// Table interpolations by number of dimensions: `tables[d - 1]` of `d` dimensions
+    /// (the last entry counts three and more).
+    pub tables: [usize; 3],
+}
+
 /// The operations of a graph that depend on one input ([`Graph::cone`]).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Cone(Vec<usize>);
@@ -420,6 +444,30 @@ impl Graph {
         for (i, op) in self.ops.iter().enumerate().skip(leading) {
             values[first + i] = self.op(op, values, cells);
         }
+    }
+
+    /// The operations of one evaluation by kind ([`Census`]).
+    pub fn census(&self) -> Census {
+        let mut n = Census::default();
+        for op in &self.ops {
+            match op {
+                Op::Const(_) => n.constants += 1,
+                Op::Unary(Unary::Neg | Unary::Abs, _) => n.arithmetic += 1,
+                Op::Unary(Unary::Sqrt, _) => n.square_roots += 1,
+                Op::Unary(Unary::Floor | Unary::Ceil | Unary::Not, _) => n.comparisons += 1,
+                Op::Unary(..) => n.transcendental += 1,
+                Op::Binary(Binary::Sub | Binary::Div, ..) | Op::Scale(..) => n.arithmetic += 1,
+                Op::Binary(Binary::Pow, ..) => n.powers += 1,
+                Op::Binary(Binary::Atan2, ..) => n.transcendental += 1,
+                Op::Binary(..) | Op::Choose { .. } => n.comparisons += 1,
+                Op::PowConst(_, 2.0) => n.arithmetic += 1,
+                Op::PowConst(..) => n.powers += 1,
+                Op::Sum(r) | Op::Product(r) => n.arithmetic += r.len().saturating_sub(1),
+                Op::Locate { .. } => n.placements += 1,
+                Op::Table { located, .. } => n.tables[located.len().clamp(1, 3) - 1] += 1,
+            }
+        }
+        n
     }
 
     /// The operations that depend on input slot `input` ([`Graph::depends_on`]), in
@@ -1326,6 +1374,47 @@ mod tests {
             .filter(|op| !matches!(op, Op::Const(_)))
             .count();
         assert_eq!(computed, 2, "{:?}", g.ops);
+    }
+
+    #[test]
+    fn the_census_counts_each_operation_of_an_evaluation_once() {
+        // f = sin(x) + x^2 + x^3 + sqrt(y) + t(x) * u(x, y) + max(x, y), by hand: sums of
+        // six terms (5 additions), one product, one square: 7 arithmetic; one sine, one
+        // power, one square root, one maximum; x placed once for t and u (same
+        // breakpoints), y once; a 1-D and a 2-D table.
+        let t = ramp();
+        let b = Breakpoints::new("x", vec![0.0, 1.0, 3.0]).unwrap();
+        let dim = |b: &Breakpoints| Dimension {
+            breakpoints: b.clone(),
+            extrapolation: Extrapolation::Neither,
+        };
+        let u = Table::new("u", vec![dim(&b), dim(&b)], vec![0.0; 9]).unwrap();
+        let mut g = GraphBuilder::new();
+        g.input("x").input("y").define(
+            "f",
+            Expr::Sum(vec![
+                x().unary(Unary::Sin),
+                x().pow(Expr::cst(2.0)),
+                x().pow(Expr::cst(3.0)),
+                y().unary(Unary::Sqrt),
+                Expr::table(&t, vec![x()]) * Expr::table(&u, vec![x(), y()]),
+                x().binary(Binary::Max, y()),
+            ]),
+        );
+        let census = g.compile().unwrap().census();
+        assert_eq!(
+            census,
+            Census {
+                constants: 0,
+                arithmetic: 7,
+                comparisons: 1,
+                square_roots: 1,
+                powers: 1,
+                transcendental: 1,
+                placements: 2,
+                tables: [1, 1, 0],
+            }
+        );
     }
 
     #[test]

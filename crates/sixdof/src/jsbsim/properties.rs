@@ -516,20 +516,24 @@ fn sea_level_density() -> f64 {
 /// geometric altitude `H r / (r - H)`.
 pub fn density_altitude_ft(rho: Expr) -> Expr {
     let d = base_densities();
-    let layer = |b: usize| {
-        let (h, t) = LAYERS[b];
-        let l = lapse(b);
-        let ratio = rho.clone() * c(1.0 / d[b]);
-        if l == 0.0 {
-            c(h) - ratio.unary(Unary::Ln) * c(GAS_CONSTANT * t / G0)
-        } else {
-            c(h) + (ratio.pow(c(-1.0 / (1.0 + G0 / (GAS_CONSTANT * l)))) - c(1.0)) * c(t / l)
-        }
+    // The layer's constants are chosen first: an evaluation takes one power and one
+    // logarithm, not one per layer.
+    let of_layer = |f: &dyn Fn(usize, f64, f64) -> f64| {
+        let at = |b: usize| c(f(b, LAYERS[b].1, lapse(b)));
+        let pieces = (0..6)
+            .map(|b| (rho.clone().ge(c(d[b + 1])), at(b)))
+            .collect();
+        Expr::piecewise(pieces, at(6))
     };
-    let pieces = (0..6)
-        .map(|b| (rho.clone().ge(c(d[b + 1])), layer(b)))
-        .collect();
-    let h = Expr::piecewise(pieces, layer(6));
+    let ratio = rho.clone() * of_layer(&|b, _, _| 1.0 / d[b]);
+    let base = of_layer(&|b, _, _| LAYERS[b].0);
+    let gradient =
+        |g: fn(f64, f64) -> f64| of_layer(&|_, t, l| if l == 0.0 { 0.0 } else { g(t, l) });
+    let exponent = gradient(|_, l| -1.0 / (1.0 + G0 / (GAS_CONSTANT * l)));
+    let lapsing = base.clone() + (ratio.clone().pow(exponent) - c(1.0)) * gradient(|t, l| t / l);
+    let isothermal = base - ratio.unary(Unary::Ln) * of_layer(&|_, t, _| GAS_CONSTANT * t / G0);
+    let is_isothermal = of_layer(&|_, _, l| f64::from(l == 0.0));
+    let h = Expr::piecewise(vec![(c(0.5).lt(is_isothermal), isothermal)], lapsing);
     h.clone() * c(EARTH_RADIUS) / (c(EARTH_RADIUS) - h)
 }
 

@@ -10,14 +10,39 @@ pub fn rk4_step<const N: usize>(
     h: f64,
 ) -> [f64; N] {
     let k1 = f(t, y);
-    let k2 = f(t + 0.5 * h, &axpy(y, 0.5 * h, &k1));
-    let k3 = f(t + 0.5 * h, &axpy(y, 0.5 * h, &k2));
-    let k4 = f(t + h, &axpy(y, h, &k3));
-    std::array::from_fn(|i| y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
+    rk4_step_from(f, t, y, &k1, h, N)
 }
 
-fn axpy<const N: usize>(y: &[f64; N], a: f64, k: &[f64; N]) -> [f64; N] {
-    std::array::from_fn(|i| y[i] + a * k[i])
+/// [`rk4_step`] from the first stage `k1 = f(t, y)` already evaluated (a simulation
+/// that recorded the dynamics at `y` has it), over the first `active` components only:
+/// those after keep their value, which is the step's result where `f` gives them a
+/// zero rate (unused slots of a fixed-size state).
+pub fn rk4_step_from<const N: usize>(
+    f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
+    t: f64,
+    y: &[f64; N],
+    k1: &[f64; N],
+    h: f64,
+    active: usize,
+) -> [f64; N] {
+    let n = active.min(N);
+    let k2 = f(t + 0.5 * h, &axpy(y, 0.5 * h, k1, n));
+    let k3 = f(t + 0.5 * h, &axpy(y, 0.5 * h, &k2, n));
+    let k4 = f(t + h, &axpy(y, h, &k3, n));
+    let mut out = *y;
+    for i in 0..n {
+        out[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+    out
+}
+
+/// `y + a k` in the first `n` components, `y` in the others.
+fn axpy<const N: usize>(y: &[f64; N], a: f64, k: &[f64; N], n: usize) -> [f64; N] {
+    let mut out = *y;
+    for i in 0..n {
+        out[i] = y[i] + a * k[i];
+    }
+    out
 }
 
 /// Tolerances of the adaptive integrator: a step is accepted when the scaled error
@@ -180,6 +205,22 @@ mod tests {
             (ratio - 16.0).abs() < 0.5,
             "error ratio {ratio}, 16 for order 4"
         );
+    }
+
+    #[test]
+    fn rk4_from_its_first_stage_over_the_active_components_is_the_full_step() {
+        // A third component of zero rate is carried; the active two step exactly as the
+        // full method steps them.
+        let mut f = |_t: f64, y: &[f64; 3]| [y[1], -y[0], 0.0];
+        let y = [1.0, 0.5, 7.0];
+        let full = rk4_step(&mut f, 0.0, &y, 0.1);
+        let k1 = f(0.0, &y);
+        let part = rk4_step_from(&mut f, 0.0, &y, &k1, 0.1, 2);
+        assert_eq!(full, part);
+        assert_eq!(part[2], 7.0);
+        // One stage by hand on y' = 1: y + h.
+        let step = rk4_step_from(&mut |_, _: &[f64; 1]| [1.0], 0.0, &[2.0], &[1.0], 0.25, 1);
+        assert_eq!(step, [2.25]);
     }
 
     #[test]

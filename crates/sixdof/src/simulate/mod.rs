@@ -407,6 +407,17 @@ pub fn quaternion_derivative(
     y: &IntegratorState,
     controls: &Controls<f64>,
 ) -> IntegratorState {
+    derivative_and_dynamics(aircraft, world, t, y, controls).0
+}
+
+/// [`quaternion_derivative`] and the dynamics it comes from.
+fn derivative_and_dynamics(
+    aircraft: &Aircraft,
+    world: &World,
+    t: f64,
+    y: &IntegratorState,
+    controls: &Controls<f64>,
+) -> (IntegratorState, Dynamics<f64>) {
     let k = kinematics(world, y);
     let (d, _) = evaluate(aircraft, world, t, y, &k, controls, None);
     let q_dot = attitude(y).derivative(&k.omega_earth);
@@ -416,7 +427,7 @@ pub fn quaternion_derivative(
     dy[6..10].copy_from_slice(&q_dot);
     dy[10..13].copy_from_slice(&k.navigation_rate);
     dy[13..].copy_from_slice(&d.internal_dot);
-    dy
+    (dy, d)
 }
 
 /// `y' = f(t, y, u, world)` of [`quaternion_derivative`] in the step's turbulence
@@ -599,28 +610,40 @@ pub fn simulate_in(
     let filters = |y: &TurbulentState| -> [f64; TURBULENCE_STATES] {
         std::array::from_fn(|i| y[INTEGRATOR_STATES + i])
     };
-    // A sample, and the turbulence there.
+    // A sample, the turbulence there, and in still air the state's rate there: the
+    // first stage of the RK4 step from it (the same function at the same time, state
+    // and controls), not evaluated twice.
     let sample = |t: f64, y: &TurbulentState, noise: &Option<Noise>| {
         let c = control_at(t);
         let x = body(y);
         let (x_f, step) = (filters(y), step_of(world, noise));
-        let turbulence = step.as_ref().map(|s| (s, &x_f));
-        let (d, rates) = evaluate(
-            aircraft,
-            world,
-            t,
-            &x,
-            &kinematics(world, &x),
-            &c,
-            turbulence,
-        );
+        let (d, gust, rate) = match &step {
+            Some(s) => {
+                let k = kinematics(world, &x);
+                let (d, rates) = evaluate(aircraft, world, t, &x, &k, &c, Some((s, &x_f)));
+                (d, rates.map(|r| r.velocity), None)
+            }
+            None => {
+                let (dy, d) = derivative_and_dynamics(aircraft, world, t, &x, &c);
+                let mut rate = [0.0; INTEGRATOR_STATES + TURBULENCE_STATES];
+                rate[..INTEGRATOR_STATES].copy_from_slice(&dy);
+                (d, None, Some(rate))
+            }
+        };
         let sample = Sample {
             time: t,
             state: unpack_in(world, &x),
             controls: c,
             outputs: outputs(aircraft, &d),
         };
-        (sample, rates.map(|r| r.velocity), earth_sample(world, &x))
+        (sample, gust, earth_sample(world, &x), rate)
+    };
+    // The components RK4 steps: in still air the rigid body's and the aircraft's
+    // internal states (the unused slots and the filters' have zero rates).
+    let active = if world.turbulence.is_some() {
+        INTEGRATOR_STATES + TURBULENCE_STATES
+    } else {
+        13 + aircraft.internal_count()
     };
 
     let mut y: TurbulentState = [0.0; INTEGRATOR_STATES + TURBULENCE_STATES];
@@ -631,7 +654,7 @@ pub fn simulate_in(
     if let Some(n) = &mut noise {
         n.prepare(0.0, 0.0);
     }
-    let (first, gust, over) = sample(0.0, &y, &noise);
+    let (first, gust, over, mut rate) = sample(0.0, &y, &noise);
     samples.push(first);
     turbulence.extend(gust);
     earth.extend(over);
@@ -656,7 +679,17 @@ pub fn simulate_in(
             turbulent_derivative(aircraft, world, step.as_ref(), s, y, &control_at(s))
         };
         let next = match options.method {
-            Method::Rk4 => Some(integrators::rk4_step(&mut rhs, t, &y, t_next - t)),
+            Method::Rk4 => {
+                let k1 = rate.unwrap_or_else(|| rhs(t, &y));
+                Some(integrators::rk4_step_from(
+                    &mut rhs,
+                    t,
+                    &y,
+                    &k1,
+                    t_next - t,
+                    active,
+                ))
+            }
             Method::DormandPrince(tol) => {
                 integrators::dopri5(&mut rhs, t, &y, t_next, &mut trial_step, tol)
             }
@@ -674,7 +707,8 @@ pub fn simulate_in(
             break;
         }
         y = next;
-        let (s, gust, over) = sample(t_next, &y, &noise);
+        let (s, gust, over, at_next) = sample(t_next, &y, &noise);
+        rate = at_next;
         turbulence.extend(gust);
         earth.extend(over);
         for (i, violation) in range_violations(aircraft, &s).into_iter().enumerate() {
