@@ -720,9 +720,11 @@ impl GraphAerodynamics {
 
 /// Runs `f` on zeroed value and cell slices of these lengths: for scalars of up to 64
 /// bytes (`f64`, narrow dual numbers) on the stack for graphs of up to 512 values and
-/// cells (a JSBSim airliner's is about 400), else on the heap (one allocation per call;
-/// a wide dual number's arithmetic costs more than its allocation, and zeroing a stack
-/// array larger than the graph would cost more than both).
+/// 128 cells (a JSBSim airliner's are about 400 and 13), else on the heap (one
+/// allocation per call; a wide dual number's arithmetic costs more than its allocation,
+/// and zeroing a stack array larger than the graph would cost more than both). The
+/// cells have their own, short array: zeroing the values' length for them would double
+/// the work.
 fn with_workspace<T: Scalar, R>(
     values: usize,
     cells: usize,
@@ -731,18 +733,18 @@ fn with_workspace<T: Scalar, R>(
     const SMALL: usize = 128;
     const MEDIUM: usize = 256;
     const LARGE: usize = 512;
-    let size = values.max(cells);
-    if std::mem::size_of::<T>() > 64 || size > LARGE {
-        f(&mut vec![T::zero(); values], &mut vec![0; cells])
-    } else if size <= SMALL {
-        let (mut v, mut c) = ([T::zero(); SMALL], [0; SMALL]);
-        f(&mut v[..values], &mut c[..cells])
-    } else if size <= MEDIUM {
-        let (mut v, mut c) = ([T::zero(); MEDIUM], [0; MEDIUM]);
-        f(&mut v[..values], &mut c[..cells])
+    const CELLS: usize = 128;
+    if std::mem::size_of::<T>() > 64 || values > LARGE || cells > CELLS {
+        return f(&mut vec![T::zero(); values], &mut vec![0; cells]);
+    }
+    let mut c = [0; CELLS];
+    let c = &mut c[..cells];
+    if values <= SMALL {
+        f(&mut [T::zero(); SMALL][..values], c)
+    } else if values <= MEDIUM {
+        f(&mut [T::zero(); MEDIUM][..values], c)
     } else {
-        let (mut v, mut c) = ([T::zero(); LARGE], [0; LARGE]);
-        f(&mut v[..values], &mut c[..cells])
+        f(&mut [T::zero(); LARGE][..values], c)
     }
 }
 
