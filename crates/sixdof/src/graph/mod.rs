@@ -129,6 +129,9 @@ enum Op {
     Binary(Binary, usize, usize),
     /// `a^c` for a constant exponent `c`.
     PowConst(usize, f64),
+    /// `a^b` for an exponent `b` that is piecewise constant (a choice among constants):
+    /// `a^b` at the value of `b`, whose derivative is zero.
+    PowStep(usize, usize),
     /// `a c` for a constant `c` (a unit conversion, a gain).
     Scale(usize, f64),
     /// Terms in `operands`.
@@ -283,7 +286,7 @@ impl Graph {
             match op {
                 Op::Const(_) => {}
                 &Op::Unary(_, a) | &Op::PowConst(a, _) | &Op::Scale(a, _) => mark(a),
-                &Op::Binary(_, a, b) => {
+                &Op::Binary(_, a, b) | &Op::PowStep(a, b) => {
                     mark(a);
                     mark(b);
                 }
@@ -337,6 +340,7 @@ impl Graph {
                 &Op::Unary(u, a) => Op::Unary(u, s(a)),
                 &Op::Binary(b, x, y) => Op::Binary(b, s(x), s(y)),
                 &Op::PowConst(a, c) => Op::PowConst(s(a), c),
+                &Op::PowStep(a, b) => Op::PowStep(s(a), s(b)),
                 &Op::Scale(a, c) => Op::Scale(s(a), c),
                 Op::Sum(r) | Op::Product(r) => {
                     let start = out.operands.len();
@@ -461,7 +465,7 @@ impl Graph {
                 Op::Binary(Binary::Atan2, ..) => n.transcendental += 1,
                 Op::Binary(..) | Op::Choose { .. } => n.comparisons += 1,
                 Op::PowConst(_, 2.0) => n.arithmetic += 1,
-                Op::PowConst(..) => n.powers += 1,
+                Op::PowConst(..) | Op::PowStep(..) => n.powers += 1,
                 Op::Sum(r) | Op::Product(r) => n.arithmetic += r.len().saturating_sub(1),
                 Op::Locate { .. } => n.placements += 1,
                 Op::Table { located, .. } => n.tables[located.len().clamp(1, 3) - 1] += 1,
@@ -510,6 +514,7 @@ impl Graph {
             // The common square exactly and without a call to pow.
             &Op::PowConst(a, 2.0) => values[a] * values[a],
             &Op::PowConst(a, c) => values[a].powf(c),
+            &Op::PowStep(a, b) => values[a].powf(values[b].value()),
             &Op::Scale(a, c) => values[a] * c,
             Op::Sum(r) => match self.operands[r.clone()].split_first() {
                 Some((&a, rest)) => rest.iter().fold(values[a], |s, &b| s + values[b]),
@@ -560,7 +565,7 @@ impl Graph {
             depends[first + i] = match op {
                 Op::Const(_) => false,
                 &Op::Unary(_, a) | &Op::PowConst(a, _) | &Op::Scale(a, _) => depends[a],
-                &Op::Binary(_, a, b) => depends[a] || depends[b],
+                &Op::Binary(_, a, b) | &Op::PowStep(a, b) => depends[a] || depends[b],
                 Op::Sum(r) | Op::Product(r) => self.operands[r.clone()].iter().any(|&a| depends[a]),
                 &Op::Choose {
                     condition,
@@ -605,7 +610,7 @@ impl Graph {
                         2
                     }
                 }
-                &Op::Binary(_, a, b) => free(degree[a].max(degree[b])),
+                &Op::Binary(_, a, b) | &Op::PowStep(a, b) => free(degree[a].max(degree[b])),
                 &Op::Scale(a, _) => degree[a],
                 &Op::PowConst(a, c) => {
                     if c == 1.0 {
@@ -757,6 +762,7 @@ enum OpKey {
     Unary(Unary, usize),
     Binary(Binary, usize, usize),
     PowConst(usize, u64),
+    PowStep(usize, usize),
     Scale(usize, u64),
     Sum(Vec<usize>),
     Product(Vec<usize>),
@@ -914,6 +920,7 @@ impl<'a> Compiler<'a> {
             &Op::Unary(u, a) => Some(OpKey::Unary(u, a)),
             &Op::Binary(b, x, y) => Some(OpKey::Binary(b, x, y)),
             &Op::PowConst(a, c) => Some(OpKey::PowConst(a, c.to_bits())),
+            &Op::PowStep(a, b) => Some(OpKey::PowStep(a, b)),
             &Op::Scale(a, c) => Some(OpKey::Scale(a, c.to_bits())),
             Op::Sum(r) => Some(OpKey::Sum(self.graph.operands[r.clone()].to_vec())),
             Op::Product(r) => Some(OpKey::Product(self.graph.operands[r.clone()].to_vec())),
@@ -933,6 +940,41 @@ impl<'a> Compiler<'a> {
             self.interned.insert(k, slot);
         }
         slot
+    }
+
+    /// Whether a slot is piecewise constant: a constant, a comparison or logic, or a
+    /// choice among such (its derivative is zero wherever it has one).
+    fn stepwise(&self, slot: usize) -> bool {
+        let first = self.graph.inputs.len();
+        let mut todo = vec![slot];
+        let mut seen = std::collections::HashSet::new();
+        while let Some(slot) = todo.pop() {
+            if !seen.insert(slot) {
+                continue;
+            }
+            let Some(op) = slot.checked_sub(first).map(|i| &self.graph.ops[i]) else {
+                return false;
+            };
+            match op {
+                Op::Const(_) | Op::Unary(Unary::Not | Unary::Floor | Unary::Ceil, _) => {}
+                Op::Binary(
+                    Binary::Lt
+                    | Binary::Le
+                    | Binary::Gt
+                    | Binary::Ge
+                    | Binary::Eq
+                    | Binary::Ne
+                    | Binary::And
+                    | Binary::Or,
+                    ..,
+                ) => {}
+                &Op::Choose {
+                    then, otherwise, ..
+                } => todo.extend([then, otherwise]),
+                _ => return false,
+            }
+        }
+        true
     }
 
     /// The value of a slot that holds a constant.
@@ -967,6 +1009,7 @@ impl<'a> Compiler<'a> {
             }
             &Op::Binary(b, x, y) => c(x).zip(c(y)).map(|(x, y)| binary(b, x, y)),
             &Op::PowConst(a, e) => c(a).map(|x| x.powf(e)),
+            &Op::PowStep(a, b) => c(a).zip(c(b)).map(|(x, e)| x.powf(e)),
             &Op::Scale(a, k) => c(a).map(|x| x * k),
             Op::Sum(r) => all(r).map(|v| {
                 v.iter()
@@ -1026,7 +1069,11 @@ impl<'a> Compiler<'a> {
                     (Binary::Pow, &Expr::Const(c)) => self.push(Op::PowConst(a, c)),
                     _ => {
                         let b = self.expr(variable, b)?;
-                        self.push(Op::Binary(*op, a, b))
+                        if *op == Binary::Pow && self.stepwise(b) {
+                            self.push(Op::PowStep(a, b))
+                        } else {
+                            self.push(Op::Binary(*op, a, b))
+                        }
                     }
                 }
             }
@@ -1415,6 +1462,26 @@ mod tests {
                 tables: [1, 1, 0],
             }
         );
+    }
+
+    #[test]
+    fn a_power_of_a_piecewise_constant_exponent_carries_the_bases_derivative() {
+        // x^e with e = 2.5 where y < 0, else 3: d/dx = e x^(e - 1), the exponent's
+        // choice carrying none; against the hand values at x = 1.5.
+        let e = Expr::piecewise(
+            vec![(y().lt(Expr::cst(0.0)), Expr::cst(2.5))],
+            Expr::cst(3.0),
+        );
+        let f = x().pow(e);
+        let mut g = GraphBuilder::new();
+        g.input("x").input("y").define("f", f.clone());
+        assert_eq!(g.compile().unwrap().census().powers, 1);
+        let x0 = Dual64::new(1.5, 1.0);
+        for (y0, p) in [(-1.0, 2.5_f64), (1.0, 3.0)] {
+            let v = at(f.clone(), x0, Dual64::from(y0));
+            assert_eq!(v.re, 1.5_f64.powf(p));
+            assert!((v.eps - p * 1.5_f64.powf(p - 1.0)).abs() < 1e-14);
+        }
     }
 
     #[test]

@@ -791,3 +791,57 @@ fn unflyable(world: &World, y: &IntegratorState, ground: Option<f64>) -> Option<
     }
     None
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aircraft::builtin;
+    use crate::trim::{trim, Condition, TrimSpec};
+
+    #[test]
+    fn a_step_from_the_recorded_samples_dynamics_is_the_plain_rk4_step() {
+        // The F-16 carries an internal state (its engine's power); pitched up by q from
+        // its trim, with an elevator step, each sample must equal RK4 stepped from the
+        // previous one with all five of its evaluations, to the bit.
+        let a = builtin::get("f16").unwrap();
+        let spec = TrimSpec {
+            altitude: 3000.0,
+            airspeed: 150.0,
+            condition: Condition::WingsLevel { gamma: 0.0 },
+        };
+        let point = trim(&a, &spec).unwrap();
+        assert_eq!(a.internal_count(), 1);
+        let mut start = point.state;
+        start.q += 0.05;
+        let options = Options {
+            duration: 0.5,
+            dt: 0.01,
+            method: Method::Rk4,
+            inputs: vec![Input {
+                control: Control::Elevator,
+                shape: Shape::Step {
+                    amplitude: 0.02,
+                    start: 0.1,
+                },
+            }],
+        };
+        let history = simulate(&a, &start, &point.controls, &options).unwrap();
+        assert_eq!(history.samples.len(), 51);
+        let world = a.world();
+        let mut y = pack(&start);
+        for (i, sample) in history.samples.iter().enumerate().skip(1) {
+            let (t, t_next) = ((i - 1) as f64 * 0.01, i as f64 * 0.01);
+            let mut f = |s: f64, y: &IntegratorState| {
+                let s = if s >= t_next { t_next.next_down() } else { s };
+                let c = a
+                    .controls
+                    .clamp(&controls_at(&point.controls, &options.inputs, s));
+                quaternion_derivative(&a, &world, s, y, &c)
+            };
+            y = integrators::rk4_step(&mut f, t, &y, t_next - t);
+            let n = (y[6] * y[6] + y[7] * y[7] + y[8] * y[8] + y[9] * y[9]).sqrt();
+            y[6..10].iter_mut().for_each(|c| *c /= n);
+            assert_eq!(sample.state, unpack(&y), "sample {i}");
+        }
+    }
+}
