@@ -432,6 +432,8 @@ fn the_f16_spools_follow_a_throttle_step_into_the_afterburner_as_jsbsim() {
 /// A fresh folder for a test's files.
 fn scratch(test: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("sixdof-engines-{test}-{}", std::process::id()));
+    // A directory left by an earlier run that had the same process id holds its files.
+    let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
