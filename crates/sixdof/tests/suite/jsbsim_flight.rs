@@ -44,7 +44,10 @@
 //!   PID writes and a kinematic moves on within the same step, is no state of sixdof's
 //!   model, so it follows the yaw rate in sixdof's beta-dot where it stays at trim in
 //!   JSBSim's (beta-dot's derivative in r -0.870 against -0.994 /s); with JSBSim's
-//!   beta-dot row in place of sixdof's, each of the f16's roots is within 0.21 %.
+//!   beta-dot row in place of sixdof's, each of the f16's roots is within 0.21 %. That
+//!   rudder stays at trim because JSBSim's yaw PID reads FGAuxiliary's
+//!   `velocities/r-aero-rad_sec` as the run before computed it, where sixdof's flight
+//!   control system reads the yaw rate fresh (docs/jsbsim.md).
 //! - **Doublet:** from JSBSim's trimmed state, `elevator` (the pilot's
 //!   `fcs/elevator-cmd-norm`) +0.1 from 1 s to 2 s and -0.1 from 2 s to 3 s; sixdof flies
 //!   RK4 at 1/120 s over the same Earth. JSBSim integrates with fourth-order
