@@ -17,7 +17,8 @@ WGS-84 Earth, which rotates), with the engines running and the fuel frozen:
   every integrator of `FGPropagate` set to fourth-order Adams-Bashforth (`INTEGRATOR`);
   the flight is recorded every 0.1 s. The step is finer than JSBSim's usual 1/120 s
   because its error at the doublet's steps in command is of first order in the step
-  (Adams-Bashforth restarts across a jump in the derivatives): on the 737, the pitch
+  (the same with second-order Adams-Bashforth: a timing of one step, not the
+  integrator's order): on the 737, the pitch
   rate 0.1 s after the reversal is -0.016677, -0.016442 and -0.016325 rad/s at 1/120,
   1/240 and 1/480 s, differences that halve with the step, towards -0.01621. At 1/960 s
   it is -0.01627, 6e-5 rad/s (0.13 % of the pitch rate's largest value) from that limit.

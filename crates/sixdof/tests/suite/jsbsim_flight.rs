@@ -99,9 +99,11 @@ const DOUBLET_TOLERANCE: f64 = 0.005;
 const SIXDOF_DT: f64 = 1.0 / 120.0;
 
 /// The states that miss the doublet's tolerance, by aircraft: the test fails on a new
-/// miss and on a listed one that stops missing (module docs). The f16's doublet is
-/// JSBSim's at 1/120 s, where its error at the command's jumps is about 1 % of the pitch
-/// rate (the airliners' at that step: module docs).
+/// miss and on a listed one that stops missing (module docs). The f16's pitch rate
+/// misses by 0.92 %, 0.1 to 0.2 s after each jump of the command: its flight control
+/// system reads the pitch rate and alpha a step late in JSBSim and fresh in sixdof, and
+/// another difference of that size and the opposite sign in the pitch loop is not yet
+/// found (docs/jsbsim.md).
 const KNOWN_MISSES: [(&str, &str); 1] = [("f16", "q")];
 
 /// The aircraft whose rigid-body roots miss the 2 %: the f16's roll and spiral roots are
