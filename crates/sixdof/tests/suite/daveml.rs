@@ -756,6 +756,8 @@ mod vehicle_files {
     #[test]
     fn a_state_of_a_model_left_unmapped_is_refused() {
         let dir = std::env::temp_dir().join(format!("sixdof-daveml-state-{}", std::process::id()));
+        // A directory left by an earlier run with the same process id holds its files.
+        let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).unwrap();
         std::fs::write(
             dir.join("lag.dml"),

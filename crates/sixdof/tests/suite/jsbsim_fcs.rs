@@ -498,6 +498,8 @@ fn a_refused_component_that_changes_no_force_is_a_note_and_one_that_does_is_refu
 #[test]
 fn a_system_file_is_found_in_the_systems_folder_and_its_errors_name_it() {
     let dir = std::env::temp_dir().join(format!("sixdof-fcs-{}", std::process::id()));
+    // A directory left by an earlier run with the same process id holds its files.
+    let _ = std::fs::remove_dir_all(&dir);
     let plane = dir.join("aircraft/plane");
     std::fs::create_dir_all(&plane).unwrap();
     std::fs::create_dir_all(dir.join("systems")).unwrap();

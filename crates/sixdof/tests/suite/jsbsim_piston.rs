@@ -691,6 +691,8 @@ fn a_propeller_table_whose_rows_do_not_match_is_refused_with_its_line() {
 #[test]
 fn a_missing_thruster_file_is_refused_at_the_aircraft_line() {
     let dir = std::env::temp_dir().join(format!("sixdof-piston-{}", std::process::id()));
+    // A directory left by an earlier run with the same process id holds its files.
+    let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let engine = dir.join("eng.xml");
     std::fs::write(

@@ -482,6 +482,8 @@ fn clipped_controls_say_which_when_and_by_how_much() {
 #[test]
 fn a_table_input_is_read_in_the_unit_it_states() {
     let dir = std::env::temp_dir().join(format!("sixdof-table-{}", std::process::id()));
+    // A directory left by an earlier run with the same process id holds its files.
+    let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let write = |name: &str, text: &str| {
         let path = dir.join(name);
