@@ -114,21 +114,34 @@ def test_linearize_models_and_ledger(tp):
 
 def test_to_control_poles_equal_the_eigenvalues(tp):
     control = pytest.importorskip("control")
+    linalg = pytest.importorskip("scipy.linalg")
     for model in tp.linearize().models.values():
         sys = model.to_control()
         assert isinstance(sys, control.StateSpace)
         assert list(sys.state_labels) == model.states
         assert list(sys.input_labels) == model.inputs
         assert list(sys.output_labels) == model.states
+        assert np.array_equal(sys.A, model.A) and np.array_equal(sys.B, model.B)
         poles = sorted(sys.poles(), key=lambda z: (round(z.real, 6), z.imag))
         ours = sorted(model.eigenvalues, key=lambda z: (round(z.real, 6), z.imag))
-        # A repeated zero root (the full model's position states) is found to about
-        # sqrt(machine epsilon) by any eigen-solver; every other root agrees to 1e-8.
+        # Two eigen-solvers each find a root to within its condition number times the
+        # rounding of A (Wilkinson: |d lambda| <= |dA| / |y^H x| for unit right and left
+        # eigenvectors x, y). The full model's zero root of heading, north and east,
+        # threefold and defective, has no bounded condition: it is found to about the
+        # cube root of the rounding, and the roots beside it (the spiral, 0.008 1/s)
+        # are moved by it, as their condition says.
+        values, left, right = linalg.eig(model.A, left=True, right=True)
+        norm = np.linalg.norm(model.A, 2)
+        rounding = 1e3 * np.finfo(float).eps * norm
+        zero = np.finfo(float).eps ** (1 / 3) * norm
         for p, e in zip(poles, ours, strict=True):
-            if abs(e) < 1e-6:
-                assert abs(p) < 1e-6
-            else:
-                assert abs(p - e) <= 1e-8 * abs(e), (model.name, p, e)
+            if abs(e) < zero:
+                assert abs(p) < zero
+                continue
+            k = int(np.argmin(abs(values - e)))
+            condition = 1.0 / abs(np.vdot(left[:, k], right[:, k]))
+            tolerance = 1e-8 * abs(e) + condition * rounding
+            assert abs(p - e) <= tolerance, (model.name, p, e, condition)
 
 
 def test_modes_characteristics_follow_from_the_eigenvalue(tp):
